@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.22)
+project(strata VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+# The lean build (core + nodes + raw volume I/O) is what travels to machines without our packages.
+option(STRATA_WITH_OIIO "Image formats (EXR, PNG, HDR environments) through OpenImageIO" ON)
+option(STRATA_WITH_ITK "Medical volume formats (NIfTI, NRRD, MetaImage) through ITK" ON)
+option(STRATA_BUILD_TESTS "Build the test suite" ON)
+option(STRATA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(STRATA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+find_package(yaml-cpp REQUIRED)
+find_package(glm REQUIRED)
+find_package(ZLIB REQUIRED)
+
+set(STRATA_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+
+add_subdirectory(core)
+add_subdirectory(nodes)
+add_subdirectory(app)
+if(STRATA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

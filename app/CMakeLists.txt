@@ -1,0 +1,12 @@
+find_package(CLI11 CONFIG QUIET)
+if(NOT CLI11_FOUND)
+  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+endif()
+add_executable(strata main.cpp session.cpp cmd_render.cpp cmd_validate.cpp cmd_compare.cpp
+  cmd_bench.cpp cmd_nodes.cpp)
+target_link_libraries(strata PRIVATE strata_nodes)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(strata PRIVATE CLI11::CLI11)
+else()
+  target_include_directories(strata PRIVATE ${CLI11_INCLUDE_DIR})
+endif()

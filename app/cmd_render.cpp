@@ -1,0 +1,85 @@
+// strata render GRAPH... : batch rendering; one failing graph does not stop the others.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.h"
+#include "nodes.h"
+#include "session.h"
+
+namespace strata::app {
+
+void addRenderCommand(CLI::App& cli, int& exitCode) {
+  struct Opts {
+    std::vector<std::string> graphs, sets;
+    std::string outDir, size;
+    uint32_t seed = 1;
+    bool profile = false;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* cmd = cli.add_subcommand("render", "Render graphs (batch) to their Output files");
+  cmd->add_option("graphs", o->graphs, "graph files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->outDir, "folder for relative output paths (created if missing)");
+  cmd->add_option("--set", o->sets, "override a parameter: node.param=value (repeatable)");
+  cmd->add_option("--seed", o->seed, "random seed (default 1)");
+  cmd->add_option("--size", o->size, "image size WxH for every Camera");
+  cmd->add_flag("--profile", o->profile, "print per-node GPU and CPU times");
+  cmd->callback([o, &exitCode] {
+    if (!o->outDir.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(o->outDir, ec);
+      if (ec || !std::filesystem::is_directory(o->outDir)) {
+        std::cerr << "strata: cannot create output folder '" << o->outDir << "': "
+                  << (ec ? ec.message() : "a file of that name exists") << "\n";
+        exitCode = 1;
+        return;
+      }
+    }
+    std::unique_ptr<GpuSession> session;
+    int failed = 0;
+    const size_t n = o->graphs.size();
+    for (size_t i = 0; i < n; ++i) {
+      const std::string& path = o->graphs[i];
+      std::printf("[%zu/%zu] %s\n", i + 1, n, path.c_str());
+      std::fflush(stdout);
+      auto g = loadForRun(path, {o->sets, o->size});
+      if (!g) {
+        ++failed;
+        continue;
+      }
+      if (!session && !(session = GpuSession::open())) {
+        exitCode = 2;
+        return;
+      }
+      try {
+        const auto t0 = std::chrono::steady_clock::now();
+        Executor exec(session->gpu(), builtinRegistry());
+        RunSettings rs;
+        rs.seed = o->seed;
+        rs.graphDir = g->directory();
+        rs.outputDir = o->outDir;
+        rs.graphName = g->name;
+        exec.setGraph(*g);
+        const RunReport r = exec.run(rs);
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        std::printf("    ok: %d nodes run", r.executed);
+        if (!exec.compiled().pruned.empty()) {
+          std::printf(", pruned:");
+          for (const auto& p : exec.compiled().pruned) std::printf(" %s", p.c_str());
+        }
+        std::printf(", %.0f ms\n", ms);
+        for (const auto& f : r.files) std::printf("    wrote %s\n", f.c_str());
+        if (o->profile) printTimings(r);
+      } catch (const std::exception& e) {
+        std::cerr << e.what() << "\n";
+        ++failed;
+      }
+      std::fflush(stdout);
+    }
+    std::printf("%zu rendered, %d failed\n", n - failed, failed);
+    if (failed) exitCode = 1;
+  });
+}
+
+}  // namespace strata::app

@@ -1,0 +1,13 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace strata::app {
+
+// Each command registers itself on the CLI; its callback sets exitCode.
+void addRenderCommand(CLI::App& cli, int& exitCode);
+void addValidateCommand(CLI::App& cli, int& exitCode);
+void addCompareCommand(CLI::App& cli, int& exitCode);
+void addBenchCommand(CLI::App& cli, int& exitCode);
+void addNodesCommand(CLI::App& cli, int& exitCode);
+
+}  // namespace strata::app

@@ -1,0 +1,32 @@
+# strata_core: graph model, compiler, executor, GL, sampling math, raw volumes. No format libraries.
+add_library(strata_core STATIC
+  graph/diagnostics.cpp graph/value.cpp graph/node_decl.cpp graph/graph.cpp
+  graph/param_view.cpp graph/registry.cpp graph/graph_yaml.cpp graph/compiler.cpp
+  graph/atomic_file.cpp
+  gl/context.cpp gl/objects.cpp gl/shader_library.cpp
+  exec/gpu_services.cpp exec/node_impl.cpp exec/executor.cpp
+  sampling/paper_sampling.cpp
+  io/volume_raw.cpp io/image_compare.cpp)
+target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(strata_core PUBLIC PkgConfig::EPOXY yaml-cpp glm::glm ZLIB::ZLIB)
+target_compile_definitions(strata_core PUBLIC STRATA_SHADER_DIR="${STRATA_SHADER_DIR}")
+
+# strata_io: the format libraries, each optional so the lean build stays possible.
+add_library(strata_io STATIC)
+target_link_libraries(strata_io PUBLIC strata_core)
+if(STRATA_WITH_OIIO)
+  # Debian's OpenImageIO CMake config names tools from other packages; pkg-config does not.
+  pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+  target_sources(strata_io PRIVATE io/image_oiio.cpp)
+  target_link_libraries(strata_io PRIVATE PkgConfig::OIIO)
+else()
+  target_sources(strata_io PRIVATE io/image_missing.cpp)
+endif()
+if(STRATA_WITH_ITK)
+  find_package(ITK REQUIRED COMPONENTS ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta)
+  target_sources(strata_io PRIVATE io/volume_itk.cpp)
+  target_include_directories(strata_io SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
+  target_link_libraries(strata_io PRIVATE ${ITK_LIBRARIES})
+else()
+  target_sources(strata_io PRIVATE io/volume_formats_missing.cpp)
+endif()

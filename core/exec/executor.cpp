@@ -1,0 +1,163 @@
+#include "exec/executor.h"
+
+#include <chrono>
+#include <filesystem>
+#include <system_error>
+
+#include "gl/objects.h"
+#include "graph/param_view.h"
+
+namespace strata {
+
+namespace {
+
+uint64_t fnv1a(const std::string& s) {
+  uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+void appendParams(std::string& k, const std::vector<ParamDecl>& decls,
+                  const std::vector<ParamSpec>& values, const std::string& dir) {
+  const ParamView view(decls, values);
+  for (const auto& d : decls) {
+    k += d.name + "=" + formatValue(view.get(d.name)) + ";";
+    // A file edited on disk must not be served from the cache.
+    if (d.type == ParamType::Path && view.isSet(d.name)) {
+      std::filesystem::path p(view.text(d.name));
+      if (p.is_relative()) p = std::filesystem::path(dir) / p;
+      std::error_code ec;
+      const auto t = std::filesystem::last_write_time(p, ec);
+      if (!ec) {
+        k += '@';
+        k += std::to_string(t.time_since_epoch().count());
+        k += ';';
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void Executor::setGraph(Graph g) {
+  Diagnostics diags;
+  CompiledGraph c = compileGraph(g, reg_, diags);
+  if (!diags.ok()) throw Error(diags.str().substr(0, diags.str().size() - 1));
+  graph_ = std::move(g);
+  compiled_ = std::move(c);
+  // Drop state of nodes that are gone or changed type; keep the rest (and their cache).
+  for (auto it = states_.begin(); it != states_.end();) {
+    const NodeSpec* n = graph_.find(it->first);
+    if (!n || n->type != it->second.type)
+      it = states_.erase(it);
+    else
+      ++it;
+  }
+}
+
+uint64_t Executor::nodeKey(const CompiledNode& cn, const RunSettings& s) const {
+  const NodeSpec& spec = graph_.nodes[cn.node];
+  std::string k = spec.type + "|";
+  appendParams(k, cn.decl->params, spec.params, s.graphDir);
+  for (size_t i = 0; i < cn.inputs.size(); ++i) {
+    const InputDecl& in = cn.decl->inputs[i];
+    k += "|" + in.name + ":";
+    for (const auto& l : cn.inputs[i]) {
+      const std::string& src = graph_.nodes[l.source].id;
+      const auto st = states_.find(src);
+      k += src + "." + std::to_string(l.sourceOutput) + "@" +
+           std::to_string(st == states_.end() ? -1 : st->second.version) + "{";
+      appendParams(k, in.linkParams, l.connection->attrs, s.graphDir);
+      k += "}";
+    }
+  }
+  if (cn.decl->stochastic) k += "|seed=" + std::to_string(s.seed) + ",frame=" + std::to_string(s.frame);
+  if (cn.decl->category == NodeCategory::Output)
+    k += "|out=" + s.outputDir + ",dir=" + s.graphDir + ",name=" + s.graphName;
+  return fnv1a(k);
+}
+
+RunReport Executor::run(const RunSettings& settings) {
+  RunReport report;
+  struct Pending {
+    size_t index;
+    std::unique_ptr<gl::TimerQuery> timer;
+  };
+  std::vector<Pending> timers;
+  std::map<std::string, int64_t> samples;
+  for (const auto& cn : compiled_.order) {
+    const NodeSpec& spec = graph_.nodes[cn.node];
+    NodeState& st = states_[spec.id];
+    st.type = spec.type;
+    NodeTiming timing{spec.id, spec.type, false, 0, 0};
+    const uint64_t key = nodeKey(cn, settings);
+    if (!(st.valid && st.key == key)) {
+      std::map<std::string, std::vector<LinkInput>> inputs;
+      for (size_t i = 0; i < cn.inputs.size(); ++i) {
+        const InputDecl& in = cn.decl->inputs[i];
+        auto& list = inputs[in.name];
+        for (const auto& l : cn.inputs[i]) {
+          const NodeSpec& src = graph_.nodes[l.source];
+          const NodeDecl* sdecl = reg_.find(src.type);
+          const std::string& port = sdecl->outputs[l.sourceOutput].name;
+          const auto& outs = states_[src.id].outputs;
+          const auto o = outs.find(port);
+          list.push_back({o == outs.end() ? nullptr : o->second, l.type, src.id, port,
+                          ParamView(in.linkParams, l.connection->attrs)});
+        }
+      }
+      if (!st.impl) st.impl = cn.decl->create();
+      ExecContext ctx(spec, *cn.decl, gpu_, settings, std::move(inputs), samples);
+      auto timer = std::make_unique<gl::TimerQuery>();
+      const auto t0 = std::chrono::steady_clock::now();
+      st.valid = false;
+      timer->begin();
+      try {
+        st.impl->execute(ctx);
+      } catch (...) {
+        timer->end();
+        throw;
+      }
+      timer->end();
+      timing.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      timing.executed = true;
+      st.outputs = ctx.outputs();
+      st.samples = ctx.samples();
+      st.key = key;
+      st.valid = true;
+      ++st.version;
+      ++st.executions;
+      ++report.executed;
+      for (const auto& f : ctx.files()) report.files.push_back(f);
+      timers.push_back({report.nodes.size(), std::move(timer)});
+    }
+    for (const auto& [k, v] : st.samples) samples[k] = v;
+    report.nodes.push_back(timing);
+  }
+  for (auto& p : timers) report.nodes[p.index].gpuMs = p.timer->milliseconds();
+  report.samples = samples;
+  return report;
+}
+
+int Executor::executions(const std::string& id) const {
+  const auto it = states_.find(id);
+  return it == states_.end() ? 0 : it->second.executions;
+}
+
+int64_t Executor::version(const std::string& id) const {
+  const auto it = states_.find(id);
+  return it == states_.end() ? 0 : it->second.version;
+}
+
+std::shared_ptr<const Resource> Executor::output(const std::string& id,
+                                                 const std::string& port) const {
+  const auto it = states_.find(id);
+  if (it == states_.end()) return nullptr;
+  const auto o = it->second.outputs.find(port);
+  return o == it->second.outputs.end() ? nullptr : o->second;
+}
+
+}  // namespace strata

@@ -1,0 +1,70 @@
+#pragma once
+// Runs a compiled graph. Each node's result is cached under a hash of its parameters, its
+// inputs' versions and the run settings it depends on: a second run with nothing changed does
+// no GPU work, and an edit re-runs only the nodes it reaches (Inviwo-style invalidation).
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "exec/gpu_services.h"
+#include "exec/node_impl.h"
+#include "graph/compiler.h"
+#include "graph/graph.h"
+#include "graph/registry.h"
+
+namespace strata {
+
+struct NodeTiming {
+  std::string id, type;
+  bool executed = false;
+  double gpuMs = 0;  // GL timer query around the node's work
+  double cpuMs = 0;  // wall time on the host, uploads and file writes included
+};
+
+struct RunReport {
+  std::vector<NodeTiming> nodes;  // in execution order, cached ones included
+  int executed = 0;
+  std::vector<std::string> files;
+  std::map<std::string, int64_t> samples;
+};
+
+class Executor {
+ public:
+  Executor(GpuServices& gpu, const Registry& reg) : gpu_(gpu), reg_(reg) {}
+
+  // Compiles `g`; throws Error with every diagnostic when it does not compile. Results of
+  // nodes whose id and type survive are kept, and stay valid while their key does.
+  void setGraph(Graph g);
+  const Graph& graph() const { return graph_; }
+  const CompiledGraph& compiled() const { return compiled_; }
+
+  // Throws Error (with the node's id) when a node fails; earlier results stay cached.
+  RunReport run(const RunSettings& settings);
+
+  int executions(const std::string& id) const;  // since the node was first seen
+  std::shared_ptr<const Resource> output(const std::string& id, const std::string& port) const;
+  int64_t version(const std::string& id) const;
+
+ private:
+  struct NodeState {
+    std::string type;
+    std::unique_ptr<NodeImpl> impl;
+    uint64_t key = 0;
+    bool valid = false;
+    int64_t version = 0;
+    int executions = 0;
+    std::map<std::string, std::shared_ptr<const Resource>> outputs;
+    std::map<std::string, int64_t> samples;
+  };
+
+  uint64_t nodeKey(const CompiledNode& cn, const RunSettings& s) const;
+
+  GpuServices& gpu_;
+  const Registry& reg_;
+  Graph graph_;
+  CompiledGraph compiled_;
+  std::map<std::string, NodeState> states_;
+};
+
+}  // namespace strata

@@ -1,0 +1,36 @@
+#include "exec/node_impl.h"
+
+#include <filesystem>
+
+namespace strata {
+
+const std::vector<LinkInput>& ExecContext::inputs(const std::string& name) const {
+  static const std::vector<LinkInput> none;
+  const auto it = inputs_.find(name);
+  return it == inputs_.end() ? none : it->second;
+}
+
+void ExecContext::setOutput(const std::string& name, std::shared_ptr<const Resource> value) {
+  if (!decl_.output(name)) fail("internal: publishes undeclared output '" + name + "'");
+  outputs_[name] = std::move(value);
+}
+
+std::string ExecContext::resolveInputPath(const std::string& p) const {
+  const std::filesystem::path path(p);
+  if (path.is_absolute()) return p;
+  return (std::filesystem::path(run_.graphDir) / path).lexically_normal().string();
+}
+
+std::string ExecContext::resolveOutputPath(const std::string& p) const {
+  const std::filesystem::path path(p);
+  if (path.is_absolute()) return p;
+  const std::string base = run_.outputDir.empty() ? run_.graphDir : run_.outputDir;
+  return (std::filesystem::path(base) / path).lexically_normal().string();
+}
+
+void ExecContext::fail(const std::string& message) const {
+  Diagnostic d{spec_.loc, spec_.id, message};
+  throw Error(d);
+}
+
+}  // namespace strata

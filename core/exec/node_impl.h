@@ -1,0 +1,97 @@
+#pragma once
+// The pass contract: a node type's behaviour behind its declaration. `execute` reads inputs
+// and parameters through the context and publishes its outputs; the executor decides when.
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "exec/gpu_services.h"
+#include "exec/resources.h"
+#include "graph/graph.h"
+#include "graph/node_decl.h"
+#include "graph/param_view.h"
+
+namespace strata {
+
+struct RunSettings {
+  uint32_t seed = 1;
+  int frame = 0;
+  std::string graphDir = ".";   // relative input paths resolve here
+  std::string outputDir;        // relative output paths resolve here ("" = graphDir)
+  std::string graphName;
+};
+
+struct LinkInput {
+  std::shared_ptr<const Resource> value;
+  PortType type{};
+  std::string sourceNode, sourcePort;  // the port's real name, also for a bare `node` link
+  ParamView attrs;                     // per-link attributes (multi inputs)
+};
+
+class ExecContext {
+ public:
+  ExecContext(const NodeSpec& spec, const NodeDecl& decl, GpuServices& gpu,
+              const RunSettings& run, std::map<std::string, std::vector<LinkInput>> inputs,
+              const std::map<std::string, int64_t>& upstreamSamples)
+      : spec_(spec), decl_(decl), params_(decl.params, spec.params), gpu_(gpu), run_(run),
+        inputs_(std::move(inputs)), upstreamSamples_(upstreamSamples) {}
+
+  const std::string& id() const { return spec_.id; }
+  const ParamView& params() const { return params_; }
+  GpuServices& gpu() { return gpu_; }
+  const RunSettings& run() const { return run_; }
+
+  // A single input, or null when an optional input is not connected. Throws on a type mix-up.
+  template <typename T>
+  std::shared_ptr<const T> input(const std::string& name) const {
+    const auto it = inputs_.find(name);
+    if (it == inputs_.end() || it->second.empty()) return nullptr;
+    auto v = std::dynamic_pointer_cast<const T>(it->second.front().value);
+    if (!v) fail("input '" + name + "' carries an unexpected resource");
+    return v;
+  }
+  template <typename T>
+  std::shared_ptr<const T> required(const std::string& name) const {
+    auto v = input<T>(name);
+    if (!v) fail("input '" + name + "' is not connected");
+    return v;
+  }
+  const std::vector<LinkInput>& inputs(const std::string& name) const;
+
+  void setOutput(const std::string& name, std::shared_ptr<const Resource> value);
+  const std::map<std::string, std::shared_ptr<const Resource>>& outputs() const { return outputs_; }
+
+  // Sample counts this node used, for headers and reports ("beauty.diffuse_samples" → 8).
+  void reportSamples(const std::string& what, int64_t n) { samples_[spec_.id + "." + what] = n; }
+  const std::map<std::string, int64_t>& samples() const { return samples_; }
+  const std::map<std::string, int64_t>& upstreamSamples() const { return upstreamSamples_; }
+  void reportFile(const std::string& path) { files_.push_back(path); }
+  const std::vector<std::string>& files() const { return files_; }
+
+  std::string resolveInputPath(const std::string& p) const;
+  std::string resolveOutputPath(const std::string& p) const;
+
+  [[noreturn]] void fail(const std::string& message) const;
+
+ private:
+  const NodeSpec& spec_;
+  const NodeDecl& decl_;
+  ParamView params_;
+  GpuServices& gpu_;
+  const RunSettings& run_;
+  std::map<std::string, std::vector<LinkInput>> inputs_;
+  std::map<std::string, std::shared_ptr<const Resource>> outputs_;
+  std::map<std::string, int64_t> samples_;
+  const std::map<std::string, int64_t>& upstreamSamples_;
+  std::vector<std::string> files_;
+};
+
+class NodeImpl {
+ public:
+  virtual ~NodeImpl() = default;
+  virtual void execute(ExecContext& ctx) = 0;
+};
+
+}  // namespace strata

@@ -1,0 +1,90 @@
+#pragma once
+// What flows along links at run time. Resource nodes build these once; passes read them.
+// Every payload is immutable once published, so a cached result can be shared safely.
+#include <glm/glm.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gl/objects.h"
+#include "graph/node_decl.h"
+
+namespace strata {
+
+struct Resource {
+  virtual ~Resource() = default;
+};
+
+// A scalar field in a box in world space. World units: the box's longest side is 1, centred at
+// the origin; voxel spacing sets the aspect. Axes are the file's voxel axes (for NIfTI:
+// x left→right, y posterior→anterior, z up), and strata's world is Z-up.
+struct VolumeResource : Resource {
+  std::shared_ptr<gl::Texture> texture;  // R16 normalized: (raw − window.lo) / (window.hi − window.lo)
+  glm::ivec3 dims{0};
+  glm::vec3 spacing{1};  // per voxel, in the file's units (mm)
+  glm::vec3 boxMin{0}, boxMax{0};
+  double windowLo = 0, windowHi = 1;  // raw values mapped to 0 and 1
+  double dataMin = 0, dataMax = 1;    // raw range of the data (finite voxels)
+  std::string source;
+  glm::vec3 voxelWorld() const { return (boxMax - boxMin) / glm::vec3(dims); }
+  float minVoxelWorld() const {
+    const glm::vec3 v = voxelWorld();
+    return std::min(v.x, std::min(v.y, v.z));
+  }
+  double normalize(double raw) const { return (raw - windowLo) / (windowHi - windowLo); }
+};
+
+// Opacity (per reference step) and colour over the normalized value, as a 1D RGBA lookup.
+struct TransferResource : Resource {
+  std::shared_ptr<gl::Texture> lut;  // RGBA32F: rgb colour, a opacity per reference step
+  int size = 0;
+  float referenceStepVoxels = 1;  // the step the opacity points are given for
+};
+
+struct EnvironmentResource : Resource {
+  enum class Kind { Uniform, Gradient, Map };
+  Kind kind = Kind::Uniform;
+  glm::vec3 color{1};  // Uniform radiance
+  glm::vec3 zenith{1}, horizon{1}, ground{0};
+  std::shared_ptr<gl::Texture> map;  // lat-long RGBA32F, row 0 = zenith
+  float intensity = 1;
+  float rotationDeg = 0;  // about world Z
+  std::string source;
+};
+
+struct CameraResource : Resource {
+  int width = 0, height = 0;
+  glm::vec3 position{0}, target{0}, forward{0, 1, 0}, right{1, 0, 0}, up{0, 0, 1};
+  float fovYDeg = 30;
+  bool jitter = false;
+};
+
+struct SurfacesResource : Resource {
+  enum class Units { Raw, Normalized };
+  Units units = Units::Raw;
+  std::vector<float> iso, kd, ks, shininess, kt, q, ior;
+  std::vector<glm::vec3> color;
+  float threshold = 0.1f;  // T in eq. 8
+  int count() const { return static_cast<int>(iso.size()); }
+};
+
+// FirstHit's G-buffer and the scene it was traced in, so later passes can march further.
+struct HitResource : Resource {
+  std::shared_ptr<gl::Texture> position;  // xyz world position, w surface index (−1: no hit)
+  std::shared_ptr<gl::Texture> normal;    // xyz unit normal facing the viewer, w = 1 on hits
+  std::shared_ptr<gl::Texture> depth;     // r: camera-space Z (1e10 where nothing was hit)
+  std::shared_ptr<gl::Texture> mask;      // rgb = a = 1 on hits, 0 elsewhere
+  std::shared_ptr<const VolumeResource> volume;
+  std::shared_ptr<const SurfacesResource> surfaces;
+  std::shared_ptr<const CameraResource> camera;
+  std::vector<float> isoNormalized;  // the surfaces' isovalues in the volume's [0, 1] units
+};
+
+struct ImageResource : Resource {
+  std::shared_ptr<gl::Texture> texture;  // RGBA32F
+  PortType type = PortType::Color;
+  int width() const { return texture ? texture->width() : 0; }
+  int height() const { return texture ? texture->height() : 0; }
+};
+
+}  // namespace strata

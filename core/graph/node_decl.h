@@ -1,0 +1,86 @@
+#pragma once
+// The one declaration of a node type: its parameters, inputs and outputs. YAML validation,
+// saving (which values are defaults), the CLI's docs and the editor all read this, so adding
+// a node type never touches them.
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "graph/value.h"
+
+namespace strata {
+
+class Diagnostics;
+class NodeImpl;
+class ParamView;
+struct NodeSpec;
+
+// What flows along a link. Image-like types are 2D float textures of the camera's size.
+enum class PortType {
+  Volume,
+  Transfer,
+  Environment,
+  Camera,
+  Surfaces,
+  Hit,       // FirstHit's G-buffer bundle: position, normal, depth, mask + the scene it came from
+  Color,     // RGBA image: RGB radiance, A coverage
+  Scalar,    // grey image stored as RGB = value, A coverage
+  Depth,     // camera-space Z in R
+  Normal,    // world-space unit normal in RGB
+  Position,  // world-space position in RGB
+};
+const char* toString(PortType t);
+bool isImageType(PortType t);
+
+struct ParamDecl {
+  std::string name;
+  ParamType type = ParamType::Float;
+  Value def;  // std::monostate = no default (optional parameter that is absent)
+  std::string doc;
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  std::vector<std::string> choices;  // Enum
+  int tupleSize = 0;                 // TupleList
+  bool required = false;
+};
+
+struct InputDecl {
+  std::string name;
+  std::vector<PortType> accepts;
+  std::string doc;
+  bool required = true;
+  bool multi = false;                  // a list of links, each with its own attributes
+  std::vector<ParamDecl> linkParams;   // per-link attributes of a multi input (gain, mode, ...)
+  bool accepts_(PortType t) const;
+};
+
+struct OutputDecl {
+  std::string name;
+  PortType type;
+  std::string doc;
+};
+
+enum class NodeCategory { Resource, Pass, Output };
+
+struct NodeDecl {
+  std::string type;
+  NodeCategory category = NodeCategory::Pass;
+  std::string doc;
+  std::vector<ParamDecl> params;
+  std::vector<InputDecl> inputs;
+  std::vector<OutputDecl> outputs;  // the first one is what a bare `node` link means
+  // Checks that need more than one parameter (list lengths agree, ...). Optional.
+  std::function<void(const NodeSpec&, const ParamView&, Diagnostics&)> check;
+  std::function<std::unique_ptr<NodeImpl>()> create;
+  // Uses random numbers: its cache key includes the seed and the frame.
+  bool stochastic = false;
+
+  const ParamDecl* param(const std::string& name) const;
+  const InputDecl* input(const std::string& name) const;
+  const OutputDecl* output(const std::string& name) const;
+  int outputIndex(const std::string& name) const;
+};
+
+}  // namespace strata

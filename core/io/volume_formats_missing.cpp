@@ -1,0 +1,14 @@
+// The lean build has no ITK: raw volumes only.
+#include "graph/diagnostics.h"
+#include "io/volume_io.h"
+
+namespace strata::io {
+
+bool volumeFormatsAvailable() { return false; }
+
+VolumeData readVolumeFile(const std::string& path, int) {
+  throw Error(path + ": this strata was built without ITK (STRATA_WITH_ITK=OFF), so it reads "
+                     "raw volumes only; give dims and type for a raw file");
+}
+
+}  // namespace strata::io

@@ -1,0 +1,21 @@
+#include "nodes.h"
+
+namespace strata {
+
+void registerBuiltinNodes(Registry& reg) {
+  using namespace nodes;
+  for (auto make : {volumeDecl, transferFunctionDecl, environmentDecl, cameraDecl, surfacesDecl,
+                    firstHitDecl, isoBeautyDecl, compositeDecl, outputDecl})
+    reg.add(make());
+}
+
+const Registry& builtinRegistry() {
+  static const Registry reg = [] {
+    Registry r;
+    registerBuiltinNodes(r);
+    return r;
+  }();
+  return reg;
+}
+
+}  // namespace strata

@@ -1,0 +1,63 @@
+#pragma once
+// Short constructors for declarations, so each node's declaration reads like its docs.
+#include <limits>
+
+#include "graph/node_decl.h"
+
+namespace strata::nodes {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+inline ParamDecl floatParam(std::string name, double def, std::string doc, double min = -kInf,
+                            double max = kInf) {
+  return {std::move(name), ParamType::Float, def, std::move(doc), min, max, {}, 0, false};
+}
+inline ParamDecl intParam(std::string name, int64_t def, std::string doc, double min = -kInf,
+                          double max = kInf) {
+  return {std::move(name), ParamType::Int, def, std::move(doc), min, max, {}, 0, false};
+}
+inline ParamDecl boolParam(std::string name, bool def, std::string doc) {
+  return {std::move(name), ParamType::Bool, def, std::move(doc), -kInf, kInf, {}, 0, false};
+}
+inline ParamDecl enumParam(std::string name, std::string def, std::vector<std::string> choices,
+                           std::string doc) {
+  return {std::move(name), ParamType::Enum, std::move(def), std::move(doc), -kInf, kInf,
+          std::move(choices), 0, false};
+}
+inline ParamDecl stringParam(std::string name, Value def, std::string doc) {
+  return {std::move(name), ParamType::String, std::move(def), std::move(doc), -kInf, kInf, {}, 0, false};
+}
+inline ParamDecl pathParam(std::string name, std::string doc) {
+  return {std::move(name), ParamType::Path, Value{}, std::move(doc), -kInf, kInf, {}, 0, false};
+}
+inline ParamDecl colorParam(std::string name, Value def, std::string doc, double min = 0,
+                            double max = kInf) {
+  return {std::move(name), ParamType::Color, std::move(def), std::move(doc), min, max, {}, 0, false};
+}
+inline ParamDecl vec3Param(std::string name, Value def, std::string doc, double min = -kInf,
+                           double max = kInf) {
+  return {std::move(name), ParamType::Vec3, std::move(def), std::move(doc), min, max, {}, 0, false};
+}
+inline ParamDecl listParam(std::string name, Value def, std::string doc, double min = -kInf,
+                           double max = kInf) {
+  return {std::move(name), ParamType::FloatList, std::move(def), std::move(doc), min, max, {}, 0, false};
+}
+inline ParamDecl tuplesParam(std::string name, Value def, int size, std::string doc,
+                             double min = -kInf, double max = kInf) {
+  return {std::move(name), ParamType::TupleList, std::move(def), std::move(doc), min, max, {}, size, false};
+}
+inline ParamDecl required(ParamDecl p) {
+  p.required = true;
+  return p;
+}
+
+inline InputDecl inputPort(std::string name, std::vector<PortType> accepts, std::string doc,
+                           bool required = true) {
+  return {std::move(name), std::move(accepts), std::move(doc), required, false, {}};
+}
+inline InputDecl multiInput(std::string name, std::vector<PortType> accepts, std::string doc,
+                            std::vector<ParamDecl> linkParams) {
+  return {std::move(name), std::move(accepts), std::move(doc), false, true, std::move(linkParams)};
+}
+
+}  // namespace strata::nodes

@@ -1,0 +1,101 @@
+// FirstHit: the G-buffer of the first isosurface every other pass reads.
+#include "decl_helpers.h"
+#include "exec/node_impl.h"
+#include "nodes.h"
+#include "shader_bindings.h"
+
+namespace strata::nodes {
+
+namespace {
+
+class FirstHitNode : public NodeImpl {
+ public:
+  void execute(ExecContext& ctx) override {
+    auto vol = ctx.required<VolumeResource>("volume");
+    auto cam = ctx.required<CameraResource>("camera");
+    auto surf = ctx.required<SurfacesResource>("surfaces");
+    const ParamView& p = ctx.params();
+
+    auto hit = std::make_shared<HitResource>();
+    hit->volume = vol;
+    hit->camera = cam;
+    hit->surfaces = surf;
+    for (float iso : surf->iso) {
+      const double raw = surf->units == SurfacesResource::Units::Raw ? iso : vol->windowLo + iso * (vol->windowHi - vol->windowLo);
+      if (surf->units == SurfacesResource::Units::Raw && (raw < vol->dataMin || raw > vol->dataMax))
+        ctx.fail("isovalue " + std::to_string(iso) + " is outside the data range [" +
+                 std::to_string(vol->dataMin) + ", " + std::to_string(vol->dataMax) + "] of " +
+                 vol->source);
+      hit->isoNormalized.push_back(float(vol->normalize(raw)));
+    }
+    const int w = cam->width, h = cam->height;
+    // Reuse last run's textures when nobody else holds them (same size).
+    hit->position = ctx.gpu().image(w, h, std::move(position_));
+    hit->normal = ctx.gpu().image(w, h, std::move(normal_));
+    hit->depth = ctx.gpu().image(w, h, std::move(depth_));
+    hit->mask = ctx.gpu().image(w, h, std::move(mask_));
+
+    const gl::Defines defines{{"NUM_SURFACES", std::to_string(surf->count())}};
+    auto program = ctx.gpu().shaders().compute("first_hit.comp", defines, ctx.id());
+    const GLuint prog = program->id();
+    bindCamera(prog, *cam, ctx.run().frame);
+    bindVolume(prog, *vol);
+    gl::setUniformArray(prog, "uIso", hit->isoNormalized);
+    gl::setUniform(prog, "uStep", float(p.number("step")) * vol->minVoxelWorld());
+    gl::setUniform(prog, "uRefine", int(p.integer("refine")));
+    bindStorage(0, *hit->position);
+    bindStorage(1, *hit->normal);
+    bindStorage(2, *hit->depth);
+    bindStorage(3, *hit->mask);
+    ctx.gpu().dispatch2D(prog, w, h);
+
+    auto image = [&](const std::shared_ptr<gl::Texture>& t, PortType type) {
+      auto r = std::make_shared<ImageResource>();
+      r->texture = t;
+      r->type = type;
+      return r;
+    };
+    ctx.setOutput("position", image(hit->position, PortType::Position));
+    ctx.setOutput("normal", image(hit->normal, PortType::Normal));
+    ctx.setOutput("depth", image(hit->depth, PortType::Depth));
+    ctx.setOutput("mask", image(hit->mask, PortType::Scalar));
+    position_ = hit->position;
+    normal_ = hit->normal;
+    depth_ = hit->depth;
+    mask_ = hit->mask;
+    ctx.setOutput("hit", hit);
+  }
+
+ private:
+  std::shared_ptr<gl::Texture> position_, normal_, depth_, mask_;
+};
+
+}  // namespace
+
+NodeDecl firstHitDecl() {
+  NodeDecl d;
+  d.type = "FirstHit";
+  d.category = NodeCategory::Pass;
+  d.doc = "Marches camera rays to the first isosurface; refines the crossing; writes position, "
+          "depth, normal (central differences) and a hit mask.";
+  d.params = {
+      floatParam("step", 0.5, "march step, in voxels (of the finest axis)", 1e-3, 64),
+      intParam("refine", 8, "bisection steps on the crossing (then one secant step)", 0, 40),
+  };
+  d.inputs = {
+      inputPort("volume", {PortType::Volume}, "the scalar field"),
+      inputPort("camera", {PortType::Camera}, "the view"),
+      inputPort("surfaces", {PortType::Surfaces}, "the isosurfaces to find"),
+  };
+  d.outputs = {
+      {"hit", PortType::Hit, "the G-buffer bundle other passes read"},
+      {"position", PortType::Position, "world position of the hit"},
+      {"normal", PortType::Normal, "unit normal facing the camera"},
+      {"depth", PortType::Depth, "camera-space Z (1e10 where nothing was hit)"},
+      {"mask", PortType::Scalar, "1 on hits, 0 elsewhere"},
+  };
+  d.create = [] { return std::make_unique<FirstHitNode>(); };
+  return d;
+}
+
+}  // namespace strata::nodes

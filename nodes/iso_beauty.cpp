@@ -1,0 +1,99 @@
+// IsoBeauty: local lighting of the first surface from the environment, as separate diffuse and
+// specular layers (the paper's beauty pass). Normalization is stated in iso_beauty.comp.
+#include "decl_helpers.h"
+#include "exec/node_impl.h"
+#include "nodes.h"
+#include "sampling/paper_sampling.h"
+#include "shader_bindings.h"
+
+namespace strata::nodes {
+
+namespace {
+
+class IsoBeautyNode : public NodeImpl {
+ public:
+  void execute(ExecContext& ctx) override {
+    auto hit = ctx.required<HitResource>("hit");
+    auto env = ctx.required<EnvironmentResource>("environment");
+    const SurfacesResource& s = *hit->surfaces;
+    const ParamView& p = ctx.params();
+    const int nd = int(p.integer("diffuse_samples"));
+    const int ns = int(p.integer("specular_samples"));
+    const int w = hit->camera->width, h = hit->camera->height;
+
+    gl::Defines defines{{"NUM_SURFACES", std::to_string(s.count())}};
+    for (auto& d : environmentDefines(*env)) defines.push_back(d);
+    for (auto& d : randomDefines()) defines.push_back(d);
+    auto program = ctx.gpu().shaders().compute("iso_beauty.comp", defines, ctx.id());
+    const GLuint prog = program->id();
+
+    std::vector<float> alpha, albedo;
+    for (int k = 0; k < s.count(); ++k) {
+      alpha.push_back(float(sampling::focusWeight(s.shininess[k], s.threshold)));
+      albedo.insert(albedo.end(), {s.color[k].x, s.color[k].y, s.color[k].z});
+    }
+    gl::setUniformArray(prog, "uKd", s.kd);
+    gl::setUniformArray(prog, "uKs", s.ks);
+    gl::setUniformArray(prog, "uShininess", s.shininess);
+    gl::setUniformArray(prog, "uAlpha", alpha);
+    gl::setUniformArray3(prog, "uAlbedo", albedo);
+    gl::setUniform(prog, "uDiffuseSamples", nd);
+    gl::setUniform(prog, "uSpecularSamples", ns);
+    glProgramUniform2i(prog, glGetUniformLocation(prog, "uImageSize"), w, h);
+    const glm::vec3 eye = hit->camera->position;
+    gl::setUniform(prog, "uEye", eye.x, eye.y, eye.z);
+    gl::setUniform(prog, "uPosition", 1);
+    gl::setUniform(prog, "uNormal", 2);
+    bindImageTexture(1, *hit->position);
+    bindImageTexture(2, *hit->normal);
+    bindEnvironment(prog, *env);
+    bindRandom(prog, ctx.gpu(), ctx.run().seed, ctx.run().frame);
+
+    auto diffuse = std::make_shared<ImageResource>();
+    auto specular = std::make_shared<ImageResource>();
+    diffuse->texture = ctx.gpu().image(w, h, std::move(diffuse_));
+    specular->texture = ctx.gpu().image(w, h, std::move(specular_));
+    bindStorage(0, *diffuse->texture);
+    bindStorage(1, *specular->texture);
+    ctx.gpu().dispatch2D(prog, w, h);
+    diffuse_ = diffuse->texture;
+    specular_ = specular->texture;
+
+    ctx.setOutput("diffuse", diffuse);
+    ctx.setOutput("specular", specular);
+    ctx.reportSamples("diffuse_samples", nd);
+    ctx.reportSamples("specular_samples", ns);
+  }
+
+ private:
+  std::shared_ptr<gl::Texture> diffuse_, specular_;
+};
+
+}  // namespace
+
+NodeDecl isoBeautyDecl() {
+  NodeDecl d;
+  d.type = "IsoBeauty";
+  d.category = NodeCategory::Pass;
+  d.stochastic = true;
+  d.doc = "Beauty pass of the first surface: diffuse and specular Phong lobes lit by the "
+          "environment, each with its own sample count (paper, section 6).";
+  d.params = {
+      intParam("diffuse_samples", 8, "environment samples for the diffuse lobe", 1, 1 << 16),
+      intParam("specular_samples", 16, "environment samples for the specular lobe", 1, 1 << 16),
+      enumParam("sampler", "paper", {"paper"},
+                "paper: pre-computed random vectors, sign fold (eq. 6), lobe focusing (eqs. 7–10)"),
+  };
+  d.inputs = {
+      inputPort("hit", {PortType::Hit}, "FirstHit's G-buffer"),
+      inputPort("environment", {PortType::Environment}, "the light"),
+  };
+  d.outputs = {
+      {"diffuse", PortType::Color, "diffuse layer"},
+      {"specular", PortType::Color, "specular layer"},
+  };
+  d.create = [] { return std::make_unique<IsoBeautyNode>(); };
+  return d;
+}
+
+}  // namespace strata::nodes

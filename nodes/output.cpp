@@ -1,0 +1,180 @@
+// Output: one multi-layer EXR per render (composite as bare R,G,B,A; other layers as
+// <layer>.R/.G/.B, depth as depth.Z, normals as N.X/.Y/.Z) and an 8-bit sRGB PNG.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "decl_helpers.h"
+#include "exec/node_impl.h"
+#include "graph/atomic_file.h"
+#include "graph/diagnostics.h"
+#include "io/image_io.h"
+#include "nodes.h"
+
+namespace strata::nodes {
+
+namespace {
+
+std::vector<float> readBack(const gl::Texture& t) {
+  std::vector<float> px(size_t(t.width()) * t.height() * 4);
+  glGetTextureImage(t.id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(px.size() * sizeof(float)),
+                    px.data());
+  return px;
+}
+
+std::string sanitize(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
+  return s;
+}
+
+// The EXR layer name a link gets unless the graph names it: the port, or the node for a
+// node's only output. Depth and normals take the names compositors look for.
+std::string defaultLayerName(PortType type, const std::string& node, const std::string& port) {
+  if (type == PortType::Depth) return "depth";
+  if (type == PortType::Normal) return "N";
+  if (type == PortType::Position) return "P";
+  return sanitize(port == "image" || port.empty() ? node : port);
+}
+
+std::vector<std::string> channelSuffixes(PortType type) {
+  switch (type) {
+    case PortType::Depth: return {"Z"};
+    case PortType::Normal:
+    case PortType::Position: return {"X", "Y", "Z"};
+    default: return {"R", "G", "B"};
+  }
+}
+
+float toSrgb(float linear) {
+  const float x = std::isfinite(linear) ? std::clamp(linear, 0.0f, 1.0f) : 0.0f;
+  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+}
+
+class OutputNode : public NodeImpl {
+ public:
+  void execute(ExecContext& ctx) override {
+    const ParamView& p = ctx.params();
+    auto image = ctx.required<ImageResource>("image");
+    const int w = image->width(), h = image->height();
+    const std::vector<float> beauty = readBack(*image->texture);
+
+    io::Image exr;
+    exr.width = w;
+    exr.height = h;
+    exr.channels = {"R", "G", "B", "A"};
+    exr.floatChannel = {false, false, false, false};
+    struct Layer {
+      std::vector<float> px;
+      size_t n;
+    };
+    std::vector<Layer> layers;
+    for (const auto& l : ctx.inputs("layers")) {
+      auto img = std::dynamic_pointer_cast<const ImageResource>(l.value);
+      if (!img) ctx.fail("layer '" + l.sourceNode + "." + l.sourcePort + "' has no image");
+      if (img->width() != w || img->height() != h)
+        ctx.fail("layer '" + l.sourceNode + "." + l.sourcePort + "' is not the image's size");
+      const std::string name = l.attrs.isSet("name") ? l.attrs.text("name")
+                                                     : defaultLayerName(l.type, l.sourceNode, l.sourcePort);
+      const auto suffixes = channelSuffixes(l.type);
+      // Half for colour; float where precision matters (depth, positions, normals).
+      const bool wantFloat = l.type == PortType::Depth || l.type == PortType::Position || l.type == PortType::Normal;
+      for (const auto& s : suffixes) {
+        exr.channels.push_back(name + "." + s);
+        exr.floatChannel.push_back(wantFloat);
+      }
+      layers.push_back({readBack(*img->texture), suffixes.size()});
+    }
+    const size_t nc = exr.channels.size();
+    exr.pixels.resize(size_t(w) * h * nc);
+    for (size_t i = 0; i < size_t(w) * h; ++i) {
+      float* o = &exr.pixels[i * nc];
+      for (int c = 0; c < 4; ++c) *o++ = beauty[i * 4 + c];
+      for (const auto& l : layers)
+        for (size_t c = 0; c < l.n; ++c) *o++ = l.px[i * 4 + c];
+    }
+    exr.attributes["strata:graph"] = ctx.run().graphName;
+    exr.attributes["strata:seed"] = std::to_string(ctx.run().seed);
+    std::string samples;
+    for (const auto& [k, v] : ctx.upstreamSamples())
+      samples += (samples.empty() ? "" : " ") + k + "=" + std::to_string(v);
+    exr.attributes["strata:samples"] = samples;
+
+    // Check both destinations before writing either, so a bad one leaves no file at all.
+    std::vector<std::string> targets;
+    if (p.isSet("path")) targets.push_back(ctx.resolveOutputPath(p.text("path")));
+    if (p.isSet("png")) targets.push_back(ctx.resolveOutputPath(p.text("png")));
+    for (const auto& t : targets) {
+      const auto dir = std::filesystem::path(t).parent_path();
+      requireWritableDirectory(dir.empty() ? "." : dir.string());
+    }
+    if (p.isSet("path")) {
+      io::writeImage(targets.front(), exr);
+      ctx.reportFile(targets.front());
+    }
+    if (p.isSet("png")) {
+      io::Image png;
+      png.width = w;
+      png.height = h;
+      png.channels = {"R", "G", "B", "A"};
+      png.pixels.resize(size_t(w) * h * 4);
+      const float scale = std::exp2(float(p.number("exposure")));
+      for (size_t i = 0; i < size_t(w) * h; ++i) {
+        const float a = std::clamp(beauty[i * 4 + 3], 0.0f, 1.0f);
+        for (int c = 0; c < 3; ++c) png.pixels[i * 4 + c] = toSrgb(beauty[i * 4 + c] * scale);
+        png.pixels[i * 4 + 3] = a;
+      }
+      io::writeImage(targets.back(), png);
+      ctx.reportFile(targets.back());
+    }
+  }
+};
+
+void check(const NodeSpec& n, const ParamView& p, Diagnostics& diags) {
+  if (!p.isSet("path") && !p.isSet("png"))
+    diags.error(n.loc, n.id, "Output needs 'path' (an .exr) and/or 'png'");
+  if (p.isSet("path") && std::filesystem::path(p.text("path")).extension() != ".exr")
+    diags.error(n.param("path")->loc, n.id, "'path' is the multi-layer EXR: it must end in .exr");
+  if (p.isSet("png") && std::filesystem::path(p.text("png")).extension() != ".png")
+    diags.error(n.param("png")->loc, n.id, "'png' must end in .png");
+  std::set<std::string> names;
+  if (const InputSpec* in = n.input("layers"))
+    for (const auto& c : in->links) {
+      std::string name;
+      for (const auto& a : c.attrs)
+        if (a.name == "name") name = std::get<std::string>(a.value);
+      if (name.empty()) continue;
+      if (name != sanitize(name) || name == "R" || name == "G" || name == "B" || name == "A")
+        diags.error(c.from.loc, n.id, "layer name '" + name + "' must use letters, digits and _");
+      if (!names.insert(name).second)
+        diags.error(c.from.loc, n.id, "two layers are named '" + name + "'");
+    }
+}
+
+}  // namespace
+
+NodeDecl outputDecl() {
+  NodeDecl d;
+  d.type = "Output";
+  d.category = NodeCategory::Output;
+  d.doc = "Writes the composite and any further layers to one multi-layer EXR, and an sRGB PNG. "
+          "Relative paths go to the render's output folder (-o), else beside the graph.";
+  d.params = {
+      pathParam("path", "multi-layer EXR file"),
+      pathParam("png", "8-bit sRGB PNG of the composite"),
+      floatParam("exposure", 0.0, "PNG exposure in stops", -20, 20),
+  };
+  d.inputs = {
+      inputPort("image", {PortType::Color}, "the beauty (bare R, G, B, A)"),
+      multiInput("layers", {PortType::Color, PortType::Scalar, PortType::Depth, PortType::Normal, PortType::Position},
+                 "extra EXR layers",
+                 {stringParam("name", Value{}, "EXR layer name (default: the port's)")}),
+  };
+  d.check = check;
+  d.create = [] { return std::make_unique<OutputNode>(); };
+  return d;
+}
+
+}  // namespace strata::nodes

@@ -1,0 +1,74 @@
+#include "shader_bindings.h"
+
+#include <cmath>
+
+#include "gl/shader_library.h"
+
+namespace strata::nodes {
+
+using gl::setUniform;
+
+void bindCamera(GLuint p, const CameraResource& c, int frame) {
+  glProgramUniform2i(p, glGetUniformLocation(p, "uImageSize"), c.width, c.height);
+  setUniform(p, "uCamPos", c.position.x, c.position.y, c.position.z);
+  setUniform(p, "uCamForward", c.forward.x, c.forward.y, c.forward.z);
+  setUniform(p, "uCamRight", c.right.x, c.right.y, c.right.z);
+  setUniform(p, "uCamUp", c.up.x, c.up.y, c.up.z);
+  setUniform(p, "uTanHalfFov", static_cast<float>(std::tan(glm::radians(c.fovYDeg) * 0.5)));
+  // Frame 0 samples pixel centres; later frames walk the R2 sequence over the pixel.
+  float jx = 0.5f, jy = 0.5f;
+  if (c.jitter && frame > 0) {
+    jx = static_cast<float>(std::fmod(0.5 + frame * 0.7548776662466927, 1.0));
+    jy = static_cast<float>(std::fmod(0.5 + frame * 0.5698402909980532, 1.0));
+  }
+  setUniform(p, "uPixelJitter", jx, jy);
+}
+
+void bindVolume(GLuint p, const VolumeResource& v) {
+  glBindTextureUnit(kUnitVolume, v.texture->id());
+  setUniform(p, "uVolume", kUnitVolume);
+  setUniform(p, "uBoxMin", v.boxMin.x, v.boxMin.y, v.boxMin.z);
+  setUniform(p, "uBoxMax", v.boxMax.x, v.boxMax.y, v.boxMax.z);
+  glProgramUniform3i(p, glGetUniformLocation(p, "uDims"), v.dims.x, v.dims.y, v.dims.z);
+}
+
+gl::Defines environmentDefines(const EnvironmentResource& env) {
+  return {{"ENV_KIND", std::to_string(static_cast<int>(env.kind))}};
+}
+
+void bindEnvironment(GLuint p, const EnvironmentResource& e) {
+  setUniform(p, "uEnvIntensity", e.intensity);
+  switch (e.kind) {
+    case EnvironmentResource::Kind::Uniform:
+      setUniform(p, "uEnvColor", e.color.x, e.color.y, e.color.z);
+      break;
+    case EnvironmentResource::Kind::Gradient:
+      setUniform(p, "uEnvZenith", e.zenith.x, e.zenith.y, e.zenith.z);
+      setUniform(p, "uEnvHorizon", e.horizon.x, e.horizon.y, e.horizon.z);
+      setUniform(p, "uEnvGround", e.ground.x, e.ground.y, e.ground.z);
+      break;
+    case EnvironmentResource::Kind::Map:
+      glBindTextureUnit(kUnitEnvironment, e.map->id());
+      setUniform(p, "uEnvMap", kUnitEnvironment);
+      setUniform(p, "uEnvRotation", static_cast<float>(glm::radians(e.rotationDeg)));
+      break;
+  }
+}
+
+gl::Defines randomDefines() { return {{"RANDOM_SIZE", std::to_string(GpuServices::kRandomSize)}}; }
+
+void bindRandom(GLuint p, GpuServices& gpu, uint32_t seed, int frame) {
+  glBindTextureUnit(kUnitRandom, gpu.randomVectors(seed).id());
+  setUniform(p, "uRandom", kUnitRandom);
+  // Each frame reads the texture through fresh offsets: new samples, same texture.
+  const GLuint mixed = seed * 0x9E3779B9u ^ static_cast<GLuint>(frame) * 0x85EBCA6Bu;
+  glProgramUniform1ui(p, glGetUniformLocation(p, "uRandomSeed"), mixed);
+}
+
+void bindImageTexture(int unit, const gl::Texture& t) { glBindTextureUnit(unit, t.id()); }
+
+void bindStorage(int unit, const gl::Texture& t) {
+  glBindImageTexture(unit, t.id(), 0, GL_FALSE, 0, GL_READ_WRITE, t.format());
+}
+
+}  // namespace strata::nodes

@@ -1,0 +1,24 @@
+#pragma once
+// Uniform plumbing shared by passes: each shaders/common/*.glsl has its binder here.
+#include "exec/gpu_services.h"
+#include "exec/resources.h"
+#include "gl/shader_library.h"
+
+namespace strata::nodes {
+
+// Texture units reserved by the common includes; pass-specific inputs use units 1–7.
+constexpr int kUnitVolume = 8;
+constexpr int kUnitEnvironment = 9;
+constexpr int kUnitRandom = 10;
+constexpr int kUnitTransfer = 11;
+
+void bindCamera(GLuint program, const CameraResource& cam, int frame);
+void bindVolume(GLuint program, const VolumeResource& vol);
+gl::Defines environmentDefines(const EnvironmentResource& env);
+void bindEnvironment(GLuint program, const EnvironmentResource& env);
+gl::Defines randomDefines();
+void bindRandom(GLuint program, GpuServices& gpu, uint32_t seed, int frame);
+void bindImageTexture(int unit, const gl::Texture& t);  // sampler read, nearest
+void bindStorage(int unit, const gl::Texture& t);        // image load/store
+
+}  // namespace strata::nodes

@@ -1,0 +1,163 @@
+// Volume: a scanned (or procedural) scalar field, windowed to [0, 1], uploaded as a 3D texture.
+#include <algorithm>
+#include <cmath>
+
+#include "decl_helpers.h"
+#include "exec/node_impl.h"
+#include "graph/diagnostics.h"
+#include "io/volume_io.h"
+#include "nodes.h"
+
+namespace strata::nodes {
+
+namespace {
+
+io::VolumeData makeSphere(glm::ivec3 dims) {
+  // value = 1 − r, r the distance from the centre in half-box units: isovalue c is a sphere
+  // of radius (1 − c) half-boxes; the field is linear in r, so trilinear sampling stays close.
+  io::VolumeData v;
+  v.dims = dims;
+  v.source = "procedural sphere";
+  v.voxels.resize(size_t(dims.x) * dims.y * dims.z);
+  size_t i = 0;
+  for (int z = 0; z < dims.z; ++z)
+    for (int y = 0; y < dims.y; ++y)
+      for (int x = 0; x < dims.x; ++x) {
+        const glm::dvec3 p = (glm::dvec3(x, y, z) + 0.5) / glm::dvec3(dims) * 2.0 - 1.0;
+        v.voxels[i++] = static_cast<float>(std::max(0.0, 1.0 - glm::length(p)));
+      }
+  return v;
+}
+
+class VolumeNode : public NodeImpl {
+ public:
+  void execute(ExecContext& ctx) override {
+    const ParamView& p = ctx.params();
+    const int maxDim = ctx.gpu().info().max3DTextureSize;
+    io::VolumeData data;
+    const std::string shape = p.text("procedural");
+    glm::dvec3 spacing(1.0);
+    if (p.isSet("spacing")) spacing = glm::dvec3(p.vec3("spacing"));
+    if (shape == "sphere") {
+      const glm::vec3 d = p.isSet("dims") ? p.vec3("dims") : glm::vec3(64);
+      io::checkVolumeDims("procedural sphere", int64_t(d.x), int64_t(d.y), int64_t(d.z), maxDim);
+      data = makeSphere(glm::ivec3(d));
+      data.spacing = spacing;
+    } else {
+      const std::string path = ctx.resolveInputPath(p.text("path"));
+      if (p.isSet("dims") || io::isRawPath(path)) {
+        if (!p.isSet("dims"))
+          ctx.fail(path + ": a raw volume needs 'dims: [x, y, z]' (and 'type', 'endian', 'spacing')");
+        io::RawVolumeSpec spec;
+        spec.path = path;
+        const glm::vec3 d = p.vec3("dims");
+        spec.dims = glm::ivec3(d);
+        const auto& names = io::voxelTypeNames();
+        spec.type = static_cast<io::VoxelType>(
+            std::find(names.begin(), names.end(), p.text("type")) - names.begin());
+        spec.bigEndian = p.text("endian") == "big";
+        spec.spacing = spacing;
+        spec.headerBytes = static_cast<uint64_t>(p.integer("header_bytes"));
+        data = io::readRawVolume(spec, maxDim);
+      } else {
+        data = io::readVolumeFile(path, maxDim);
+        if (p.isSet("spacing")) data.spacing = spacing;
+      }
+    }
+    ctx.setOutput("volume", upload(ctx, data));
+  }
+
+ private:
+  std::shared_ptr<VolumeResource> upload(ExecContext& ctx, const io::VolumeData& d) {
+    auto v = std::make_shared<VolumeResource>();
+    v->dims = d.dims;
+    v->spacing = glm::vec3(d.spacing);
+    v->source = d.source;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (float x : d.voxels)
+      if (std::isfinite(x)) {
+        lo = std::min<double>(lo, x);
+        hi = std::max<double>(hi, x);
+      }
+    if (!(lo <= hi)) lo = hi = 0;  // no finite voxel at all
+    v->dataMin = lo;
+    v->dataMax = hi;
+    const std::vector<double> window = ctx.params().list("window");
+    if (window.size() == 2) {
+      lo = window[0];
+      hi = window[1];
+    }
+    if (hi <= lo) hi = lo + 1;  // a constant volume still maps somewhere sane
+    v->windowLo = lo;
+    v->windowHi = hi;
+    // R16 keeps 1/65535 resolution at half the memory of float; NaN reads as the window's low
+    // end and ±Inf clamp, so no non-finite value ever reaches a shader.
+    std::vector<uint16_t> texels(d.voxels.size());
+    const double scale = 1.0 / (hi - lo);
+    for (size_t i = 0; i < texels.size(); ++i) {
+      double x = d.voxels[i];
+      x = std::isnan(x) ? 0.0 : std::clamp((x - lo) * scale, 0.0, 1.0);
+      texels[i] = static_cast<uint16_t>(std::lround(x * 65535.0));
+    }
+    v->texture = std::make_shared<gl::Texture>(gl::Texture::create3D(GL_R16, d.dims.x, d.dims.y, d.dims.z));
+    ctx.gpu().countTexture();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage3D(v->texture->id(), 0, 0, 0, 0, d.dims.x, d.dims.y, d.dims.z, GL_RED,
+                        GL_UNSIGNED_SHORT, texels.data());
+    const glm::vec3 extent = glm::vec3(d.dims) * v->spacing;
+    const float longest = std::max(extent.x, std::max(extent.y, extent.z));
+    v->boxMax = 0.5f * extent / longest;
+    v->boxMin = -v->boxMax;
+    return v;
+  }
+};
+
+void check(const NodeSpec& n, const ParamView& p, Diagnostics& diags) {
+  const bool procedural = p.text("procedural") != "none";
+  if (!procedural && !p.isSet("path"))
+    diags.error(n.loc, n.id, "Volume needs 'path' (a .nii/.nii.gz/.nrrd/.nhdr/.mha/.mhd or raw file) "
+                             "or 'procedural: sphere'");
+  if (p.isSet("dims")) {
+    const glm::vec3 d = p.vec3("dims");
+    for (int i = 0; i < 3; ++i)
+      if (d[i] != std::floor(d[i]) || d[i] < 1)
+        diags.error(n.param("dims") ? n.param("dims")->loc : n.loc, n.id,
+                    "'dims' must be three positive whole numbers");
+  }
+  const std::vector<double> w = p.list("window");
+  if (!w.empty() && (w.size() != 2 || !(w[1] > w[0])))
+    diags.error(n.param("window") ? n.param("window")->loc : n.loc, n.id,
+                "'window' is [low, high] in raw data values, with high > low");
+  if (p.isSet("spacing")) {
+    const glm::vec3 s = p.vec3("spacing");
+    if (!(s.x > 0 && s.y > 0 && s.z > 0))
+      diags.error(n.param("spacing")->loc, n.id, "'spacing' must be positive on every axis");
+  }
+}
+
+}  // namespace
+
+NodeDecl volumeDecl() {
+  NodeDecl d;
+  d.type = "Volume";
+  d.category = NodeCategory::Resource;
+  d.doc = "A scalar volume: NIfTI, NRRD, MetaImage or raw (plain or gzip), or a procedural test "
+          "field. Windowed to [0, 1] and placed in a box whose longest side is 1 world unit.";
+  d.params = {
+      pathParam("path", "volume file, relative to the graph file"),
+      enumParam("procedural", "none", {"none", "sphere"},
+                "a test field instead of a file: 'sphere' is 1 − r (r in half-box units)"),
+      vec3Param("dims", Value{}, "raw or procedural: voxels along x, y, z"),
+      enumParam("type", "uint8", io::voxelTypeNames(), "raw: voxel type"),
+      enumParam("endian", "little", {"little", "big"}, "raw: byte order"),
+      vec3Param("spacing", Value{}, "voxel size (mm) along x, y, z; default: the file's, or 1"),
+      intParam("header_bytes", 0, "raw: bytes to skip before the voxels", 0),
+      listParam("window", Value{}, "[low, high] raw values mapped to 0 and 1; default: data range"),
+  };
+  d.outputs = {{"volume", PortType::Volume, "the windowed volume in its world box"}};
+  d.check = check;
+  d.create = [] { return std::make_unique<VolumeNode>(); };
+  return d;
+}
+
+}  // namespace strata::nodes

@@ -1,0 +1,87 @@
+// FirstHit: march each camera ray to the first isosurface of the set, refine the crossing by
+// bisection plus a final secant step, and write the G-buffer every other pass reads.
+#include "common/camera.glsl"
+#include "common/volume.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(rgba32f, binding = 0) uniform writeonly image2D uPosition;  // xyz, w = surface (−1 miss)
+layout(rgba32f, binding = 1) uniform writeonly image2D uNormal;
+layout(rgba32f, binding = 2) uniform writeonly image2D uDepth;
+layout(rgba32f, binding = 3) uniform writeonly image2D uMask;
+
+uniform float uIso[NUM_SURFACES];
+uniform float uStep;  // world units
+uniform int uRefine;
+
+const float kMissDepth = 1e10;
+
+// Bisection on a bracket [a, b] with f(a) = fa, f(b) = fb of opposite signs, then a secant
+// step inside the final bracket: the error falls by 2^-refine, then quadratically.
+float refineCrossing(Ray ray, float a, float b, float fa, float fb, float iso) {
+  for (int j = 0; j < uRefine; ++j) {
+    float m = 0.5 * (a + b);
+    float fm = sampleVolume(ray.o + ray.d * m) - iso;
+    if ((fm < 0.0) == (fa < 0.0)) {
+      a = m;
+      fa = fm;
+    } else {
+      b = m;
+      fb = fm;
+    }
+  }
+  float denom = fa - fb;
+  return abs(denom) > 1e-30 ? a + (b - a) * clamp(fa / denom, 0.0, 1.0) : 0.5 * (a + b);
+}
+
+void main() {
+  ivec2 px = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(px, uImageSize))) return;
+  Ray ray = cameraRay(px);
+
+  float tHit = -1.0;
+  int surface = -1;
+  float tNear, tFar;
+  if (intersectBox(ray.o, ray.d, tNear, tFar)) {
+    float t0 = max(tNear, 0.0);
+    float prev = sampleVolume(ray.o + ray.d * t0);
+    float prevT = t0;
+    int steps = int(ceil((tFar - t0) / uStep));
+    for (int i = 1; i <= steps && surface < 0; ++i) {
+      float t = min(t0 + float(i) * uStep, tFar);
+      float s = sampleVolume(ray.o + ray.d * t);
+      float best = t + 1.0;
+      for (int k = 0; k < NUM_SURFACES; ++k) {
+        float fa = prev - uIso[k];
+        float fb = s - uIso[k];
+        if (fa == fb || fa * fb > 0.0) continue;
+        float tk = fa == 0.0 ? prevT : refineCrossing(ray, prevT, t, fa, fb, uIso[k]);
+        if (tk < best) {
+          best = tk;
+          surface = k;
+        }
+      }
+      if (surface >= 0) tHit = best;
+      prev = s;
+      prevT = t;
+    }
+  }
+
+  if (surface < 0) {
+    imageStore(uPosition, px, vec4(0.0, 0.0, 0.0, -1.0));
+    imageStore(uNormal, px, vec4(0.0));
+    imageStore(uDepth, px, vec4(vec3(kMissDepth), 0.0));
+    imageStore(uMask, px, vec4(0.0));
+    return;
+  }
+  vec3 p = ray.o + ray.d * tHit;
+  vec3 g = volumeGradient(p);
+  float len = length(g);
+  // Facing the side the ray came from; a zero gradient (plateau) faces the viewer.
+  vec3 n = len > 1e-20 ? g / len : -ray.d;
+  if (dot(n, ray.d) > 0.0) n = -n;
+  float z = tHit * dot(ray.d, uCamForward);
+  imageStore(uPosition, px, vec4(p, float(surface)));
+  imageStore(uNormal, px, vec4(n, 1.0));
+  imageStore(uDepth, px, vec4(vec3(z), 1.0));
+  imageStore(uMask, px, vec4(1.0));
+}

@@ -1,0 +1,66 @@
+// IsoBeauty: the paper's beauty pass (section 6) for the first surface, lit by the environment.
+//
+// Normalization, per surface k with albedo kd·colour, specular ks, exponent s:
+//   diffuse  = (kd/π) ∫_H L(ω) (n·ω) dω, estimated with N uniform hemisphere directions
+//              (eq. 6 fold, pdf 1/2π) as  kd · 2/N Σ L(ωi)(n·ωi).  White furnace: = kd.
+//   specular = ks · Σ L(ωi) w(ωi) [n·ωi > 0] / Σ w(ωi),  w = (r·ω)^s, ωi focused around the
+//              mirror direction r by eqs. 7–10: a lobe-weighted mean of the radiance.
+//              White furnace: = ks wherever the lobe lies above the surface.
+#include "common/environment.glsl"
+#include "common/random.glsl"
+#include "common/sampling.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(binding = 1) uniform sampler2D uPosition;
+layout(binding = 2) uniform sampler2D uNormal;
+layout(rgba32f, binding = 0) uniform writeonly image2D uDiffuse;
+layout(rgba32f, binding = 1) uniform writeonly image2D uSpecular;
+
+uniform ivec2 uImageSize;
+uniform vec3 uEye;
+uniform float uKd[NUM_SURFACES];
+uniform float uKs[NUM_SURFACES];
+uniform float uShininess[NUM_SURFACES];
+uniform float uAlpha[NUM_SURFACES];  // eq. 10, from shininess and threshold
+uniform vec3 uAlbedo[NUM_SURFACES];
+uniform int uDiffuseSamples;
+uniform int uSpecularSamples;
+
+const uint kSaltDiffuse = 1u;
+const uint kSaltSpecular = 2u;
+
+void main() {
+  ivec2 px = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(px, uImageSize))) return;
+  vec4 P = texelFetch(uPosition, px, 0);
+  if (P.w < 0.0) {
+    imageStore(uDiffuse, px, vec4(0.0));
+    imageStore(uSpecular, px, vec4(0.0));
+    return;
+  }
+  int k = clamp(int(P.w + 0.5), 0, NUM_SURFACES - 1);
+  vec3 n = texelFetch(uNormal, px, 0).xyz;
+  vec3 v = normalize(uEye - P.xyz);
+
+  vec3 diffuse = vec3(0.0);
+  for (int i = 0; i < uDiffuseSamples; ++i) {
+    vec3 d = foldToHemisphere(randomVector(px, i, kSaltDiffuse).xyz, n);
+    diffuse += environment(d) * max(dot(n, d), 0.0);
+  }
+  diffuse *= uKd[k] * uAlbedo[k] * (2.0 / float(uDiffuseSamples));
+
+  vec3 r = 2.0 * n * dot(n, v) - v;  // eq. 4
+  vec3 weighted = vec3(0.0);
+  float weightSum = 0.0;
+  for (int i = 0; i < uSpecularSamples; ++i) {
+    vec3 rH = foldToHemisphere(randomVector(px, i, kSaltSpecular).xyz, r);
+    vec3 w = focusDirection(rH, r, uAlpha[k]);
+    float lobe = lobeWeight(dot(r, w), uShininess[k]);
+    if (dot(n, w) > 0.0) weighted += environment(w) * lobe;
+    weightSum += lobe;
+  }
+  vec3 specular = weightSum > 0.0 ? uKs[k] * weighted / weightSum : vec3(0.0);
+
+  imageStore(uDiffuse, px, vec4(diffuse, 1.0));
+  imageStore(uSpecular, px, vec4(specular, 1.0));
+}
