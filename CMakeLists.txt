@@ -27,6 +27,10 @@ find_package(yaml-cpp REQUIRED)
 find_package(glm REQUIRED)
 find_package(ZLIB REQUIRED)
 
+if(STRATA_WITH_ITK)
+  find_package(ITK REQUIRED COMPONENTS ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta)
+endif()
+
 set(STRATA_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 
 add_subdirectory(core)

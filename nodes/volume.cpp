@@ -39,22 +39,24 @@ class VolumeNode : public NodeImpl {
     glm::dvec3 spacing(1.0);
     if (p.isSet("spacing")) spacing = glm::dvec3(p.vec3("spacing"));
     if (shape == "sphere") {
-      const glm::vec3 d = p.isSet("dims") ? p.vec3("dims") : glm::vec3(64);
-      io::checkVolumeDims("procedural sphere", int64_t(d.x), int64_t(d.y), int64_t(d.z), maxDim);
-      data = makeSphere(glm::ivec3(d));
+      const std::vector<double> d = p.isSet("dims") ? p.list("dims") : std::vector<double>{64, 64, 64};
+      io::checkVolumeDims("procedural sphere", int64_t(d[0]), int64_t(d[1]), int64_t(d[2]), maxDim);
+      data = makeSphere(glm::ivec3(int(d[0]), int(d[1]), int(d[2])));
       data.spacing = spacing;
     } else {
       const std::string path = ctx.resolveInputPath(p.text("path"));
       if (p.isSet("dims") || io::isRawPath(path)) {
         if (!p.isSet("dims"))
-          ctx.fail(path + ": a raw volume needs 'dims: [x, y, z]' (and 'type', 'endian', 'spacing')");
+          ctx.fail(path + ": a raw volume needs 'dims: [x, y, z]' (and 'voxel', 'endian', 'spacing')");
         io::RawVolumeSpec spec;
         spec.path = path;
-        const glm::vec3 d = p.vec3("dims");
-        spec.dims = glm::ivec3(d);
+        const std::vector<double> d = p.list("dims");
+        // Checked as 64-bit numbers before anything narrows them to int.
+        io::checkVolumeDims(path, int64_t(d[0]), int64_t(d[1]), int64_t(d[2]), maxDim);
+        spec.dims = glm::ivec3(int(d[0]), int(d[1]), int(d[2]));
         const auto& names = io::voxelTypeNames();
         spec.type = static_cast<io::VoxelType>(
-            std::find(names.begin(), names.end(), p.text("type")) - names.begin());
+            std::find(names.begin(), names.end(), p.text("voxel")) - names.begin());
         spec.bigEndian = p.text("endian") == "big";
         spec.spacing = spacing;
         spec.headerBytes = static_cast<uint64_t>(p.integer("header_bytes"));
@@ -118,11 +120,18 @@ void check(const NodeSpec& n, const ParamView& p, Diagnostics& diags) {
     diags.error(n.loc, n.id, "Volume needs 'path' (a .nii/.nii.gz/.nrrd/.nhdr/.mha/.mhd or raw file) "
                              "or 'procedural: sphere'");
   if (p.isSet("dims")) {
-    const glm::vec3 d = p.vec3("dims");
-    for (int i = 0; i < 3; ++i)
-      if (d[i] != std::floor(d[i]) || d[i] < 1)
-        diags.error(n.param("dims") ? n.param("dims")->loc : n.loc, n.id,
-                    "'dims' must be three positive whole numbers");
+    const std::vector<double> d = p.list("dims");
+    for (int i = 0; i < 3; ++i) {
+      if (d[i] != std::floor(d[i]) || d[i] < 1) {
+        diags.error(n.param("dims")->loc, n.id, "'dims' must be three positive whole numbers");
+        break;
+      }
+      if (d[i] > 2147483647.0) {
+        diags.error(n.param("dims")->loc, n.id,
+                    "'dims' " + formatValue(p.get("dims")) + " exceed what one volume can hold");
+        break;
+      }
+    }
   }
   const std::vector<double> w = p.list("window");
   if (!w.empty() && (w.size() != 2 || !(w[1] > w[0])))
@@ -148,7 +157,7 @@ NodeDecl volumeDecl() {
       enumParam("procedural", "none", {"none", "sphere"},
                 "a test field instead of a file: 'sphere' is 1 − r (r in half-box units)"),
       vec3Param("dims", Value{}, "raw or procedural: voxels along x, y, z"),
-      enumParam("type", "uint8", io::voxelTypeNames(), "raw: voxel type"),
+      enumParam("voxel", "uint8", io::voxelTypeNames(), "raw: voxel type"),
       enumParam("endian", "little", {"little", "big"}, "raw: byte order"),
       vec3Param("spacing", Value{}, "voxel size (mm) along x, y, z; default: the file's, or 1"),
       intParam("header_bytes", 0, "raw: bytes to skip before the voxels", 0),

@@ -21,12 +21,12 @@ uint64_t fnv1a(const std::string& s) {
 }
 
 void appendParams(std::string& k, const std::vector<ParamDecl>& decls,
-                  const std::vector<ParamSpec>& values, const std::string& dir) {
+                  const std::vector<ParamSpec>& values, const std::string& dir, bool readsFiles) {
   const ParamView view(decls, values);
   for (const auto& d : decls) {
     k += d.name + "=" + formatValue(view.get(d.name)) + ";";
     // A file edited on disk must not be served from the cache.
-    if (d.type == ParamType::Path && view.isSet(d.name)) {
+    if (readsFiles && d.type == ParamType::Path && view.isSet(d.name)) {
       std::filesystem::path p(view.text(d.name));
       if (p.is_relative()) p = std::filesystem::path(dir) / p;
       std::error_code ec;
@@ -61,7 +61,8 @@ void Executor::setGraph(Graph g) {
 uint64_t Executor::nodeKey(const CompiledNode& cn, const RunSettings& s) const {
   const NodeSpec& spec = graph_.nodes[cn.node];
   std::string k = spec.type + "|";
-  appendParams(k, cn.decl->params, spec.params, s.graphDir);
+  appendParams(k, cn.decl->params, spec.params, s.graphDir,
+               cn.decl->category == NodeCategory::Resource);
   for (size_t i = 0; i < cn.inputs.size(); ++i) {
     const InputDecl& in = cn.decl->inputs[i];
     k += "|" + in.name + ":";
@@ -70,7 +71,7 @@ uint64_t Executor::nodeKey(const CompiledNode& cn, const RunSettings& s) const {
       const auto st = states_.find(src);
       k += src + "." + std::to_string(l.sourceOutput) + "@" +
            std::to_string(st == states_.end() ? -1 : st->second.version) + "{";
-      appendParams(k, in.linkParams, l.connection->attrs, s.graphDir);
+      appendParams(k, in.linkParams, l.connection->attrs, s.graphDir, false);
       k += "}";
     }
   }

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -65,7 +66,8 @@ std::string expect(const ParamDecl& d, const YAML::Node& n) {
   std::string what = toString(d.type);
   if (d.type == ParamType::TupleList)
     what = "list of [" + std::to_string(d.tupleSize) + " numbers] tuples";
-  return "parameter '" + d.name + "' expects a " + what + ", got " + describe(n);
+  const bool vowel = std::string("aeiou").find(what[0]) != std::string::npos;
+  return "parameter '" + d.name + "' expects " + (vowel ? "an " : "a ") + what + ", got " + describe(n);
 }
 
 std::string parseNumbers(const YAML::Node& n, const ParamDecl& d, std::vector<double>& out) {
@@ -267,8 +269,15 @@ struct Loader {
     std::vector<std::string> keys;
     for (const auto& p : decl->params) keys.push_back(p.name);
     for (const auto& i : decl->inputs) keys.push_back(i.name);
+    std::vector<std::string> seen;
     for (const auto& kv : body) {
       const std::string key = kv.first.Scalar();
+      // yaml-cpp keeps duplicate keys silently; a second value would be ignored just as silently.
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+        diags.error(locOf(kv.first, file), id, "key '" + key + "' is given twice");
+        continue;
+      }
+      seen.push_back(key);
       if (key == "type") continue;
       if (decl->param(key)) {
         parseParamOrAttr(decl->params, key, kv.second, id, node.params);

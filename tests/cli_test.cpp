@@ -1,0 +1,107 @@
+// The strata command as a user meets it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "io/image_io.h"
+#include "support/scenes.h"
+#include "support/test_support.h"
+
+using namespace strata;
+
+namespace {
+
+std::string sphereGraph(const std::string& name) {
+  std::string y = test::sphereScene("iso: [0.5]", "kind: gradient", 24, test::kTwoLayerComposite, "hit.depth", 4, 4);
+  y.replace(y.find("path: o.exr"), 11, "path: " + name + ".exr, png: " + name + ".png");
+  return y;
+}
+
+}  // namespace
+
+TEST(Cli, EveryCommandHasHelp) {
+  for (const char* cmd : {"", "render", "validate", "compare", "bench", "nodes"}) {
+    std::string out;
+    EXPECT_EQ(test::runStrata(std::string(cmd) + " --help", &out), 0) << cmd;
+    EXPECT_NE(out.find("Usage"), std::string::npos) << cmd;
+  }
+}
+
+TEST(Cli, BatchRenderGoesOnPastAFailureAndSummarizes) {
+  test::TempDir dir;
+  test::writeText(dir.file("a.yaml"), sphereGraph("a"));
+  test::writeText(dir.file("bad.yaml"), "strata: 1\nname: bad\nnodes:\n  x: {type: Nope}\n");
+  test::writeText(dir.file("b.yaml"), sphereGraph("b"));
+  std::string out;
+  const int rc = test::runStrata("render " + dir.file("a.yaml") + " " + dir.file("bad.yaml") + " " +
+                                     dir.file("b.yaml") + " -o " + dir.file("out") + " --profile",
+                                 &out);
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(out.find("[1/3]"), std::string::npos);
+  EXPECT_NE(out.find("[3/3]"), std::string::npos);
+  EXPECT_NE(out.find("unknown node type 'Nope'"), std::string::npos) << out;
+  EXPECT_NE(out.find("2 rendered, 1 failed"), std::string::npos) << out;
+  EXPECT_NE(out.find("gpu ms"), std::string::npos) << out;
+  for (const char* f : {"a.exr", "a.png", "b.exr", "b.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file("out/") + f)) << f;
+}
+
+TEST(Cli, SetSeedAndSizeApply) {
+  test::TempDir dir;
+  test::writeText(dir.file("a.yaml"), sphereGraph("a"));
+  std::string out;
+  ASSERT_EQ(test::runStrata("render " + dir.file("a.yaml") + " -o " + dir.path().string() +
+                                " --size 20x10 --seed 5 --set beauty.diffuse_samples=3",
+                            &out),
+            0)
+      << out;
+  const io::Image img = io::readImage(dir.file("a.exr"));
+  EXPECT_EQ(img.width, 20);
+  EXPECT_EQ(img.height, 10);
+  EXPECT_EQ(img.attributes.at("strata:seed"), "5");
+  EXPECT_NE(img.attributes.at("strata:samples").find("diffuse_samples=3"), std::string::npos);
+  EXPECT_EQ(test::runStrata("render " + dir.file("a.yaml") + " --set beauty.diffuse_samples=0", &out), 1);
+  EXPECT_NE(out.find("out of range"), std::string::npos) << out;
+  EXPECT_EQ(test::runStrata("render " + dir.file("a.yaml") + " --size 20by10", &out), 1);
+  EXPECT_NE(out.find("--size expects WxH"), std::string::npos) << out;
+}
+
+TEST(Cli, ValidateChecksWithoutRendering) {
+  test::TempDir dir;
+  test::writeText(dir.file("a.yaml"), sphereGraph("a"));
+  std::string out;
+  EXPECT_EQ(test::runStrata("validate " + dir.file("a.yaml"), &out), 0) << out;
+  EXPECT_NE(out.find(": ok"), std::string::npos);
+  EXPECT_TRUE(dir.listing() == std::vector<std::string>{"a.yaml"});
+  test::writeText(dir.file("m.yaml"), "strata: 1\nname: m\nnodes:\n  v: {type: Volume, path: nothere.nii}\n"
+                                      "  c: {type: Composite, layers: []}\n  o: {type: Output, image: c, png: x.png}\n");
+  EXPECT_EQ(test::runStrata("validate " + dir.file("m.yaml"), &out), 1);
+  EXPECT_NE(out.find("file not found"), std::string::npos) << out;
+}
+
+TEST(Cli, CompareReportsLayersAndExitsByThreshold) {
+  test::TempDir dir;
+  test::writeText(dir.file("a.yaml"), sphereGraph("a"));
+  std::string out;
+  ASSERT_EQ(test::runStrata("render " + dir.file("a.yaml") + " -o " + dir.file("one") + " --seed 1", &out), 0) << out;
+  ASSERT_EQ(test::runStrata("render " + dir.file("a.yaml") + " -o " + dir.file("two") + " --seed 2", &out), 0) << out;
+  EXPECT_EQ(test::runStrata("compare " + dir.file("one/a.exr") + " " + dir.file("one/a.exr") + " --max-rmse 0", &out), 0) << out;
+  EXPECT_NE(out.find("PASS"), std::string::npos);
+  EXPECT_EQ(test::runStrata("compare " + dir.file("two/a.exr") + " " + dir.file("one/a.exr") +
+                                " --max-rmse 1e-9 --diff " + dir.file("d.png"),
+                            &out),
+            1)
+      << out;
+  for (const char* l : {"beauty", "depth", "rmse", "rel_mse", "max_abs", "psnr_db", "FAIL"})
+    EXPECT_NE(out.find(l), std::string::npos) << l << "\n" << out;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("d.png")));
+  EXPECT_EQ(test::runStrata("compare " + dir.file("nope.exr") + " " + dir.file("one/a.exr"), &out), 2);
+  EXPECT_NE(out.find("not found"), std::string::npos);
+}
+
+TEST(Cli, NodesPrintsTheReferenceFromTheDeclarations) {
+  std::string out;
+  ASSERT_EQ(test::runStrata("nodes", &out), 0);
+  for (const char* t : {"## Volume", "## FirstHit", "## IsoBeauty", "## Composite", "## Output", "diffuse_samples"})
+    EXPECT_NE(out.find(t), std::string::npos) << t;
+}

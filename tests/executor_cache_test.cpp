@@ -1,0 +1,118 @@
+// The executor's cache: what re-runs after an edit, and what a pruned node costs (nothing).
+#include <gtest/gtest.h>
+
+#include "exec/executor.h"
+#include "nodes.h"
+#include "support/scenes.h"
+#include "support/test_support.h"
+
+using namespace strata;
+
+namespace {
+
+struct Fixture {
+  test::TempDir dir;
+  Executor exec{test::gpu(), builtinRegistry()};
+  RunSettings rs;
+  Graph g;
+  Fixture(const std::string& yaml) {
+    g = test::graphFromText(yaml, dir.path().string());
+    rs.graphDir = dir.path().string();
+    rs.outputDir = dir.path().string();
+    exec.setGraph(g);
+  }
+  std::vector<std::string> executed(const RunReport& r) {
+    std::vector<std::string> ids;
+    for (const auto& n : r.nodes)
+      if (n.executed) ids.push_back(n.id);
+    return ids;
+  }
+};
+
+std::string scene() {
+  return test::sphereScene("iso: [0.5]", "kind: uniform", 32, test::kTwoLayerComposite, "hit.depth");
+}
+
+}  // namespace
+
+TEST(ExecutorCache, SecondRunWithNothingChangedDoesNoWork) {
+  Fixture f(scene());
+  const RunReport first = f.exec.run(f.rs);
+  EXPECT_EQ(first.executed, 8);
+  const auto dispatches = test::gpu().counters().dispatches;
+  const auto textures = test::gpu().counters().textures;
+  const RunReport second = f.exec.run(f.rs);
+  EXPECT_EQ(second.executed, 0);
+  EXPECT_EQ(test::gpu().counters().dispatches, dispatches);
+  EXPECT_EQ(test::gpu().counters().textures, textures);
+}
+
+TEST(ExecutorCache, GainChangeReRunsCompositeAndOutputOnly) {
+  Fixture f(scene());
+  f.exec.run(f.rs);
+  f.g.find("comp")->inputRef("layers").links[1].attrs[0].value = 0.9;
+  f.exec.setGraph(f.g);
+  const RunReport r = f.exec.run(f.rs);
+  EXPECT_EQ(f.executed(r), (std::vector<std::string>{"comp", "out"}));
+  EXPECT_EQ(f.exec.executions("hit"), 1);
+  EXPECT_EQ(f.exec.executions("beauty"), 1);
+  EXPECT_EQ(f.exec.executions("comp"), 2);
+}
+
+TEST(ExecutorCache, ParameterChangeReRunsTheNodeAndWhatDependsOnIt) {
+  Fixture f(scene());
+  f.exec.run(f.rs);
+  f.g.find("hit")->setParam("step", 0.25);
+  f.exec.setGraph(f.g);
+  EXPECT_EQ(f.executed(f.exec.run(f.rs)), (std::vector<std::string>{"hit", "beauty", "comp", "out"}));
+  // The seed reaches only stochastic passes and what reads them.
+  f.rs.seed = 99;
+  EXPECT_EQ(f.executed(f.exec.run(f.rs)), (std::vector<std::string>{"beauty", "comp", "out"}));
+}
+
+TEST(ExecutorCache, RewiringKeepsCleanUpstreamResults) {
+  Fixture f(scene());
+  f.exec.run(f.rs);
+  auto& layers = f.g.find("comp")->inputRef("layers").links;
+  layers.pop_back();  // remove the specular layer
+  f.exec.setGraph(f.g);
+  EXPECT_EQ(f.executed(f.exec.run(f.rs)), (std::vector<std::string>{"comp", "out"}));
+}
+
+TEST(ExecutorCache, PrunedNodeCostsNothing) {
+  // Same graph with and without an unreachable IsoBeauty that would need its own shader
+  // variant (gradient sky): identical dispatches, textures and shader compiles.
+  const std::string extra =
+      "  grad: {type: Environment, kind: gradient}\n"
+      "  unused: {type: IsoBeauty, hit: hit, environment: grad, diffuse_samples: 3}\n";
+  auto cost = [](const std::string& yaml) {
+    GpuServices fresh(STRATA_SHADER_DIR, test::gpu().info());
+    test::TempDir dir;
+    Executor exec(fresh, builtinRegistry());
+    exec.setGraph(test::graphFromText(yaml, dir.path().string()));
+    RunSettings rs;
+    rs.outputDir = dir.path().string();
+    const RunReport r = exec.run(rs);
+    for (const auto& n : r.nodes) EXPECT_NE(n.id, "unused");
+    EXPECT_EQ(exec.executions("unused"), 0);
+    return std::tuple{fresh.counters().dispatches, fresh.counters().textures, fresh.shaders().compileCount(),
+                      exec.compiled().pruned};
+  };
+  const auto with = cost(test::sphereScene("iso: [0.5]", "kind: uniform", 16, test::kTwoLayerComposite + extra, ""));
+  const auto without = cost(test::sphereScene("iso: [0.5]", "kind: uniform", 16, test::kTwoLayerComposite, ""));
+  EXPECT_EQ(std::get<0>(with), std::get<0>(without));
+  EXPECT_EQ(std::get<1>(with), std::get<1>(without));
+  EXPECT_EQ(std::get<2>(with), std::get<2>(without));
+  EXPECT_EQ(std::get<3>(with), (std::vector<std::string>{"grad", "unused"}));
+}
+
+TEST(ExecutorCache, GpuTimesAreMeasured) {
+  Fixture f(scene());
+  const RunReport r = f.exec.run(f.rs);
+  double total = 0;
+  for (const auto& n : r.nodes) {
+    EXPECT_GE(n.gpuMs, 0.0);
+    total += n.gpuMs;
+  }
+  EXPECT_GT(total, 0.0);
+}
