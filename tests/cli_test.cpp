@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "io/image_io.h"
 #include "support/scenes.h"
@@ -104,4 +105,12 @@ TEST(Cli, NodesPrintsTheReferenceFromTheDeclarations) {
   ASSERT_EQ(test::runStrata("nodes", &out), 0);
   for (const char* t : {"## Volume", "## FirstHit", "## IsoBeauty", "## Composite", "## Output", "diffuse_samples"})
     EXPECT_NE(out.find(t), std::string::npos) << t;
+}
+
+TEST(Cli, ShippedNodeReferenceIsCurrent) {
+  std::string out;
+  ASSERT_EQ(test::runStrata("nodes", &out), 0);
+  std::ifstream in(STRATA_SOURCE_DIR "/docs/nodes.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(out, doc) << "docs/nodes.md is stale: regenerate with `strata nodes > docs/nodes.md`";
 }
