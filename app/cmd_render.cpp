@@ -15,6 +15,7 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
     std::vector<std::string> graphs, sets;
     std::string outDir, size;
     uint32_t seed = 1;
+    int frames = 1;
     bool profile = false;
   };
   auto o = std::make_shared<Opts>();
@@ -24,6 +25,8 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
   cmd->add_option("--set", o->sets, "override a parameter: node.param=value (repeatable)");
   cmd->add_option("--seed", o->seed, "random seed (default 1)");
   cmd->add_option("--size", o->size, "image size WxH for every Camera");
+  cmd->add_option("--frames", o->frames, "progressive frames: stochastic passes average this many")
+      ->check(CLI::Range(1, 100000000));
   cmd->add_flag("--profile", o->profile, "print per-node GPU and CPU times");
   cmd->callback([o, &exitCode] {
     if (!o->outDir.empty()) {
@@ -61,9 +64,23 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
         rs.outputDir = o->outDir;
         rs.graphName = g->name;
         exec.setGraph(*g);
-        const RunReport r = exec.run(rs);
+        RunReport r;
+        for (int f = 0; f < o->frames; ++f) {
+          rs.frame = f;
+          rs.writeOutputs = f + 1 == o->frames;
+          const RunReport fr = exec.run(rs);
+          if (f == 0 || rs.writeOutputs) {
+            // Report the first frame's times (everything ran) and the last frame's files.
+            if (f == 0) r = fr;
+            if (rs.writeOutputs) {
+              r.files = fr.files;
+              r.samples = fr.samples;
+            }
+          }
+        }
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        std::printf("    ok: %d nodes run", r.executed);
+        std::printf("    ok: %zu nodes run", exec.compiled().order.size());
+        if (o->frames > 1) std::printf(", %d frames", o->frames);
         if (!exec.compiled().pruned.empty()) {
           std::printf(", pruned:");
           for (const auto& p : exec.compiled().pruned) std::printf(" %s", p.c_str());

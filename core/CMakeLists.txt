@@ -4,7 +4,7 @@ add_library(strata_core STATIC
   graph/param_view.cpp graph/registry.cpp graph/graph_yaml.cpp graph/compiler.cpp
   graph/atomic_file.cpp
   gl/context.cpp gl/objects.cpp gl/shader_library.cpp
-  exec/gpu_services.cpp exec/node_impl.cpp exec/executor.cpp
+  exec/gpu_services.cpp exec/node_impl.cpp exec/executor.cpp exec/accumulator.cpp
   sampling/paper_sampling.cpp
   io/volume_raw.cpp io/image_compare.cpp)
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

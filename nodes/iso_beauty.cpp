@@ -1,6 +1,7 @@
 // IsoBeauty: local lighting of the first surface from the environment, as separate diffuse and
 // specular layers (the paper's beauty pass). Normalization is stated in iso_beauty.comp.
 #include "decl_helpers.h"
+#include "exec/accumulator.h"
 #include "exec/node_impl.h"
 #include "nodes.h"
 #include "sampling/paper_sampling.h"
@@ -47,26 +48,29 @@ class IsoBeautyNode : public NodeImpl {
     bindImageTexture(1, *hit->position);
     bindImageTexture(2, *hit->normal);
     bindEnvironment(prog, *env);
-    bindRandom(prog, ctx.gpu(), ctx.run().seed, ctx.run().frame);
+    bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.accumulatedFrames()));
 
+    frameDiffuse_ = ctx.gpu().image(w, h, std::move(frameDiffuse_));
+    frameSpecular_ = ctx.gpu().image(w, h, std::move(frameSpecular_));
+    bindStorage(0, *frameDiffuse_);
+    bindStorage(1, *frameSpecular_);
+    ctx.gpu().dispatch2D(prog, w, h);
+
+    const bool reset = ctx.accumulatedFrames() == 0;
     auto diffuse = std::make_shared<ImageResource>();
     auto specular = std::make_shared<ImageResource>();
-    diffuse->texture = ctx.gpu().image(w, h, std::move(diffuse_));
-    specular->texture = ctx.gpu().image(w, h, std::move(specular_));
-    bindStorage(0, *diffuse->texture);
-    bindStorage(1, *specular->texture);
-    ctx.gpu().dispatch2D(prog, w, h);
-    diffuse_ = diffuse->texture;
-    specular_ = specular->texture;
-
+    diffuse->texture = accDiffuse_.add(ctx.gpu(), *frameDiffuse_, reset, ctx.id());
+    specular->texture = accSpecular_.add(ctx.gpu(), *frameSpecular_, reset, ctx.id());
     ctx.setOutput("diffuse", diffuse);
     ctx.setOutput("specular", specular);
-    ctx.reportSamples("diffuse_samples", nd);
-    ctx.reportSamples("specular_samples", ns);
+    ctx.reportSamples("frames", accDiffuse_.frames());
+    ctx.reportSamples("diffuse_samples", nd * accDiffuse_.frames());
+    ctx.reportSamples("specular_samples", ns * accDiffuse_.frames());
   }
 
  private:
-  std::shared_ptr<gl::Texture> diffuse_, specular_;
+  std::shared_ptr<gl::Texture> frameDiffuse_, frameSpecular_;
+  Accumulator accDiffuse_, accSpecular_;
 };
 
 }  // namespace

@@ -13,6 +13,10 @@ NodeDecl cameraDecl();
 NodeDecl surfacesDecl();
 NodeDecl firstHitDecl();
 NodeDecl isoBeautyDecl();
+NodeDecl ambientOcclusionDecl();
+NodeDecl scatterDecl();
+NodeDecl fastScatterDecl();
+NodeDecl transmissionDecl();
 NodeDecl compositeDecl();
 NodeDecl outputDecl();
 

@@ -36,7 +36,7 @@ std::string defaultLayerName(PortType type, const std::string& node, const std::
   if (type == PortType::Depth) return "depth";
   if (type == PortType::Normal) return "N";
   if (type == PortType::Position) return "P";
-  return sanitize(port == "image" || port.empty() ? node : port);
+  return sanitize(port == "image" || port == "ao" || port.empty() ? node : port);
 }
 
 std::vector<std::string> channelSuffixes(PortType type) {
@@ -51,6 +51,40 @@ std::vector<std::string> channelSuffixes(PortType type) {
 float toSrgb(float linear) {
   const float x = std::isfinite(linear) ? std::clamp(linear, 0.0f, 1.0f) : 0.0f;
   return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+}
+
+// An 8-bit preview of one layer: colour through exposure and sRGB; data layers mapped so they
+// can be looked at (normals and positions to 0.5 ± 0.5, depth normalized to its hit range).
+io::Image toPng(const std::vector<float>& px, int w, int h, float scale, PortType type) {
+  io::Image png;
+  png.width = w;
+  png.height = h;
+  png.channels = {"R", "G", "B", "A"};
+  png.pixels.resize(size_t(w) * h * 4);
+  float lo = 1e30f, hi = -1e30f;
+  if (type == PortType::Depth)
+    for (size_t i = 0; i < size_t(w) * h; ++i)
+      if (px[i * 4 + 3] > 0) {
+        lo = std::min(lo, px[i * 4]);
+        hi = std::max(hi, px[i * 4]);
+      }
+  for (size_t i = 0; i < size_t(w) * h; ++i) {
+    const float a = std::clamp(px[i * 4 + 3], 0.0f, 1.0f);
+    for (int c = 0; c < 3; ++c) {
+      const float v = px[i * 4 + c];
+      float out;
+      switch (type) {
+        case PortType::Normal:
+        case PortType::Position: out = a > 0 ? std::clamp(0.5f + 0.5f * v, 0.0f, 1.0f) : 0.0f; break;
+        case PortType::Depth: out = a > 0 && hi > lo ? 1.0f - (px[i * 4] - lo) / (hi - lo) : 0.0f; break;
+        case PortType::Scalar: out = toSrgb(v); break;
+        default: out = toSrgb(v * scale);
+      }
+      png.pixels[i * 4 + c] = std::isfinite(out) ? out : 0.0f;
+    }
+    png.pixels[i * 4 + 3] = type == PortType::Color ? a : 1.0f;
+  }
+  return png;
 }
 
 class OutputNode : public NodeImpl {
@@ -69,15 +103,29 @@ class OutputNode : public NodeImpl {
     struct Layer {
       std::vector<float> px;
       size_t n;
+      std::string name;
+      PortType type;
     };
     std::vector<Layer> layers;
+    // Port names make the friendliest layer names ("diffuse", "ao"); where two links would
+    // share one, both take node_port instead.
+    std::vector<std::string> names;
+    for (const auto& l : ctx.inputs("layers"))
+      names.push_back(l.attrs.isSet("name") ? l.attrs.text("name")
+                                            : defaultLayerName(l.type, l.sourceNode, l.sourcePort));
+    for (size_t i = 0; i < names.size(); ++i) {
+      const auto& l = ctx.inputs("layers")[i];
+      if (l.attrs.isSet("name")) continue;
+      if (std::count(names.begin(), names.end(), names[i]) > 1 || names[i] == "R" || names[i] == "A")
+        names[i] = sanitize(l.sourceNode + "_" + l.sourcePort);
+    }
+    size_t index = 0;
     for (const auto& l : ctx.inputs("layers")) {
+      const std::string name = names[index++];
       auto img = std::dynamic_pointer_cast<const ImageResource>(l.value);
       if (!img) ctx.fail("layer '" + l.sourceNode + "." + l.sourcePort + "' has no image");
       if (img->width() != w || img->height() != h)
         ctx.fail("layer '" + l.sourceNode + "." + l.sourcePort + "' is not the image's size");
-      const std::string name = l.attrs.isSet("name") ? l.attrs.text("name")
-                                                     : defaultLayerName(l.type, l.sourceNode, l.sourcePort);
       const auto suffixes = channelSuffixes(l.type);
       // Half for colour; float where precision matters (depth, positions, normals).
       const bool wantFloat = l.type == PortType::Depth || l.type == PortType::Position || l.type == PortType::Normal;
@@ -85,7 +133,7 @@ class OutputNode : public NodeImpl {
         exr.channels.push_back(name + "." + s);
         exr.floatChannel.push_back(wantFloat);
       }
-      layers.push_back({readBack(*img->texture), suffixes.size()});
+      layers.push_back({readBack(*img->texture), suffixes.size(), name, l.type});
     }
     const size_t nc = exr.channels.size();
     exr.pixels.resize(size_t(w) * h * nc);
@@ -106,6 +154,7 @@ class OutputNode : public NodeImpl {
     std::vector<std::string> targets;
     if (p.isSet("path")) targets.push_back(ctx.resolveOutputPath(p.text("path")));
     if (p.isSet("png")) targets.push_back(ctx.resolveOutputPath(p.text("png")));
+    const bool layerPngs = p.isSet("png") && p.flag("png_layers");
     for (const auto& t : targets) {
       const auto dir = std::filesystem::path(t).parent_path();
       requireWritableDirectory(dir.empty() ? "." : dir.string());
@@ -115,19 +164,18 @@ class OutputNode : public NodeImpl {
       ctx.reportFile(targets.front());
     }
     if (p.isSet("png")) {
-      io::Image png;
-      png.width = w;
-      png.height = h;
-      png.channels = {"R", "G", "B", "A"};
-      png.pixels.resize(size_t(w) * h * 4);
       const float scale = std::exp2(float(p.number("exposure")));
-      for (size_t i = 0; i < size_t(w) * h; ++i) {
-        const float a = std::clamp(beauty[i * 4 + 3], 0.0f, 1.0f);
-        for (int c = 0; c < 3; ++c) png.pixels[i * 4 + c] = toSrgb(beauty[i * 4 + c] * scale);
-        png.pixels[i * 4 + 3] = a;
-      }
-      io::writeImage(targets.back(), png);
+      io::writeImage(targets.back(), toPng(beauty, w, h, scale, PortType::Color));
       ctx.reportFile(targets.back());
+      if (layerPngs) {
+        const std::filesystem::path base(targets.back());
+        for (const auto& l : layers) {
+          const std::string path =
+              (base.parent_path() / (base.stem().string() + "." + l.name + ".png")).string();
+          io::writeImage(path, toPng(l.px, w, h, scale, l.type));
+          ctx.reportFile(path);
+        }
+      }
     }
   }
 };
@@ -165,6 +213,7 @@ NodeDecl outputDecl() {
       pathParam("path", "multi-layer EXR file"),
       pathParam("png", "8-bit sRGB PNG of the composite"),
       floatParam("exposure", 0.0, "PNG exposure in stops", -20, 20),
+      boolParam("png_layers", false, "also write each layer as <png>.<layer>.png (previews)"),
   };
   d.inputs = {
       inputPort("image", {PortType::Color}, "the beauty (bare R, G, B, A)"),

@@ -2,6 +2,7 @@
 // bisection plus a final secant step, and write the G-buffer every other pass reads.
 #include "common/camera.glsl"
 #include "common/volume.glsl"
+#include "common/surfaces.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(rgba32f, binding = 0) uniform writeonly image2D uPosition;  // xyz, w = surface (−1 miss)
@@ -14,24 +15,6 @@ uniform float uStep;  // world units
 uniform int uRefine;
 
 const float kMissDepth = 1e10;
-
-// Bisection on a bracket [a, b] with f(a) = fa, f(b) = fb of opposite signs, then a secant
-// step inside the final bracket: the error falls by 2^-refine, then quadratically.
-float refineCrossing(Ray ray, float a, float b, float fa, float fb, float iso) {
-  for (int j = 0; j < uRefine; ++j) {
-    float m = 0.5 * (a + b);
-    float fm = sampleVolume(ray.o + ray.d * m) - iso;
-    if ((fm < 0.0) == (fa < 0.0)) {
-      a = m;
-      fa = fm;
-    } else {
-      b = m;
-      fb = fm;
-    }
-  }
-  float denom = fa - fb;
-  return abs(denom) > 1e-30 ? a + (b - a) * clamp(fa / denom, 0.0, 1.0) : 0.5 * (a + b);
-}
 
 void main() {
   ivec2 px = ivec2(gl_GlobalInvocationID.xy);
@@ -54,7 +37,7 @@ void main() {
         float fa = prev - uIso[k];
         float fb = s - uIso[k];
         if (fa == fb || fa * fb > 0.0) continue;
-        float tk = fa == 0.0 ? prevT : refineCrossing(ray, prevT, t, fa, fb, uIso[k]);
+        float tk = fa == 0.0 ? prevT : refineCrossing(ray.o, ray.d, prevT, t, fa, fb, uIso[k], uRefine);
         if (tk < best) {
           best = tk;
           surface = k;

@@ -75,7 +75,7 @@ uint64_t Executor::nodeKey(const CompiledNode& cn, const RunSettings& s) const {
       k += "}";
     }
   }
-  if (cn.decl->stochastic) k += "|seed=" + std::to_string(s.seed) + ",frame=" + std::to_string(s.frame);
+  if (cn.decl->stochastic) k += "|seed=" + std::to_string(s.seed);
   if (cn.decl->category == NodeCategory::Output)
     k += "|out=" + s.outputDir + ",dir=" + s.graphDir + ",name=" + s.graphName;
   return fnv1a(k);
@@ -94,8 +94,12 @@ RunReport Executor::run(const RunSettings& settings) {
     NodeState& st = states_[spec.id];
     st.type = spec.type;
     NodeTiming timing{spec.id, spec.type, false, 0, 0};
+    if (!settings.writeOutputs && cn.decl->category == NodeCategory::Output) continue;
     const uint64_t key = nodeKey(cn, settings);
-    if (!(st.valid && st.key == key)) {
+    const bool sameKey = st.valid && st.key == key;
+    const bool stochastic = cn.decl->stochastic;
+    if (!(sameKey && (!stochastic || st.lastFrame == settings.frame))) {
+      const bool accumulate = stochastic && sameKey;
       std::map<std::string, std::vector<LinkInput>> inputs;
       for (size_t i = 0; i < cn.inputs.size(); ++i) {
         const InputDecl& in = cn.decl->inputs[i];
@@ -112,6 +116,7 @@ RunReport Executor::run(const RunSettings& settings) {
       }
       if (!st.impl) st.impl = cn.decl->create();
       ExecContext ctx(spec, *cn.decl, gpu_, settings, std::move(inputs), samples);
+      ctx.setAccumulatedFrames(accumulate ? st.frames : 0);
       auto timer = std::make_unique<gl::TimerQuery>();
       const auto t0 = std::chrono::steady_clock::now();
       st.valid = false;
@@ -129,6 +134,8 @@ RunReport Executor::run(const RunSettings& settings) {
       st.samples = ctx.samples();
       st.key = key;
       st.valid = true;
+      st.lastFrame = settings.frame;
+      st.frames = accumulate ? st.frames + 1 : 1;
       ++st.version;
       ++st.executions;
       ++report.executed;
@@ -146,6 +153,11 @@ RunReport Executor::run(const RunSettings& settings) {
 int Executor::executions(const std::string& id) const {
   const auto it = states_.find(id);
   return it == states_.end() ? 0 : it->second.executions;
+}
+
+int64_t Executor::frames(const std::string& id) const {
+  const auto it = states_.find(id);
+  return it == states_.end() ? 0 : it->second.frames;
 }
 
 int64_t Executor::version(const std::string& id) const {

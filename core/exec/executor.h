@@ -45,6 +45,7 @@ class Executor {
   int executions(const std::string& id) const;  // since the node was first seen
   std::shared_ptr<const Resource> output(const std::string& id, const std::string& port) const;
   int64_t version(const std::string& id) const;
+  int64_t frames(const std::string& id) const;  // frames in a stochastic node's estimate
 
  private:
   struct NodeState {
@@ -56,6 +57,8 @@ class Executor {
     int executions = 0;
     std::map<std::string, std::shared_ptr<const Resource>> outputs;
     std::map<std::string, int64_t> samples;
+    int lastFrame = 0;
+    int64_t frames = 0;  // in the running estimate (stochastic nodes)
   };
 
   uint64_t nodeKey(const CompiledNode& cn, const RunSettings& s) const;

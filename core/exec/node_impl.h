@@ -17,7 +17,10 @@ namespace strata {
 
 struct RunSettings {
   uint32_t seed = 1;
+  // Progressive rendering: a stochastic pass whose inputs and parameters are unchanged adds
+  // this frame's samples to its running estimate when `frame` differs from its last one.
   int frame = 0;
+  bool writeOutputs = true;  // false: Output nodes wait (intermediate progressive frames)
   std::string graphDir = ".";   // relative input paths resolve here
   std::string outputDir;        // relative output paths resolve here ("" = graphDir)
   std::string graphName;
@@ -42,6 +45,10 @@ class ExecContext {
   const ParamView& params() const { return params_; }
   GpuServices& gpu() { return gpu_; }
   const RunSettings& run() const { return run_; }
+  // Frames already in a stochastic pass's running estimate: 0 means start over. Also the
+  // index of the frame being rendered, so a result depends only on (seed, frame count).
+  int64_t accumulatedFrames() const { return accumulated_; }
+  void setAccumulatedFrames(int64_t n) { accumulated_ = n; }
 
   // A single input, or null when an optional input is not connected. Throws on a type mix-up.
   template <typename T>
@@ -86,6 +93,7 @@ class ExecContext {
   std::map<std::string, int64_t> samples_;
   const std::map<std::string, int64_t>& upstreamSamples_;
   std::vector<std::string> files_;
+  int64_t accumulated_ = 0;
 };
 
 class NodeImpl {

@@ -1,0 +1,71 @@
+// AmbientOcclusion: the fraction of hemisphere rays from each hit that never meet a surface.
+#include "decl_helpers.h"
+#include "exec/accumulator.h"
+#include "exec/node_impl.h"
+#include "nodes.h"
+#include "shader_bindings.h"
+
+namespace strata::nodes {
+
+namespace {
+
+class AmbientOcclusionNode : public NodeImpl {
+  std::shared_ptr<gl::Texture> frame_;
+  Accumulator acc_;
+
+ public:
+  void execute(ExecContext& ctx) override {
+    auto hit = ctx.required<HitResource>("hit");
+    const ParamView& p = ctx.params();
+    const int w = hit->camera->width, h = hit->camera->height;
+    gl::Defines defines{{"NUM_SURFACES", std::to_string(hit->surfaces->count())}};
+    for (auto& d : randomDefines()) defines.push_back(d);
+    auto program = ctx.gpu().shaders().compute("ambient_occlusion.comp", defines, ctx.id());
+    const GLuint prog = program->id();
+    const float voxel = hit->volume->minVoxelWorld();
+    bindVolume(prog, *hit->volume);
+    bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.accumulatedFrames()));
+    glProgramUniform2i(prog, glGetUniformLocation(prog, "uImageSize"), w, h);
+    gl::setUniformArray(prog, "uIso", hit->isoNormalized);
+    gl::setUniform(prog, "uRays", int(p.integer("rays")));
+    gl::setUniform(prog, "uSteps", int(p.integer("steps")));
+    gl::setUniform(prog, "uStepLength", float(p.number("step_length")) * voxel);
+    gl::setUniform(prog, "uOffset", float(p.number("offset")) * voxel);
+    gl::setUniform(prog, "uPosition", 1);
+    gl::setUniform(prog, "uNormal", 2);
+    bindImageTexture(1, *hit->position);
+    bindImageTexture(2, *hit->normal);
+    frame_ = ctx.gpu().image(w, h, std::move(frame_));
+    bindStorage(0, *frame_);
+    ctx.gpu().dispatch2D(prog, w, h);
+    auto out = std::make_shared<ImageResource>();
+    out->type = PortType::Scalar;
+    out->texture = acc_.add(ctx.gpu(), *frame_, ctx.accumulatedFrames() == 0, ctx.id());
+    ctx.setOutput("ao", out);
+    ctx.reportSamples("frames", acc_.frames());
+    ctx.reportSamples("rays", p.integer("rays") * acc_.frames());
+  }
+};
+
+}  // namespace
+
+NodeDecl ambientOcclusionDecl() {
+  NodeDecl d;
+  d.type = "AmbientOcclusion";
+  d.category = NodeCategory::Pass;
+  d.stochastic = true;
+  d.doc = "Fraction of hemisphere rays from each hit that never meet a surface of the set again "
+          "within steps × step_length (paper, section 6). Composite multiplies it in.";
+  d.params = {
+      intParam("rays", 32, "rays per pixel over the hemisphere", 1, 1 << 16),
+      intParam("steps", 10, "steps per ray", 1, 4096),
+      floatParam("step_length", 4.0, "length of one step, in voxels (long steps: the paper's)", 1e-3, 1e4),
+      floatParam("offset", 1.0, "start this many voxels off the surface, along the normal", 0, 100),
+  };
+  d.inputs = {inputPort("hit", {PortType::Hit}, "FirstHit's G-buffer")};
+  d.outputs = {{"ao", PortType::Scalar, "unoccluded fraction, 0..1"}};
+  d.create = [] { return std::make_unique<AmbientOcclusionNode>(); };
+  return d;
+}
+
+}  // namespace strata::nodes

@@ -1,0 +1,51 @@
+// AmbientOcclusion (paper, section 6): from each first hit, rays over the hemisphere around the
+// normal, a few long steps each; a ray is blocked when it crosses any surface of the set. The
+// layer is the fraction of rays that are never blocked.
+#include "common/volume.glsl"
+#include "common/surfaces.glsl"
+#include "common/random.glsl"
+#include "common/sampling.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(binding = 1) uniform sampler2D uPosition;
+layout(binding = 2) uniform sampler2D uNormal;
+layout(rgba32f, binding = 0) uniform writeonly image2D uOut;
+
+uniform ivec2 uImageSize;
+uniform float uIso[NUM_SURFACES];
+uniform int uRays;
+uniform int uSteps;
+uniform float uStepLength;  // world units
+uniform float uOffset;      // world units: start just off the surface
+
+const uint kSaltAo = 3u;
+
+void main() {
+  ivec2 px = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(px, uImageSize))) return;
+  vec4 P = texelFetch(uPosition, px, 0);
+  if (P.w < 0.0) {
+    imageStore(uOut, px, vec4(0.0));
+    return;
+  }
+  vec3 n = texelFetch(uNormal, px, 0).xyz;
+  vec3 origin = P.xyz + n * uOffset;
+  float start = sampleVolume(origin);
+  int open = 0;
+  for (int i = 0; i < uRays; ++i) {
+    vec3 d = foldToHemisphere(randomVector(px, i, kSaltAo).xyz, n);
+    bool blocked = false;
+    float prev = start;
+    for (int j = 1; j <= uSteps && !blocked; ++j) {
+      vec3 p = origin + d * (float(j) * uStepLength);
+      vec3 u = toTexture(p);
+      if (any(lessThan(u, vec3(0.0))) || any(greaterThan(u, vec3(1.0)))) break;  // left the volume
+      float s = sampleVolume(p);
+      for (int k = 0; k < NUM_SURFACES; ++k) blocked = blocked || crosses(prev, s, uIso[k]);
+      prev = s;
+    }
+    if (!blocked) ++open;
+  }
+  float ao = float(open) / float(uRays);
+  imageStore(uOut, px, vec4(vec3(ao), 1.0));
+}
