@@ -23,9 +23,9 @@ class FirstHitNode : public NodeImpl {
     for (float iso : surf->iso) {
       const double raw = surf->units == SurfacesResource::Units::Raw ? iso : vol->windowLo + iso * (vol->windowHi - vol->windowLo);
       if (surf->units == SurfacesResource::Units::Raw && (raw < vol->dataMin || raw > vol->dataMax))
-        ctx.fail("isovalue " + std::to_string(iso) + " is outside the data range [" +
-                 std::to_string(vol->dataMin) + ", " + std::to_string(vol->dataMax) + "] of " +
-                 vol->source);
+        ctx.fail("isovalue " + formatValue(double(iso)) + " is outside the data range [" +
+                 formatValue(vol->dataMin) + ", " + formatValue(vol->dataMax) + "] of " + vol->source +
+                 " (Surfaces takes raw values unless units: normalized)");
       hit->isoNormalized.push_back(float(vol->normalize(raw)));
     }
     const int w = cam->width, h = cam->height;

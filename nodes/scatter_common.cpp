@@ -69,7 +69,6 @@ class ScatterNode : public NodeImpl {
     gl::setUniform(prog, "uPrimary", primary);
     gl::setUniform(prog, "uSecondary", secondary);
     gl::setUniform(prog, "uStep", float(p.number("step")) * voxel);
-    gl::setUniform(prog, "uOffset", voxel);
     gl::setUniform(prog, "uRefine", 8);
     gl::setUniform(prog, "uMissEnvironment",
                    mode_ == ScatterMode::Transmission || p.text("miss") == "environment" ? 1 : 0);
@@ -110,6 +109,26 @@ void check(ScatterMode mode, const NodeSpec& n, const ParamView& p, Diagnostics&
     diags.error(n.loc, n.id, "'to' must name another surface than 'from' (the layer lies between two)");
 }
 
+// The surface set this pass reads, through hit → FirstHit → surfaces.
+void checkSurfaceCount(ScatterMode mode, const NodeSpec& n, const ParamView& p,
+                       const NodeDecl::Upstream& upstream, Diagnostics& diags) {
+  const NodeSpec* hit = upstream(n, "hit");
+  const NodeSpec* surfaces = hit ? upstream(*hit, "surfaces") : nullptr;
+  if (!surfaces) return;
+  const ParamSpec* iso = surfaces->param("iso");
+  if (!iso) return;
+  const size_t count = std::holds_alternative<std::vector<double>>(iso->value)
+                           ? std::get<std::vector<double>>(iso->value).size()
+                           : 1;
+  const int64_t need = std::max(p.integer("from"), mode == ScatterMode::Transmission ? 0 : p.integer("to")) + 1;
+  if (need > int64_t(count))
+    diags.error(n.loc, n.id,
+                "needs " + std::to_string(need) + " surfaces (from: " + std::to_string(p.integer("from")) +
+                    (mode == ScatterMode::Transmission ? "" : ", to: " + std::to_string(p.integer("to"))) +
+                    "), but '" + surfaces->id + "' has " + std::to_string(count) +
+                    ": add an isovalue, or lower 'to'");
+}
+
 }  // namespace
 
 NodeDecl scatterFamilyDecl(ScatterMode mode) {
@@ -139,6 +158,9 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
   d.outputs = {{out, PortType::Color, "the layer"},
                {"attenuation", PortType::Scalar, "mean transmittance of the first leg"}};
   d.check = [mode](const NodeSpec& n, const ParamView& p, Diagnostics& diags) { check(mode, n, p, diags); };
+  d.checkLinks = [mode](const NodeSpec& n, const ParamView& p, const NodeDecl::Upstream& up, Diagnostics& diags) {
+    checkSurfaceCount(mode, n, p, up, diags);
+  };
   d.create = [mode] { return std::make_unique<ScatterNode>(mode); };
   return d;
 }

@@ -36,8 +36,7 @@ uniform int uFrom;
 uniform int uTo;
 uniform int uPrimary;
 uniform int uSecondary;
-uniform float uStep;    // world units
-uniform float uOffset;  // world units
+uniform float uStep;  // world units
 uniform int uRefine;
 uniform int uMissEnvironment;  // a ray that never meets `to`: 1 reads the environment, 0 gives 0
 
@@ -120,7 +119,9 @@ void main() {
     float w = lobeWeight(dot(axis, d1), uQ[uFrom]);
     weightSum += w;
     if (dot(d1, n1) >= 0.0 || w == 0.0) continue;  // points back out of the surface
-    vec3 o = P.xyz + d1 * uOffset;
+    // Marching starts on the surface itself: only surface `to` is looked for, so the start
+    // (which sits exactly on `from`) is never mistaken for a crossing, and no path is skipped.
+    vec3 o = P.xyz;
     vec3 L = vec3(0.0);
     float T1;
 #if MODE == 2
@@ -144,7 +145,7 @@ void main() {
       vec3 Lout = vec3(0.0);
       for (int j = 0; j < uSecondary; ++j) {
         vec3 d2 = foldToHemisphere(randomVector(px, i * uSecondary + j, kSaltSecondary).xyz, n2);
-        float tau2 = depthToExit(p2 + n2 * uOffset, d2);
+        float tau2 = depthToExit(p2, d2);
         Lout += environment(d2) * exp(-tau2) * max(dot(n2, d2), 0.0);
       }
       L = albedo * Lout * (2.0 / float(uSecondary)) * T1;

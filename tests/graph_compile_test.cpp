@@ -115,3 +115,33 @@ TEST(Compile, NodeChecksRunOnTheDeclaration) {
   EXPECT_NE(compile("  o: {type: Output, image: c}\n  c: {type: Composite}\n").errors.find("needs 'path'"),
             std::string::npos);
 }
+
+TEST(Compile, LayerStackInputsAreValidated) {
+  const std::string base =
+      "  vol: {type: Volume, procedural: sphere}\n"
+      "  cam: {type: Camera}\n"
+      "  sky: {type: Environment, kind: uniform}\n"
+      "  tf: {type: TransferFunction}\n"
+      "  surf: {type: Surfaces, iso: [0.5]}\n"
+      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+      "  out: {type: Output, image: comp, png: o.png}\n"
+      "  comp: {type: Composite, layers: [sc]}\n";
+  EXPECT_NE(compile(base + "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf}\n")
+                .errors.find("node 'sc': needs 2 surfaces (from: 0, to: 1), but 'surf' has 1"),
+            std::string::npos);
+  EXPECT_NE(compile(base + "  sc: {type: FastScatter, hit: hit, environment: sky, transfer: tf, to: 0}\n")
+                .errors.find("'to' must name another surface"),
+            std::string::npos);
+  EXPECT_NE(compile(base + "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 0}\n")
+                .errors.find("'primary' = 0 is out of range"),
+            std::string::npos);
+  EXPECT_NE(compile(base + "  sc: {type: AmbientOcclusion, hit: hit, steps: -1}\n").errors.find("'steps' = -1 is out of range"),
+            std::string::npos);
+  EXPECT_NE(compile(base + "  sc: {type: AmbientOcclusion, hit: hit, step_length: 0}\n")
+                .errors.find("'step_length' = 0 is out of range"),
+            std::string::npos);
+  std::string ior = base + "  sc: {type: Transmission, hit: hit, environment: sky, transfer: tf}\n";
+  ior.replace(ior.find("iso: [0.5]"), 10, "iso: [0.5], ior: 0");
+  EXPECT_NE(compile(ior).errors.find("'ior' = 0 is out of range"), std::string::npos);
+  EXPECT_TRUE(compile(base + "  sc: {type: Transmission, hit: hit, environment: sky, transfer: tf}\n").compiled.ok);
+}

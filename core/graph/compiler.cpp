@@ -135,6 +135,18 @@ CompiledGraph compileGraph(const Graph& g, const Registry& reg, Diagnostics& dia
   for (int i = 0; i < n && !cyclic; ++i)
     if (state[i] == 0) visit(i);
 
+  // Checks that look upstream, only on graphs whose links are sound.
+  if (diags.items().size() == errorsBefore) {
+    const NodeDecl::Upstream upstream = [&](const NodeSpec& n, const std::string& input) -> const NodeSpec* {
+      const InputSpec* in = n.input(input);
+      if (!in || in->links.empty()) return nullptr;
+      return g.find(in->links.front().from.node);
+    };
+    for (int i = 0; i < n; ++i)
+      if (all[i].decl && all[i].decl->checkLinks)
+        all[i].decl->checkLinks(g.nodes[i], ParamView(all[i].decl->params, g.nodes[i].params), upstream, diags);
+  }
+
   bool anyOutput = false;
   for (int i = 0; i < n; ++i)
     if (all[i].decl && all[i].decl->category == NodeCategory::Output) anyOutput = true;

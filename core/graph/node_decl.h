@@ -73,6 +73,10 @@ struct NodeDecl {
   std::vector<OutputDecl> outputs;  // the first one is what a bare `node` link means
   // Checks that need more than one parameter (list lengths agree, ...). Optional.
   std::function<void(const NodeSpec&, const ParamView&, Diagnostics&)> check;
+  // Checks against the nodes upstream (a pass that needs two surfaces). `upstream(node, input)`
+  // gives the node an input links to, or null. Optional; runs once the links are resolved.
+  using Upstream = std::function<const NodeSpec*(const NodeSpec&, const std::string&)>;
+  std::function<void(const NodeSpec&, const ParamView&, const Upstream&, Diagnostics&)> checkLinks;
   std::function<std::unique_ptr<NodeImpl>()> create;
   // Uses random numbers: its cache key includes the seed and the frame.
   bool stochastic = false;
