@@ -91,7 +91,7 @@ std::vector<Case> cases() {
                },
                {"v.nhdr", "unsupported voxel type"}});
   std::string iso = withVolume("procedural: sphere");
-  iso.replace(iso.find("iso: [0.5], units: normalized"), 29, "iso: [5]");
+  iso.replace(iso.find("iso: [0.5]"), 10, "iso: [5]");
   c.push_back({"isovalue_outside_data_range", iso, nullptr, {"node 'hit'", "isovalue 5", "outside the data range"}});
   Case unwritable{"unwritable_output_dir", withVolume("procedural: sphere"),
                   [](const test::TempDir& d) { test::writeText(d.file("afile"), "x"); },
