@@ -9,5 +9,6 @@ void addValidateCommand(CLI::App& cli, int& exitCode);
 void addCompareCommand(CLI::App& cli, int& exitCode);
 void addBenchCommand(CLI::App& cli, int& exitCode);
 void addNodesCommand(CLI::App& cli, int& exitCode);
+void addReferenceCommand(CLI::App& cli, int& exitCode);
 
 }  // namespace strata::app

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   strata::app::addValidateCommand(cli, exitCode);
   strata::app::addCompareCommand(cli, exitCode);
   strata::app::addBenchCommand(cli, exitCode);
+  strata::app::addReferenceCommand(cli, exitCode);
   strata::app::addNodesCommand(cli, exitCode);
   try {
     cli.parse(argc, argv);

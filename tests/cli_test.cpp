@@ -114,3 +114,18 @@ TEST(Cli, ShippedNodeReferenceIsCurrent) {
   const std::string doc((std::istreambuf_iterator<char>(in)), {});
   EXPECT_EQ(out, doc) << "docs/nodes.md is stale: regenerate with `strata nodes > docs/nodes.md`";
 }
+
+TEST(Cli, StatisticalGoldenPassesANewSeedAndCatchesABias) {
+  test::TempDir dir;
+  const std::string graph = STRATA_SOURCE_DIR "/graphs/sphere.yaml";
+  std::string out;
+  ASSERT_EQ(test::runStrata("reference " + graph + " -o " + dir.file("ref") + " --size 32x32 --estimates 16", &out), 0)
+      << out;
+  ASSERT_EQ(test::runStrata("render " + graph + " -o " + dir.file("ok") + " --size 32x32 --seed 3", &out), 0);
+  // 10% less diffuse albedo: within the noise of one pixel, plain in the mean z.
+  ASSERT_EQ(test::runStrata("render " + graph + " -o " + dir.file("bad") + " --size 32x32 --seed 3 --set surf.kd=0.72", &out), 0);
+  const std::string ref = dir.file("ref/sphere.exr") + " --variance " + dir.file("ref/sphere.var.exr");
+  EXPECT_EQ(test::runStrata("compare " + dir.file("ok/sphere.exr") + " " + ref, &out), 0) << out;
+  EXPECT_EQ(test::runStrata("compare " + dir.file("bad/sphere.exr") + " " + ref, &out), 1) << out;
+  EXPECT_NE(out.find("diffuse"), std::string::npos);
+}

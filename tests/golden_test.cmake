@@ -1,6 +1,5 @@
-# One golden graph test: render GRAPH at the golden size and seed, then `strata compare` every
-# EXR it writes with tests/golden/NAME/. The settings here and in scripts/update-goldens.sh
-# must agree (they read tests/golden/settings.cmake).
+# One golden graph test: render GRAPH once at the golden size with the test seed, then
+# z-test every EXR it writes against the reference mean and variance in tests/golden/NAME/.
 include(${GOLDEN_DIR}/settings.cmake)
 set(out ${WORK_DIR}/${NAME})
 file(REMOVE_RECURSE ${out})
@@ -11,12 +10,15 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "render failed (${rc})")
 endif()
 file(GLOB refs ${GOLDEN_DIR}/${NAME}/*.exr)
+list(FILTER refs EXCLUDE REGEX "\\.var\\.exr$")
 if(NOT refs)
   message(FATAL_ERROR "no reference images in ${GOLDEN_DIR}/${NAME}: run scripts/update-goldens.sh and review them")
 endif()
 foreach(ref ${refs})
   get_filename_component(file ${ref} NAME)
-  execute_process(COMMAND ${STRATA} compare ${out}/${file} ${ref} --max-rmse ${GOLDEN_MAX_RMSE}
+  get_filename_component(stem ${ref} NAME_WE)
+  execute_process(COMMAND ${STRATA} compare ${out}/${file} ${ref}
+    --variance ${GOLDEN_DIR}/${NAME}/${stem}.var.exr --z ${GOLDEN_Z} --max-outliers ${GOLDEN_MAX_OUTLIERS}
     --diff ${out}/${file}.diff.png RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${file} differs from its reference (difference image: ${out}/${file}.diff.png)")

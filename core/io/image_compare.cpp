@@ -71,6 +71,42 @@ Comparison compareImages(const Image& a, const Image& b) {
   return cmp;
 }
 
+std::vector<StatLayer> compareStatistical(const Image& a, const Image& m, const Image& v,
+                                          int estimates, double zLimit, double maxOutlierFraction) {
+  std::vector<StatLayer> out;
+  for (const auto& [name, chans] : layersOf(m)) {
+    StatLayer l;
+    l.layer = name;
+    size_t n = 0, outliers = 0;
+    double sumZ = 0;
+    for (const auto& c : chans) {
+      const int ia = a.channelIndex(c), im = m.channelIndex(c), iv = v.channelIndex(c);
+      if (ia < 0 || iv < 0) {
+        l.pass = false;
+        continue;
+      }
+      for (int y = 0; y < m.height; ++y)
+        for (int x = 0; x < m.width; ++x) {
+          const double va = a.at(x, y, ia), vm = m.at(x, y, im), vv = std::max(0.0f, v.at(x, y, iv));
+          const double floor = 2e-3 * std::fabs(vm) + 1e-4;
+          double z = (va - vm) / std::sqrt(vv * (1.0 + 1.0 / std::max(1, estimates)) + floor * floor);
+          if (!std::isfinite(z)) z = std::numeric_limits<double>::infinity();
+          if (std::fabs(z) > zLimit) ++outliers;
+          l.maxZ = std::max(l.maxZ, std::fabs(z));
+          sumZ += std::isfinite(z) ? z : 0.0;
+          ++n;
+        }
+    }
+    l.outlierFraction = n ? double(outliers) / n : 1.0;
+    l.meanZ = n ? sumZ / n : 0;
+    // Outliers catch local breakage; the mean z catches a bias spread thinly over the layer
+    // (unbiased: |mean z| ~ 1/sqrt(n), under 0.05 at 64² here), which no per-pixel bound would see.
+    l.pass = l.pass && n > 0 && l.outlierFraction <= maxOutlierFraction && std::fabs(l.meanZ) <= 0.15;
+    out.push_back(l);
+  }
+  return out;
+}
+
 Image differenceImage(const Image& a, const Image& b, double* scale) {
   Image d;
   d.width = a.width;

@@ -22,6 +22,22 @@ struct Comparison {
   std::string sizeMismatch;                   // non-empty when the images differ in size
 };
 
+// Monte-Carlo golden test (after Mitsuba 3's): `a` is one estimate, `mean` a reference mean of
+// `estimates` independent estimates and `variance` their per-pixel variance. Each pixel and
+// channel gets z = (a − mean) / sqrt(variance · (1 + 1/estimates) + floor²), the floor covering
+// half-float storage (0.2% of the value, at least 1e-4), so deterministic layers (variance 0)
+// must match to that precision. A layer fails when more than `maxOutlierFraction` of its
+// values have |z| > zLimit, or when the mean z (a bias) exceeds 0.15 in magnitude.
+struct StatLayer {
+  std::string layer;
+  double outlierFraction = 0;
+  double maxZ = 0;
+  double meanZ = 0;  // signed: a bias shows as a mean far from 0
+  bool pass = true;
+};
+std::vector<StatLayer> compareStatistical(const Image& a, const Image& mean, const Image& variance,
+                                          int estimates, double zLimit, double maxOutlierFraction);
+
 // Groups channels into layers by the text before the last '.'.
 std::vector<std::pair<std::string, std::vector<std::string>>> layersOf(const Image& img);
 Comparison compareImages(const Image& a, const Image& reference);
