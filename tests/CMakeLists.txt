@@ -20,6 +20,11 @@ add_executable(test_gl executor_cache_test.cpp first_hit_test.cpp furnace_test.c
 target_link_libraries(test_gl PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST)
 
+# GPU estimators against the double-precision CPU reference.
+add_executable(test_reference reference_test.cpp reference/cpu_reference.cpp)
+target_link_libraries(test_reference PRIVATE strata_test_support GTest::gtest_main)
+gtest_discover_tests(test_reference DISCOVERY_MODE PRE_TEST)
+
 # Volume readers, against fixtures written by ITK and by hand.
 add_executable(test_io volume_io_test.cpp)
 target_link_libraries(test_io PRIVATE strata_test_support GTest::gtest_main)
