@@ -33,22 +33,29 @@ void add(Moments& m, size_t i, const glm::dvec3& x, int k) {  // Welford
 // Bonferroni-corrected bound, and prints the worst.
 int outliers(const Moments& gpu, int gpuRuns, const Moments& cpu, int cpuRuns, const char* what) {
   int tested = 0, bad = 0;
-  double worst = 0;
+  double worst = 0, signedSum = 0;
   for (size_t i = 0; i < gpu.mean.size(); ++i) {
     if (!gpu.hit[i]) continue;
     for (int c = 0; c < 3; ++c) {
       const double vg = gpu.var[i][c] / (gpuRuns - 1) / gpuRuns;
       const double vc = cpu.var[i][c] / (cpuRuns - 1) / cpuRuns;
-      const double z = std::fabs(gpu.mean[i][c] - cpu.mean[i][c]) / std::sqrt(vg + vc + 1e-12);
+      const double zs = (gpu.mean[i][c] - cpu.mean[i][c]) / std::sqrt(vg + vc + 1e-12);
+      const double z = std::fabs(zs);
+      signedSum += zs;
       worst = std::max(worst, z);
       ++tested;
       // Bonferroni at 1% family-wise over ~400 tests is |z| < 4.1; with variances estimated
-      // from 32 runs the t tails are heavier, so 5.
+      // from 96 runs the t tails are a little heavier, so 5.
       if (z > 5.0) ++bad;
     }
   }
-  std::cout << what << ": " << tested << " pixel-channels, worst |z| " << worst << ", " << bad << " over 5\n";
+  // A bias spread over the image shifts the mean z; unbiased, it is within ~3/sqrt(n) of 0
+  // (channels of one pixel are correlated, hence the margin).
+  const double meanZ = signedSum / std::max(1, tested);
+  std::cout << what << ": " << tested << " pixel-channels, worst |z| " << worst << ", " << bad
+            << " over 5, mean z " << meanZ << "\n";
   EXPECT_GT(tested, 150);
+  EXPECT_LT(std::fabs(meanZ), 5.0 / std::sqrt(double(tested))) << what;
   return bad;
 }
 
@@ -93,7 +100,7 @@ TEST(CpuReference, IsoBeautyDiffuseAndSpecular) {
           "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 4, specular_samples: 4}\n"
           "  comp: {type: Composite, layers: [beauty.diffuse, beauty.specular]}\n"
           "  out: {type: Output, image: comp, path: o.exr}\n");
-  const int runs = 32, cpuRuns = 4000;
+  const int runs = 96, cpuRuns = 4000;
   std::shared_ptr<const HitResource> hit;
   Moments gd = gpu.run(runs, "beauty", "diffuse", &hit);
   Moments gs = gpu.run(runs, "beauty", "specular", &hit);
@@ -132,7 +139,7 @@ TEST(CpuReference, ScatterThroughAnAttenuatingShell) {
           "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 4, secondary: 2, step: 0.5}\n"
           "  comp: {type: Composite, layers: [sc]}\n"
           "  out: {type: Output, image: comp, path: o.exr}\n");
-  const int runs = 32, cpuRuns = 600;
+  const int runs = 96, cpuRuns = 1500;
   std::shared_ptr<const HitResource> hit;
   Moments g = gpu.run(runs, "sc", "scatter", &hit);
   const auto pos = test::readTexture(*hit->position);
