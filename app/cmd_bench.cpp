@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <string>
 
 #include "commands.h"
 #include "nodes.h"
@@ -30,49 +31,64 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
       exitCode = 1;
       return;
     }
-    // Files are not what is measured: benchmark the graph minus its Output nodes' writes by
-    // timing every node but reporting passes; outputs still run (read-back is real work).
     auto session = GpuSession::open();
     if (!session) {
       exitCode = 2;
       return;
     }
     std::map<std::string, std::vector<double>> gpu;
+    std::map<std::string, std::string> types;
+    std::map<std::string, int64_t> samples;
     std::vector<std::string> order;
     try {
-      Executor exec(session->gpu(), builtinRegistry());
       for (int i = 0; i < o->warmup + o->runs; ++i) {
-        // A new seed each run forces stochastic passes to re-run; resources are re-made too.
+        // A fresh executor each run: nothing is cached, every node does its work. Output nodes
+        // are left out: file writing is not what is measured.
         Executor fresh(session->gpu(), builtinRegistry());
         fresh.setGraph(*g);
         RunSettings rs;
         rs.seed = 1000 + i;
         rs.graphDir = g->directory();
-        rs.outputDir = "/tmp";
         rs.graphName = g->name;
+        rs.writeOutputs = false;
         const RunReport r = fresh.run(rs);
+        samples = r.samples;
+        std::fprintf(stderr, "\r%s run %d/%d", i < o->warmup ? "warm-up" : "timed", i < o->warmup ? i + 1 : i + 1 - o->warmup,
+                     i < o->warmup ? o->warmup : o->runs);
         if (i < o->warmup) continue;
         for (const auto& n : r.nodes) {
           if (!gpu.count(n.id)) order.push_back(n.id);
           gpu[n.id].push_back(n.gpuMs);
+          types[n.id] = n.type;
         }
       }
+      std::fprintf(stderr, "\n");
     } catch (const std::exception& e) {
       std::cerr << e.what() << "\n";
       exitCode = 1;
       return;
     }
-    std::printf("device: %s (%s)\n", session->info().renderer.c_str(), session->info().platform.c_str());
-    std::printf("%-16s %12s %12s %12s\n", "node", "median ms", "min ms", "max ms");
-    double total = 0;
+    const Registry& reg = builtinRegistry();
+    std::printf("%s on %s (%s), %d runs after %d warm-up, median GPU ms per node\n\n", o->graph.c_str(),
+                session->info().renderer.c_str(), session->info().platform.c_str(), o->runs, o->warmup);
+    std::printf("| node | type | samples | median ms | min ms | max ms |\n| --- | --- | --- | ---: | ---: | ---: |\n");
+    double passes = 0, all = 0;
     for (const auto& id : order) {
       auto v = gpu[id];
       std::sort(v.begin(), v.end());
       const double med = v[v.size() / 2];
-      total += med;
-      std::printf("%-16s %12.2f %12.2f %12.2f\n", id.c_str(), med, v.front(), v.back());
+      all += med;
+      const bool pass = reg.find(types[id])->category == NodeCategory::Pass;
+      if (pass) passes += med;
+      std::string s;
+      for (const auto& [k, n] : samples)
+        if (k.rfind(id + ".", 0) == 0 && k.find(".frames") == std::string::npos)
+          s += (s.empty() ? "" : ", ") + k.substr(id.size() + 1) + " " + std::to_string(n);
+      std::printf("| %s | %s | %s | %.1f | %.1f | %.1f |\n", id.c_str(), types[id].c_str(), s.c_str(), med,
+                  v.front(), v.back());
     }
-    std::printf("%-16s %12.2f\n", "total", total);
+    std::printf("| **passes** | FirstHit … Composite | | **%.1f** | | |\n", passes);
+    std::printf("| all | with loading the resources | | %.1f | | |\n", all);
   });
 }
 

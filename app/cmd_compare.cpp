@@ -37,13 +37,14 @@ void addCompareCommand(CLI::App& cli, int& exitCode) {
         exitCode = 1;
         return;
       }
-      std::printf("%-20s %12s %12s %12s %10s\n", "layer", "rmse", "rel_mse", "max_abs", "psnr_db");
+      std::printf("%-20s %12s %12s %12s %10s %12s %12s\n", "layer", "rmse", "rel_mse", "max_abs", "psnr_db",
+                  "mean_a", "mean_b");
       bool fail = false;
       for (const auto& l : c.layers) {
         const bool over = o->variance.empty() && o->maxRmse >= 0 && !(l.rmse <= o->maxRmse);
         fail |= over;
-        std::printf("%-20s %12.6g %12.6g %12.6g %10.2f%s\n", l.layer.c_str(), l.rmse, l.relMse,
-                    l.maxAbs, std::isinf(l.psnr) ? 999.0 : l.psnr, over ? "  FAIL" : "");
+        std::printf("%-20s %12.6g %12.6g %12.6g %10.2f %12.6g %12.6g%s\n", l.layer.c_str(), l.rmse, l.relMse,
+                    l.maxAbs, std::isinf(l.psnr) ? 999.0 : l.psnr, l.meanA, l.meanB, over ? "  FAIL" : "");
       }
       if (!o->variance.empty()) {
         const io::Image v = io::readImage(o->variance);

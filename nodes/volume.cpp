@@ -29,6 +29,51 @@ io::VolumeData makeSphere(glm::ivec3 dims) {
   return v;
 }
 
+// Mirrors the voxel order along the axes marked 1 (data stored head-down, say).
+void flip(io::VolumeData& v, const std::vector<double>& axes) {
+  const glm::ivec3 d = v.dims;
+  std::vector<float> out(v.voxels.size());
+  for (int z = 0; z < d.z; ++z)
+    for (int y = 0; y < d.y; ++y)
+      for (int x = 0; x < d.x; ++x) {
+        const int sx = axes[0] != 0 ? d.x - 1 - x : x, sy = axes[1] != 0 ? d.y - 1 - y : y,
+                  sz = axes[2] != 0 ? d.z - 1 - z : z;
+        out[(size_t(z) * d.y + y) * d.x + x] = v.voxels[(size_t(sz) * d.y + sy) * d.x + sx];
+      }
+  v.voxels = std::move(out);
+}
+
+// Trilinear resampling to new dims over the same box (benchmarks at a chosen size, e.g. 512³).
+io::VolumeData resample(const io::VolumeData& in, const std::vector<double>& dims, int maxDim) {
+  io::checkVolumeDims(in.source + " (resampled)", int64_t(dims[0]), int64_t(dims[1]), int64_t(dims[2]), maxDim);
+  io::VolumeData out;
+  out.dims = glm::ivec3(int(dims[0]), int(dims[1]), int(dims[2]));
+  out.spacing = in.spacing * glm::dvec3(in.dims) / glm::dvec3(out.dims);
+  out.source = in.source;
+  out.voxels.resize(size_t(out.dims.x) * out.dims.y * out.dims.z);
+  auto at = [&](int x, int y, int z) {
+    x = std::clamp(x, 0, in.dims.x - 1);
+    y = std::clamp(y, 0, in.dims.y - 1);
+    z = std::clamp(z, 0, in.dims.z - 1);
+    return double(in.voxels[(size_t(z) * in.dims.y + y) * in.dims.x + x]);
+  };
+  size_t i = 0;
+  for (int z = 0; z < out.dims.z; ++z)
+    for (int y = 0; y < out.dims.y; ++y)
+      for (int x = 0; x < out.dims.x; ++x) {
+        const glm::dvec3 u = (glm::dvec3(x, y, z) + 0.5) / glm::dvec3(out.dims) * glm::dvec3(in.dims) - 0.5;
+        const glm::dvec3 f = glm::floor(u), t = u - f;
+        const int x0 = int(f.x), y0 = int(f.y), z0 = int(f.z);
+        double v = 0;
+        for (int k = 0; k < 8; ++k) {
+          const int dx = k & 1, dy = (k >> 1) & 1, dz = (k >> 2) & 1;
+          v += at(x0 + dx, y0 + dy, z0 + dz) * (dx ? t.x : 1 - t.x) * (dy ? t.y : 1 - t.y) * (dz ? t.z : 1 - t.z);
+        }
+        out.voxels[i++] = float(v);
+      }
+  return out;
+}
+
 class VolumeNode : public NodeImpl {
  public:
   void execute(ExecContext& ctx) override {
@@ -66,6 +111,8 @@ class VolumeNode : public NodeImpl {
         if (p.isSet("spacing")) data.spacing = spacing;
       }
     }
+    if (p.isSet("flip")) flip(data, p.list("flip"));
+    if (p.isSet("resample")) data = resample(data, p.list("resample"), maxDim);
     ctx.setOutput("volume", upload(ctx, data));
   }
 
@@ -162,6 +209,8 @@ NodeDecl volumeDecl() {
       vec3Param("spacing", Value{}, "voxel size (mm) along x, y, z; default: the file's, or 1"),
       intParam("header_bytes", 0, "raw: bytes to skip before the voxels", 0),
       listParam("window", Value{}, "[low, high] raw values mapped to 0 and 1; default: data range"),
+      vec3Param("flip", Value{}, "mirror the voxel order along the axes marked 1, e.g. [0, 0, 1] for head-down slices", 0, 1),
+      vec3Param("resample", Value{}, "resample trilinearly to these dims (e.g. [512, 512, 512] for benchmarks)", 1, 1 << 20),
   };
   d.outputs = {{"volume", PortType::Volume, "the windowed volume in its world box"}};
   d.check = check;

@@ -56,6 +56,8 @@ Comparison compareImages(const Image& a, const Image& b) {
                                                                       : std::numeric_limits<double>::infinity();
           sum += d * d;
           rel += d * d / (vb * vb + 0.01);
+          e.meanA += va;
+          e.meanB += vb;
           e.maxAbs = std::max(e.maxAbs, std::fabs(d));
           if (std::isfinite(vb)) peak = std::max(peak, std::fabs(vb));
           ++n;
@@ -63,6 +65,8 @@ Comparison compareImages(const Image& a, const Image& b) {
     }
     if (n == 0) continue;
     e.rmse = std::sqrt(sum / n);
+    e.meanA /= n;
+    e.meanB /= n;
     e.relMse = rel / n;
     e.psnr = e.rmse > 0 ? 20.0 * std::log10(std::max(peak, 1.0) / e.rmse)
                         : std::numeric_limits<double>::infinity();
