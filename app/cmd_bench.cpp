@@ -22,7 +22,8 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
   auto* cmd = cli.add_subcommand("bench", "Per-node GPU time (timer queries), median of runs");
   cmd->add_option("graph", o->graph, "graph file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--runs", o->runs, "timed runs (default 5)")->check(CLI::Range(1, 1000));
-  cmd->add_option("--warmup", o->warmup, "untimed runs first (default 1)")->check(CLI::Range(0, 100));
+  cmd->add_option("--warmup", o->warmup, "untimed runs first (default 1)")
+      ->check(CLI::Range(0, 100));
   cmd->add_option("--size", o->size, "image size WxH for every Camera");
   cmd->add_option("--set", o->sets, "override a parameter: node.param=value");
   cmd->callback([o, &exitCode] {
@@ -53,7 +54,8 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
         rs.writeOutputs = false;
         const RunReport r = fresh.run(rs);
         samples = r.samples;
-        std::fprintf(stderr, "\r%s run %d/%d", i < o->warmup ? "warm-up" : "timed", i < o->warmup ? i + 1 : i + 1 - o->warmup,
+        std::fprintf(stderr, "\r%s run %d/%d", i < o->warmup ? "warm-up" : "timed",
+                     i < o->warmup ? i + 1 : i + 1 - o->warmup,
                      i < o->warmup ? o->warmup : o->runs);
         if (i < o->warmup) continue;
         for (const auto& n : r.nodes) {
@@ -69,9 +71,12 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
       return;
     }
     const Registry& reg = builtinRegistry();
-    std::printf("%s on %s (%s), %d runs after %d warm-up, median GPU ms per node\n\n", o->graph.c_str(),
-                session->info().renderer.c_str(), session->info().platform.c_str(), o->runs, o->warmup);
-    std::printf("| node | type | samples | median ms | min ms | max ms |\n| --- | --- | --- | ---: | ---: | ---: |\n");
+    std::printf("%s on %s (%s), %d runs after %d warm-up, median GPU ms per node\n\n",
+                o->graph.c_str(), session->info().renderer.c_str(),
+                session->info().platform.c_str(), o->runs, o->warmup);
+    std::printf(
+        "| node | type | samples | median ms | min ms | max ms |\n| --- | --- | --- | ---: | ---: "
+        "| ---: |\n");
     double passes = 0, all = 0;
     for (const auto& id : order) {
       auto v = gpu[id];
@@ -84,8 +89,8 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
       for (const auto& [k, n] : samples)
         if (k.rfind(id + ".", 0) == 0 && k.find(".frames") == std::string::npos)
           s += (s.empty() ? "" : ", ") + k.substr(id.size() + 1) + " " + std::to_string(n);
-      std::printf("| %s | %s | %s | %.1f | %.1f | %.1f |\n", id.c_str(), types[id].c_str(), s.c_str(), med,
-                  v.front(), v.back());
+      std::printf("| %s | %s | %s | %.1f | %.1f | %.1f |\n", id.c_str(), types[id].c_str(),
+                  s.c_str(), med, v.front(), v.back());
     }
     std::printf("| **passes** | FirstHit … Composite | | **%.1f** | | |\n", passes);
     std::printf("| all | with loading the resources | | %.1f | | |\n", all);

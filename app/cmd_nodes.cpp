@@ -8,7 +8,8 @@
 namespace strata::app {
 
 void addNodesCommand(CLI::App& cli, int&) {
-  auto* cmd = cli.add_subcommand("nodes", "Print every node type with its ports and parameters (Markdown)");
+  auto* cmd =
+      cli.add_subcommand("nodes", "Print every node type with its ports and parameters (Markdown)");
   cmd->callback([] {
     for (const auto& d : builtinRegistry().all()) {
       std::printf("## %s\n\n%s\n\n", d.type.c_str(), d.doc.c_str());
@@ -32,7 +33,8 @@ void addNodesCommand(CLI::App& cli, int&) {
         std::printf("\n");
       }
       if (!d.params.empty()) {
-        std::printf("| parameter | type | default | range | doc |\n| --- | --- | --- | --- | --- |\n");
+        std::printf(
+            "| parameter | type | default | range | doc |\n| --- | --- | --- | --- | --- |\n");
         for (const auto& p : d.params) {
           std::string range;
           if (!p.choices.empty())
@@ -40,7 +42,8 @@ void addNodesCommand(CLI::App& cli, int&) {
           else if (std::isfinite(p.min) || std::isfinite(p.max))
             range = "[" + formatValue(p.min) + ", " + formatValue(p.max) + "]";
           std::printf("| `%s` | %s | %s | %s | %s |\n", p.name.c_str(), toString(p.type),
-                      p.required ? "(required)" : formatValue(p.def).c_str(), range.c_str(), p.doc.c_str());
+                      p.required ? "(required)" : formatValue(p.def).c_str(), range.c_str(),
+                      p.doc.c_str());
         }
         std::printf("\n");
       }

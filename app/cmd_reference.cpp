@@ -20,12 +20,14 @@ void addReferenceCommand(CLI::App& cli, int& exitCode) {
     int estimates = 16;
   };
   auto o = std::make_shared<Opts>();
-  auto* cmd = cli.add_subcommand("reference", "Render a statistical golden reference (mean and variance)");
+  auto* cmd =
+      cli.add_subcommand("reference", "Render a statistical golden reference (mean and variance)");
   cmd->add_option("graph", o->graph, "graph file")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->outDir, "folder for the reference files")->required();
   cmd->add_option("--size", o->size, "image size WxH for every Camera");
   cmd->add_option("--seed", o->seed, "first seed (default 1000)");
-  cmd->add_option("--estimates", o->estimates, "independent estimates (default 16)")->check(CLI::Range(2, 100000));
+  cmd->add_option("--estimates", o->estimates, "independent estimates (default 16)")
+      ->check(CLI::Range(2, 100000));
   cmd->callback([o, &exitCode] {
     auto g = loadForRun(o->graph, {{}, o->size});
     if (!g) {
@@ -43,7 +45,8 @@ void addReferenceCommand(CLI::App& cli, int& exitCode) {
     const fs::path scratch = fs::path(o->outDir) / ".estimates";
     fs::create_directories(scratch, ec);
     try {
-      std::map<std::string, std::pair<io::Image, std::vector<double>>> acc;  // file → (mean, sum of squares)
+      std::map<std::string, std::pair<io::Image, std::vector<double>>>
+          acc;  // file → (mean, sum of squares)
       for (int i = 0; i < o->estimates; ++i) {
         Executor exec(session->gpu(), builtinRegistry());
         exec.setGraph(*g);
@@ -85,7 +88,8 @@ void addReferenceCommand(CLI::App& cli, int& exitCode) {
         const fs::path stem = fs::path(file).stem();
         io::writeImage((fs::path(o->outDir) / file).string(), mean);
         io::writeImage((fs::path(o->outDir) / (stem.string() + ".var.exr")).string(), var);
-        std::printf("wrote %s and %s.var.exr\n", (fs::path(o->outDir) / file).c_str(), stem.c_str());
+        std::printf("wrote %s and %s.var.exr\n", (fs::path(o->outDir) / file).c_str(),
+                    stem.c_str());
       }
     } catch (const std::exception& e) {
       std::cerr << e.what() << "\n";

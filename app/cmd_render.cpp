@@ -21,7 +21,8 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
   auto o = std::make_shared<Opts>();
   auto* cmd = cli.add_subcommand("render", "Render graphs (batch) to their Output files");
   cmd->add_option("graphs", o->graphs, "graph files")->required()->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", o->outDir, "folder for relative output paths (created if missing)");
+  cmd->add_option("-o,--output", o->outDir,
+                  "folder for relative output paths (created if missing)");
   cmd->add_option("--set", o->sets, "override a parameter: node.param=value (repeatable)");
   cmd->add_option("--seed", o->seed, "random seed (default 1)");
   cmd->add_option("--size", o->size, "image size WxH for every Camera");
@@ -33,8 +34,8 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
       std::error_code ec;
       std::filesystem::create_directories(o->outDir, ec);
       if (ec || !std::filesystem::is_directory(o->outDir)) {
-        std::cerr << "strata: cannot create output folder '" << o->outDir << "': "
-                  << (ec ? ec.message() : "a file of that name exists") << "\n";
+        std::cerr << "strata: cannot create output folder '" << o->outDir
+                  << "': " << (ec ? ec.message() : "a file of that name exists") << "\n";
         exitCode = 1;
         return;
       }
@@ -78,7 +79,9 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
             }
           }
         }
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
         std::printf("    ok: %zu nodes run", exec.compiled().order.size());
         if (o->frames > 1) std::printf(", %d frames", o->frames);
         if (!exec.compiled().pruned.empty()) {

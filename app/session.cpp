@@ -36,7 +36,8 @@ std::optional<Graph> loadForRun(const std::string& path, const GraphOptions& opt
       std::smatch m;
       if (!std::regex_match(opts.size, m, sizeRe) || std::stoll(m[1]) < 1 || std::stoll(m[2]) < 1 ||
           std::stoll(m[1]) > 16384 || std::stoll(m[2]) > 16384) {
-        diags.error({path, 0, 0}, "", "--size expects WxH (1..16384 each), got '" + opts.size + "'");
+        diags.error({path, 0, 0}, "",
+                    "--size expects WxH (1..16384 each), got '" + opts.size + "'");
       } else {
         for (auto& n : g.nodes)
           if (n.type == "Camera") {
@@ -76,7 +77,8 @@ void printTimings(const RunReport& r) {
   double gpu = 0, cpu = 0;
   for (const auto& n : r.nodes) {
     if (n.executed)
-      std::printf("    %-16s %-18s %10.2f %10.2f\n", n.id.c_str(), n.type.c_str(), n.gpuMs, n.cpuMs);
+      std::printf("    %-16s %-18s %10.2f %10.2f\n", n.id.c_str(), n.type.c_str(), n.gpuMs,
+                  n.cpuMs);
     else
       std::printf("    %-16s %-18s %10s %10s\n", n.id.c_str(), n.type.c_str(), "cached", "-");
     gpu += n.gpuMs;

@@ -54,12 +54,14 @@ NodeDecl ambientOcclusionDecl() {
   d.type = "AmbientOcclusion";
   d.category = NodeCategory::Pass;
   d.stochastic = true;
-  d.doc = "Fraction of hemisphere rays from each hit that never meet a surface of the set again "
-          "within steps × step_length (paper, section 6). Composite multiplies it in.";
+  d.doc =
+      "Fraction of hemisphere rays from each hit that never meet a surface of the set again "
+      "within steps × step_length (paper, section 6). Composite multiplies it in.";
   d.params = {
       intParam("rays", 32, "rays per pixel over the hemisphere", 1, 1 << 16),
       intParam("steps", 10, "steps per ray", 1, 4096),
-      floatParam("step_length", 4.0, "length of one step, in voxels (long steps: the paper's)", 1e-3, 1e4),
+      floatParam("step_length", 4.0, "length of one step, in voxels (long steps: the paper's)",
+                 1e-3, 1e4),
       floatParam("offset", 1.0, "start this many voxels off the surface, along the normal", 0, 100),
   };
   d.inputs = {inputPort("hit", {PortType::Hit}, "FirstHit's G-buffer")};

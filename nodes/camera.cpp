@@ -3,6 +3,7 @@
 
 #include "decl_helpers.h"
 #include "exec/node_impl.h"
+#include "graph/diagnostics.h"
 #include "nodes.h"
 
 namespace strata::nodes {
@@ -17,7 +18,8 @@ class CameraNode : public NodeImpl {
     c->width = int(p.integer("width"));
     c->height = int(p.integer("height"));
     c->fovYDeg = float(p.number("fov"));
-    c->jitter = p.flag("jitter");
+    const std::vector<double> j = p.list("jitter");
+    c->jitter = glm::vec2(float(j[0]), float(j[1]));
     c->target = p.vec3("target");
     const double az = glm::radians(p.number("azimuth"));
     const double el = glm::radians(p.number("elevation"));
@@ -48,9 +50,14 @@ NodeDecl cameraDecl() {
                  1e-4, 1e4),
       floatParam("fov", 30.0, "vertical field of view (degrees)", 0.01, 179),
       vec3Param("target", std::vector<double>{0, 0, 0}, "the point orbited"),
-      boolParam("jitter", false, "move the sample inside the pixel each accumulated frame"),
+      listParam("jitter", std::vector<double>{0.5, 0.5},
+                "sub-pixel sample position [x, y] in [0, 1); 0.5 is the pixel centre", 0, 0.999999),
   };
   d.outputs = {{"camera", PortType::Camera, "the view"}};
+  d.check = [](const NodeSpec& n, const ParamView& p, Diagnostics& diags) {
+    if (p.list("jitter").size() != 2)
+      diags.error(n.param("jitter")->loc, n.id, "'jitter' is [x, y]");
+  };
   d.create = [] { return std::make_unique<CameraNode>(); };
   return d;
 }

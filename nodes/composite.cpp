@@ -55,8 +55,9 @@ class CompositeNode : public NodeImpl {
     if (p.text("background") == "environment") {
       auto env = ctx.required<EnvironmentResource>("environment");
       if (!cam) ctx.fail("background: environment needs the 'camera' input");
-      auto bg = ctx.gpu().shaders().compute("composite_background.comp", environmentDefines(*env), ctx.id());
-      bindCamera(bg->id(), *cam, ctx.run().frame);
+      auto bg = ctx.gpu().shaders().compute("composite_background.comp", environmentDefines(*env),
+                                            ctx.id());
+      bindCamera(bg->id(), *cam);
       bindEnvironment(bg->id(), *env);
       bindStorage(0, *out->texture);
       ctx.gpu().dispatch2D(bg->id(), w, h);
@@ -82,8 +83,9 @@ NodeDecl compositeDecl() {
   NodeDecl d;
   d.type = "Composite";
   d.category = NodeCategory::Pass;
-  d.doc = "Mixes layers in order. add: acc += gain·layer; multiply: acc *= 1 + gain·(layer − 1), "
-          "so gain 1 multiplies by the layer and gain 0 removes it.";
+  d.doc =
+      "Mixes layers in order. add: acc += gain·layer; multiply: acc *= 1 + gain·(layer − 1), "
+      "so gain 1 multiplies by the layer and gain 0 removes it.";
   d.params = {
       enumParam("background", "transparent", {"transparent", "environment"},
                 "what uncovered pixels show: nothing (alpha 0) or the environment"),

@@ -21,18 +21,34 @@ inline ParamDecl boolParam(std::string name, bool def, std::string doc) {
 }
 inline ParamDecl enumParam(std::string name, std::string def, std::vector<std::string> choices,
                            std::string doc) {
-  return {std::move(name), ParamType::Enum, std::move(def), std::move(doc), -kInf, kInf,
-          std::move(choices), 0, false};
+  return {std::move(name),
+          ParamType::Enum,
+          std::move(def),
+          std::move(doc),
+          -kInf,
+          kInf,
+          std::move(choices),
+          0,
+          false};
 }
 inline ParamDecl stringParam(std::string name, Value def, std::string doc) {
-  return {std::move(name), ParamType::String, std::move(def), std::move(doc), -kInf, kInf, {}, 0, false};
+  return {std::move(name),
+          ParamType::String,
+          std::move(def),
+          std::move(doc),
+          -kInf,
+          kInf,
+          {},
+          0,
+          false};
 }
 inline ParamDecl pathParam(std::string name, std::string doc) {
   return {std::move(name), ParamType::Path, Value{}, std::move(doc), -kInf, kInf, {}, 0, false};
 }
 inline ParamDecl colorParam(std::string name, Value def, std::string doc, double min = 0,
                             double max = kInf) {
-  return {std::move(name), ParamType::Color, std::move(def), std::move(doc), min, max, {}, 0, false};
+  return {
+      std::move(name), ParamType::Color, std::move(def), std::move(doc), min, max, {}, 0, false};
 }
 inline ParamDecl vec3Param(std::string name, Value def, std::string doc, double min = -kInf,
                            double max = kInf) {
@@ -40,11 +56,27 @@ inline ParamDecl vec3Param(std::string name, Value def, std::string doc, double 
 }
 inline ParamDecl listParam(std::string name, Value def, std::string doc, double min = -kInf,
                            double max = kInf) {
-  return {std::move(name), ParamType::FloatList, std::move(def), std::move(doc), min, max, {}, 0, false};
+  return {std::move(name),
+          ParamType::FloatList,
+          std::move(def),
+          std::move(doc),
+          min,
+          max,
+          {},
+          0,
+          false};
 }
 inline ParamDecl tuplesParam(std::string name, Value def, int size, std::string doc,
                              double min = -kInf, double max = kInf) {
-  return {std::move(name), ParamType::TupleList, std::move(def), std::move(doc), min, max, {}, size, false};
+  return {std::move(name),
+          ParamType::TupleList,
+          std::move(def),
+          std::move(doc),
+          min,
+          max,
+          {},
+          size,
+          false};
 }
 inline ParamDecl required(ParamDecl p) {
   p.required = true;

@@ -41,11 +41,13 @@ class EnvironmentNode : public NodeImpl {
           // Non-finite or negative radiance would poison every estimate that sees it.
           rgba[i * 4 + c] = std::isfinite(v) ? std::max(v, 0.0f) : 0.0f;
         }
-      e->map = std::make_shared<gl::Texture>(gl::Texture::create2D(GL_RGBA32F, img.width, img.height));
+      e->map =
+          std::make_shared<gl::Texture>(gl::Texture::create2D(GL_RGBA32F, img.width, img.height));
       ctx.gpu().countTexture();
       e->map->setFilter(GL_LINEAR, GL_CLAMP_TO_EDGE);
       glTextureParameteri(e->map->id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
-      glTextureSubImage2D(e->map->id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT, rgba.data());
+      glTextureSubImage2D(e->map->id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT,
+                          rgba.data());
     }
     ctx.setOutput("environment", e);
   }
@@ -73,8 +75,10 @@ NodeDecl environmentDecl() {
       floatParam("rotate", 0.0, "rotation about the vertical axis (degrees)", -3600, 3600),
       colorParam("color", 1.0, "uniform: radiance"),
       colorParam("zenith", std::vector<double>{0.45, 0.6, 0.9}, "gradient: radiance straight up"),
-      colorParam("horizon", std::vector<double>{1.0, 0.95, 0.9}, "gradient: radiance at the horizon"),
-      colorParam("ground", std::vector<double>{0.25, 0.22, 0.2}, "gradient: radiance straight down"),
+      colorParam("horizon", std::vector<double>{1.0, 0.95, 0.9},
+                 "gradient: radiance at the horizon"),
+      colorParam("ground", std::vector<double>{0.25, 0.22, 0.2},
+                 "gradient: radiance straight down"),
   };
   d.outputs = {{"environment", PortType::Environment, "the light"}};
   d.check = check;

@@ -7,8 +7,9 @@ namespace strata::nodes {
 NodeDecl fastScatterDecl() {
   NodeDecl d = scatterFamilyDecl(ScatterMode::Fast);
   d.type = "FastScatter";
-  d.doc = "Scatter's first leg to surface 'to'; instead of tracing the way out, the attenuation "
-          "gathered so far is squared and the environment read in the mirrored direction.";
+  d.doc =
+      "Scatter's first leg to surface 'to'; instead of tracing the way out, the attenuation "
+      "gathered so far is squared and the environment read in the mirrored direction.";
   return d;
 }
 

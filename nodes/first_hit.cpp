@@ -21,11 +21,13 @@ class FirstHitNode : public NodeImpl {
     hit->camera = cam;
     hit->surfaces = surf;
     for (float iso : surf->iso) {
-      const double raw = surf->units == SurfacesResource::Units::Raw ? iso : vol->windowLo + iso * (vol->windowHi - vol->windowLo);
+      const double raw = surf->units == SurfacesResource::Units::Raw
+                             ? iso
+                             : vol->windowLo + iso * (vol->windowHi - vol->windowLo);
       if (surf->units == SurfacesResource::Units::Raw && (raw < vol->dataMin || raw > vol->dataMax))
         ctx.fail("isovalue " + formatValue(double(iso)) + " is outside the data range [" +
-                 formatValue(vol->dataMin) + ", " + formatValue(vol->dataMax) + "] of " + vol->source +
-                 " (Surfaces takes raw values unless units: normalized)");
+                 formatValue(vol->dataMin) + ", " + formatValue(vol->dataMax) + "] of " +
+                 vol->source + " (Surfaces takes raw values unless units: normalized)");
       hit->isoNormalized.push_back(float(vol->normalize(raw)));
     }
     const int w = cam->width, h = cam->height;
@@ -38,7 +40,7 @@ class FirstHitNode : public NodeImpl {
     const gl::Defines defines{{"NUM_SURFACES", std::to_string(surf->count())}};
     auto program = ctx.gpu().shaders().compute("first_hit.comp", defines, ctx.id());
     const GLuint prog = program->id();
-    bindCamera(prog, *cam, ctx.run().frame);
+    bindCamera(prog, *cam);
     bindVolume(prog, *vol);
     gl::setUniformArray(prog, "uIso", hit->isoNormalized);
     gl::setUniform(prog, "uStep", float(p.number("step")) * vol->minVoxelWorld());
@@ -76,8 +78,9 @@ NodeDecl firstHitDecl() {
   NodeDecl d;
   d.type = "FirstHit";
   d.category = NodeCategory::Pass;
-  d.doc = "Marches camera rays to the first isosurface; refines the crossing; writes position, "
-          "depth, normal (central differences) and a hit mask.";
+  d.doc =
+      "Marches camera rays to the first isosurface; refines the crossing; writes position, "
+      "depth, normal (central differences) and a hit mask.";
   d.params = {
       floatParam("step", 0.5, "march step, in voxels (of the finest axis)", 1e-3, 64),
       intParam("refine", 8, "bisection steps on the crossing (then one secant step)", 0, 40),

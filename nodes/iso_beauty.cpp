@@ -80,8 +80,9 @@ NodeDecl isoBeautyDecl() {
   d.type = "IsoBeauty";
   d.category = NodeCategory::Pass;
   d.stochastic = true;
-  d.doc = "Beauty pass of the first surface: diffuse and specular Phong lobes lit by the "
-          "environment, each with its own sample count (paper, section 6).";
+  d.doc =
+      "Beauty pass of the first surface: diffuse and specular Phong lobes lit by the "
+      "environment, each with its own sample count (paper, section 6).";
   d.params = {
       intParam("diffuse_samples", 8, "environment samples for the diffuse lobe", 1, 1 << 16),
       intParam("specular_samples", 16, "environment samples for the specular lobe", 1, 1 << 16),

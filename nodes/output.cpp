@@ -41,10 +41,13 @@ std::string defaultLayerName(PortType type, const std::string& node, const std::
 
 std::vector<std::string> channelSuffixes(PortType type) {
   switch (type) {
-    case PortType::Depth: return {"Z"};
+    case PortType::Depth:
+      return {"Z"};
     case PortType::Normal:
-    case PortType::Position: return {"X", "Y", "Z"};
-    default: return {"R", "G", "B"};
+    case PortType::Position:
+      return {"X", "Y", "Z"};
+    default:
+      return {"R", "G", "B"};
   }
 }
 
@@ -75,10 +78,17 @@ io::Image toPng(const std::vector<float>& px, int w, int h, float scale, PortTyp
       float out;
       switch (type) {
         case PortType::Normal:
-        case PortType::Position: out = a > 0 ? std::clamp(0.5f + 0.5f * v, 0.0f, 1.0f) : 0.0f; break;
-        case PortType::Depth: out = a > 0 && hi > lo ? 1.0f - (px[i * 4] - lo) / (hi - lo) : 0.0f; break;
-        case PortType::Scalar: out = toSrgb(v); break;
-        default: out = toSrgb(v * scale);
+        case PortType::Position:
+          out = a > 0 ? std::clamp(0.5f + 0.5f * v, 0.0f, 1.0f) : 0.0f;
+          break;
+        case PortType::Depth:
+          out = a > 0 && hi > lo ? 1.0f - (px[i * 4] - lo) / (hi - lo) : 0.0f;
+          break;
+        case PortType::Scalar:
+          out = toSrgb(v);
+          break;
+        default:
+          out = toSrgb(v * scale);
       }
       png.pixels[i * 4 + c] = std::isfinite(out) ? out : 0.0f;
     }
@@ -116,7 +126,8 @@ class OutputNode : public NodeImpl {
     for (size_t i = 0; i < names.size(); ++i) {
       const auto& l = ctx.inputs("layers")[i];
       if (l.attrs.isSet("name")) continue;
-      if (std::count(names.begin(), names.end(), names[i]) > 1 || names[i] == "R" || names[i] == "A")
+      if (std::count(names.begin(), names.end(), names[i]) > 1 || names[i] == "R" ||
+          names[i] == "A")
         names[i] = sanitize(l.sourceNode + "_" + l.sourcePort);
     }
     size_t index = 0;
@@ -128,7 +139,8 @@ class OutputNode : public NodeImpl {
         ctx.fail("layer '" + l.sourceNode + "." + l.sourcePort + "' is not the image's size");
       const auto suffixes = channelSuffixes(l.type);
       // Half for colour; float where precision matters (depth, positions, normals).
-      const bool wantFloat = l.type == PortType::Depth || l.type == PortType::Position || l.type == PortType::Normal;
+      const bool wantFloat =
+          l.type == PortType::Depth || l.type == PortType::Position || l.type == PortType::Normal;
       for (const auto& s : suffixes) {
         exr.channels.push_back(name + "." + s);
         exr.floatChannel.push_back(wantFloat);
@@ -207,8 +219,9 @@ NodeDecl outputDecl() {
   NodeDecl d;
   d.type = "Output";
   d.category = NodeCategory::Output;
-  d.doc = "Writes the composite and any further layers to one multi-layer EXR, and an sRGB PNG. "
-          "Relative paths go to the render's output folder (-o), else beside the graph.";
+  d.doc =
+      "Writes the composite and any further layers to one multi-layer EXR, and an sRGB PNG. "
+      "Relative paths go to the render's output folder (-o), else beside the graph.";
   d.params = {
       pathParam("path", "multi-layer EXR file"),
       pathParam("png", "8-bit sRGB PNG of the composite"),
@@ -217,7 +230,9 @@ NodeDecl outputDecl() {
   };
   d.inputs = {
       inputPort("image", {PortType::Color}, "the beauty (bare R, G, B, A)"),
-      multiInput("layers", {PortType::Color, PortType::Scalar, PortType::Depth, PortType::Normal, PortType::Position},
+      multiInput("layers",
+                 {PortType::Color, PortType::Scalar, PortType::Depth, PortType::Normal,
+                  PortType::Position},
                  "extra EXR layers",
                  {stringParam("name", Value{}, "EXR layer name (default: the port's)")}),
   };

@@ -106,7 +106,8 @@ class ScatterNode : public NodeImpl {
 
 void check(ScatterMode mode, const NodeSpec& n, const ParamView& p, Diagnostics& diags) {
   if (mode != ScatterMode::Transmission && p.integer("to") == p.integer("from"))
-    diags.error(n.loc, n.id, "'to' must name another surface than 'from' (the layer lies between two)");
+    diags.error(n.loc, n.id,
+                "'to' must name another surface than 'from' (the layer lies between two)");
 }
 
 // The surface set this pass reads, through hit → FirstHit → surfaces.
@@ -120,13 +121,15 @@ void checkSurfaceCount(ScatterMode mode, const NodeSpec& n, const ParamView& p,
   const size_t count = std::holds_alternative<std::vector<double>>(iso->value)
                            ? std::get<std::vector<double>>(iso->value).size()
                            : 1;
-  const int64_t need = std::max(p.integer("from"), mode == ScatterMode::Transmission ? 0 : p.integer("to")) + 1;
+  const int64_t need =
+      std::max(p.integer("from"), mode == ScatterMode::Transmission ? 0 : p.integer("to")) + 1;
   if (need > int64_t(count))
-    diags.error(n.loc, n.id,
-                "needs " + std::to_string(need) + " surfaces (from: " + std::to_string(p.integer("from")) +
-                    (mode == ScatterMode::Transmission ? "" : ", to: " + std::to_string(p.integer("to"))) +
-                    "), but '" + surfaces->id + "' has " + std::to_string(count) +
-                    ": add an isovalue, or lower 'to'");
+    diags.error(
+        n.loc, n.id,
+        "needs " + std::to_string(need) + " surfaces (from: " + std::to_string(p.integer("from")) +
+            (mode == ScatterMode::Transmission ? "" : ", to: " + std::to_string(p.integer("to"))) +
+            "), but '" + surfaces->id + "' has " + std::to_string(count) +
+            ": add an isovalue, or lower 'to'");
 }
 
 }  // namespace
@@ -137,7 +140,8 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
   d.stochastic = true;
   d.params = {
       intParam("primary", 4, "transmitted rays per pixel (lobe samples)", 1, 1 << 16),
-      intParam("from", 0, "the surface the layer starts on (pixels whose first hit is another show 0)", 0, 7),
+      intParam("from", 0,
+               "the surface the layer starts on (pixels whose first hit is another show 0)", 0, 7),
       floatParam("step", 1.0, "march step, in voxels", 1e-3, 64),
   };
   if (mode != ScatterMode::Transmission) {
@@ -147,8 +151,9 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
                                  "attenuation, or nothing"));
   }
   if (mode == ScatterMode::Full)
-    d.params.insert(d.params.begin() + 1,
-                    intParam("secondary", 4, "rays per primary from the second surface", 1, 1 << 16));
+    d.params.insert(
+        d.params.begin() + 1,
+        intParam("secondary", 4, "rays per primary from the second surface", 1, 1 << 16));
   d.inputs = {
       inputPort("hit", {PortType::Hit}, "FirstHit's G-buffer"),
       inputPort("environment", {PortType::Environment}, "the light"),
@@ -157,10 +162,11 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
   const std::string out = mode == ScatterMode::Transmission ? "transmission" : "scatter";
   d.outputs = {{out, PortType::Color, "the layer"},
                {"attenuation", PortType::Scalar, "mean transmittance of the first leg"}};
-  d.check = [mode](const NodeSpec& n, const ParamView& p, Diagnostics& diags) { check(mode, n, p, diags); };
-  d.checkLinks = [mode](const NodeSpec& n, const ParamView& p, const NodeDecl::Upstream& up, Diagnostics& diags) {
-    checkSurfaceCount(mode, n, p, up, diags);
+  d.check = [mode](const NodeSpec& n, const ParamView& p, Diagnostics& diags) {
+    check(mode, n, p, diags);
   };
+  d.checkLinks = [mode](const NodeSpec& n, const ParamView& p, const NodeDecl::Upstream& up,
+                        Diagnostics& diags) { checkSurfaceCount(mode, n, p, up, diags); };
   d.create = [mode] { return std::make_unique<ScatterNode>(mode); };
   return d;
 }

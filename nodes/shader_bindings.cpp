@@ -8,20 +8,14 @@ namespace strata::nodes {
 
 using gl::setUniform;
 
-void bindCamera(GLuint p, const CameraResource& c, int frame) {
+void bindCamera(GLuint p, const CameraResource& c) {
   glProgramUniform2i(p, glGetUniformLocation(p, "uImageSize"), c.width, c.height);
   setUniform(p, "uCamPos", c.position.x, c.position.y, c.position.z);
   setUniform(p, "uCamForward", c.forward.x, c.forward.y, c.forward.z);
   setUniform(p, "uCamRight", c.right.x, c.right.y, c.right.z);
   setUniform(p, "uCamUp", c.up.x, c.up.y, c.up.z);
   setUniform(p, "uTanHalfFov", static_cast<float>(std::tan(glm::radians(c.fovYDeg) * 0.5)));
-  // Frame 0 samples pixel centres; later frames walk the R2 sequence over the pixel.
-  float jx = 0.5f, jy = 0.5f;
-  if (c.jitter && frame > 0) {
-    jx = static_cast<float>(std::fmod(0.5 + frame * 0.7548776662466927, 1.0));
-    jy = static_cast<float>(std::fmod(0.5 + frame * 0.5698402909980532, 1.0));
-  }
-  setUniform(p, "uPixelJitter", jx, jy);
+  setUniform(p, "uPixelJitter", c.jitter.x, c.jitter.y);
 }
 
 void bindVolume(GLuint p, const VolumeResource& v) {
@@ -55,7 +49,9 @@ void bindEnvironment(GLuint p, const EnvironmentResource& e) {
   }
 }
 
-gl::Defines randomDefines() { return {{"RANDOM_SIZE", std::to_string(GpuServices::kRandomSize)}}; }
+gl::Defines randomDefines() {
+  return {{"RANDOM_SIZE", std::to_string(GpuServices::kRandomSize)}};
+}
 
 void bindRandom(GLuint p, GpuServices& gpu, uint32_t seed, int frame) {
   glBindTextureUnit(kUnitRandom, gpu.randomVectors(seed).id());
@@ -65,7 +61,9 @@ void bindRandom(GLuint p, GpuServices& gpu, uint32_t seed, int frame) {
   glProgramUniform1ui(p, glGetUniformLocation(p, "uRandomSeed"), mixed);
 }
 
-void bindImageTexture(int unit, const gl::Texture& t) { glBindTextureUnit(unit, t.id()); }
+void bindImageTexture(int unit, const gl::Texture& t) {
+  glBindTextureUnit(unit, t.id());
+}
 
 void bindStorage(int unit, const gl::Texture& t) {
   glBindImageTexture(unit, t.id(), 0, GL_FALSE, 0, GL_READ_WRITE, t.format());

@@ -12,13 +12,13 @@ constexpr int kUnitEnvironment = 9;
 constexpr int kUnitRandom = 10;
 constexpr int kUnitTransfer = 11;
 
-void bindCamera(GLuint program, const CameraResource& cam, int frame);
+void bindCamera(GLuint program, const CameraResource& cam);
 void bindVolume(GLuint program, const VolumeResource& vol);
 gl::Defines environmentDefines(const EnvironmentResource& env);
 void bindEnvironment(GLuint program, const EnvironmentResource& env);
 gl::Defines randomDefines();
 void bindRandom(GLuint program, GpuServices& gpu, uint32_t seed, int frame);
 void bindImageTexture(int unit, const gl::Texture& t);  // sampler read, nearest
-void bindStorage(int unit, const gl::Texture& t);        // image load/store
+void bindStorage(int unit, const gl::Texture& t);       // image load/store
 
 }  // namespace strata::nodes

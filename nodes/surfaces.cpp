@@ -64,8 +64,9 @@ NodeDecl surfacesDecl() {
   NodeDecl d;
   d.type = "Surfaces";
   d.category = NodeCategory::Resource;
-  d.doc = "Isosurfaces, first to last, with the Phong material of each. A list with one value "
-          "applies to every surface.";
+  d.doc =
+      "Isosurfaces, first to last, with the Phong material of each. A list with one value "
+      "applies to every surface.";
   d.params = {
       required(listParam("iso", Value{}, "isovalues, in raw data units (see 'units')")),
       enumParam("units", "raw", {"raw", "normalized"},

@@ -45,7 +45,8 @@ void flip(io::VolumeData& v, const std::vector<double>& axes) {
 
 // Trilinear resampling to new dims over the same box (benchmarks at a chosen size, e.g. 512³).
 io::VolumeData resample(const io::VolumeData& in, const std::vector<double>& dims, int maxDim) {
-  io::checkVolumeDims(in.source + " (resampled)", int64_t(dims[0]), int64_t(dims[1]), int64_t(dims[2]), maxDim);
+  io::checkVolumeDims(in.source + " (resampled)", int64_t(dims[0]), int64_t(dims[1]),
+                      int64_t(dims[2]), maxDim);
   io::VolumeData out;
   out.dims = glm::ivec3(int(dims[0]), int(dims[1]), int(dims[2]));
   out.spacing = in.spacing * glm::dvec3(in.dims) / glm::dvec3(out.dims);
@@ -61,13 +62,15 @@ io::VolumeData resample(const io::VolumeData& in, const std::vector<double>& dim
   for (int z = 0; z < out.dims.z; ++z)
     for (int y = 0; y < out.dims.y; ++y)
       for (int x = 0; x < out.dims.x; ++x) {
-        const glm::dvec3 u = (glm::dvec3(x, y, z) + 0.5) / glm::dvec3(out.dims) * glm::dvec3(in.dims) - 0.5;
+        const glm::dvec3 u =
+            (glm::dvec3(x, y, z) + 0.5) / glm::dvec3(out.dims) * glm::dvec3(in.dims) - 0.5;
         const glm::dvec3 f = glm::floor(u), t = u - f;
         const int x0 = int(f.x), y0 = int(f.y), z0 = int(f.z);
         double v = 0;
         for (int k = 0; k < 8; ++k) {
           const int dx = k & 1, dy = (k >> 1) & 1, dz = (k >> 2) & 1;
-          v += at(x0 + dx, y0 + dy, z0 + dz) * (dx ? t.x : 1 - t.x) * (dy ? t.y : 1 - t.y) * (dz ? t.z : 1 - t.z);
+          v += at(x0 + dx, y0 + dy, z0 + dz) * (dx ? t.x : 1 - t.x) * (dy ? t.y : 1 - t.y) *
+               (dz ? t.z : 1 - t.z);
         }
         out.voxels[i++] = float(v);
       }
@@ -84,7 +87,8 @@ class VolumeNode : public NodeImpl {
     glm::dvec3 spacing(1.0);
     if (p.isSet("spacing")) spacing = glm::dvec3(p.vec3("spacing"));
     if (shape == "sphere") {
-      const std::vector<double> d = p.isSet("dims") ? p.list("dims") : std::vector<double>{64, 64, 64};
+      const std::vector<double> d =
+          p.isSet("dims") ? p.list("dims") : std::vector<double>{64, 64, 64};
       io::checkVolumeDims("procedural sphere", int64_t(d[0]), int64_t(d[1]), int64_t(d[2]), maxDim);
       data = makeSphere(glm::ivec3(int(d[0]), int(d[1]), int(d[2])));
       data.spacing = spacing;
@@ -92,7 +96,8 @@ class VolumeNode : public NodeImpl {
       const std::string path = ctx.resolveInputPath(p.text("path"));
       if (p.isSet("dims") || io::isRawPath(path)) {
         if (!p.isSet("dims"))
-          ctx.fail(path + ": a raw volume needs 'dims: [x, y, z]' (and 'voxel', 'endian', 'spacing')");
+          ctx.fail(path +
+                   ": a raw volume needs 'dims: [x, y, z]' (and 'voxel', 'endian', 'spacing')");
         io::RawVolumeSpec spec;
         spec.path = path;
         const std::vector<double> d = p.list("dims");
@@ -148,7 +153,8 @@ class VolumeNode : public NodeImpl {
       x = std::isnan(x) ? 0.0 : std::clamp((x - lo) * scale, 0.0, 1.0);
       texels[i] = static_cast<uint16_t>(std::lround(x * 65535.0));
     }
-    v->texture = std::make_shared<gl::Texture>(gl::Texture::create3D(GL_R16, d.dims.x, d.dims.y, d.dims.z));
+    v->texture =
+        std::make_shared<gl::Texture>(gl::Texture::create3D(GL_R16, d.dims.x, d.dims.y, d.dims.z));
     ctx.gpu().countTexture();
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTextureSubImage3D(v->texture->id(), 0, 0, 0, 0, d.dims.x, d.dims.y, d.dims.z, GL_RED,
@@ -164,8 +170,9 @@ class VolumeNode : public NodeImpl {
 void check(const NodeSpec& n, const ParamView& p, Diagnostics& diags) {
   const bool procedural = p.text("procedural") != "none";
   if (!procedural && !p.isSet("path"))
-    diags.error(n.loc, n.id, "Volume needs 'path' (a .nii/.nii.gz/.nrrd/.nhdr/.mha/.mhd or raw file) "
-                             "or 'procedural: sphere'");
+    diags.error(n.loc, n.id,
+                "Volume needs 'path' (a .nii/.nii.gz/.nrrd/.nhdr/.mha/.mhd or raw file) "
+                "or 'procedural: sphere'");
   if (p.isSet("dims")) {
     const std::vector<double> d = p.list("dims");
     for (int i = 0; i < 3; ++i) {
@@ -197,8 +204,9 @@ NodeDecl volumeDecl() {
   NodeDecl d;
   d.type = "Volume";
   d.category = NodeCategory::Resource;
-  d.doc = "A scalar volume: NIfTI, NRRD, MetaImage or raw (plain or gzip), or a procedural test "
-          "field. Windowed to [0, 1] and placed in a box whose longest side is 1 world unit.";
+  d.doc =
+      "A scalar volume: NIfTI, NRRD, MetaImage or raw (plain or gzip), or a procedural test "
+      "field. Windowed to [0, 1] and placed in a box whose longest side is 1 world unit.";
   d.params = {
       pathParam("path", "volume file, relative to the graph file"),
       enumParam("procedural", "none", {"none", "sphere"},
@@ -209,8 +217,13 @@ NodeDecl volumeDecl() {
       vec3Param("spacing", Value{}, "voxel size (mm) along x, y, z; default: the file's, or 1"),
       intParam("header_bytes", 0, "raw: bytes to skip before the voxels", 0),
       listParam("window", Value{}, "[low, high] raw values mapped to 0 and 1; default: data range"),
-      vec3Param("flip", Value{}, "mirror the voxel order along the axes marked 1, e.g. [0, 0, 1] for head-down slices", 0, 1),
-      vec3Param("resample", Value{}, "resample trilinearly to these dims (e.g. [512, 512, 512] for benchmarks)", 1, 1 << 20),
+      vec3Param(
+          "flip", Value{},
+          "mirror the voxel order along the axes marked 1, e.g. [0, 0, 1] for head-down slices", 0,
+          1),
+      vec3Param("resample", Value{},
+                "resample trilinearly to these dims (e.g. [512, 512, 512] for benchmarks)", 1,
+                1 << 20),
   };
   d.outputs = {{"volume", PortType::Volume, "the windowed volume in its world box"}};
   d.check = check;

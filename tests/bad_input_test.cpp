@@ -15,21 +15,26 @@ namespace {
 // A working graph around one Volume node; `volume` replaces its parameters.
 std::string withVolume(const std::string& volume, const std::string& env = "kind: uniform") {
   return "strata: 1\nname: bad\nnodes:\n"
-         "  vol: {type: Volume, " + volume + "}\n"
-         "  sky: {type: Environment, " + env + "}\n"
+         "  vol: {type: Volume, " +
+         volume +
+         "}\n"
+         "  sky: {type: Environment, " +
+         env +
+         "}\n"
          "  cam: {type: Camera, width: 16, height: 16}\n"
          "  surf: {type: Surfaces, iso: [0.5]}\n"
          "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
-         "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 1, specular_samples: 1}\n"
+         "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 1, "
+         "specular_samples: 1}\n"
          "  comp: {type: Composite, layers: [beauty.diffuse]}\n"
          "  out: {type: Output, image: comp, path: o.exr, png: o.png}\n";
 }
 
 struct Case {
   std::string name;
-  std::string graph;                                      // graph text
-  std::function<void(const test::TempDir&)> prepare;     // fixture files
-  std::vector<std::string> expect;                        // substrings of the error
+  std::string graph;                                  // graph text
+  std::function<void(const test::TempDir&)> prepare;  // fixture files
+  std::vector<std::string> expect;                    // substrings of the error
   std::string outDir = "out";
 };
 
@@ -39,28 +44,48 @@ void writeBytes(const std::string& path, size_t n) {
 
 std::vector<Case> cases() {
   std::vector<Case> c;
-  c.push_back({"malformed_yaml", "strata: 1\nnodes:\n  a: {type: Camera\n", nullptr, {"g.yaml:", "malformed YAML"}});
-  c.push_back({"unknown_type", withVolume("procedural: sphere") + "  x: {type: IsoBeuty}\n", nullptr,
+  c.push_back({"malformed_yaml",
+               "strata: 1\nnodes:\n  a: {type: Camera\n",
+               nullptr,
+               {"g.yaml:", "malformed YAML"}});
+  c.push_back({"unknown_type",
+               withVolume("procedural: sphere") + "  x: {type: IsoBeuty}\n",
+               nullptr,
                {"g.yaml:12:", "node 'x'", "did you mean 'IsoBeauty'"}});
-  c.push_back({"unknown_param", withVolume("procedural: sphere, dimz: [4, 4, 4]"), nullptr,
+  c.push_back({"unknown_param",
+               withVolume("procedural: sphere, dimz: [4, 4, 4]"),
+               nullptr,
                {"g.yaml:4:", "node 'vol'", "no parameter or input 'dimz'", "did you mean 'dims'"}});
   std::string port = withVolume("procedural: sphere");
   port.replace(port.find("beauty.diffuse"), 14, "beauty.difuse");
-  c.push_back({"unknown_port", port, nullptr, {"node 'comp'", "no output 'difuse'", "did you mean 'diffuse'"}});
+  c.push_back({"unknown_port",
+               port,
+               nullptr,
+               {"node 'comp'", "no output 'difuse'", "did you mean 'diffuse'"}});
   std::string wrongType = withVolume("procedural: sphere");
   wrongType.replace(wrongType.find("volume: vol"), 11, "volume: cam");
-  c.push_back({"wrong_port_type", wrongType, nullptr, {"node 'hit'", "expects Volume, but 'cam' is Camera"}});
+  c.push_back({"wrong_port_type",
+               wrongType,
+               nullptr,
+               {"node 'hit'", "expects Volume, but 'cam' is Camera"}});
   std::string cycle = withVolume("procedural: sphere");
   cycle.replace(cycle.find("layers: [beauty.diffuse]"), 24, "layers: [beauty.diffuse, comp2]");
   cycle += "  comp2: {type: Composite, layers: [comp]}\n";
   c.push_back({"cycle", cycle, nullptr, {"cycle: comp -> comp2 -> comp"}});
-  c.push_back({"missing_volume", withVolume("path: nowhere.nii.gz"), nullptr, {"nowhere.nii.gz", "not found"}});
-  c.push_back({"missing_environment", withVolume("procedural: sphere", "path: nowhere.exr"), nullptr,
+  c.push_back({"missing_volume",
+               withVolume("path: nowhere.nii.gz"),
+               nullptr,
+               {"nowhere.nii.gz", "not found"}});
+  c.push_back({"missing_environment",
+               withVolume("procedural: sphere", "path: nowhere.exr"),
+               nullptr,
                {"nowhere.exr", "not found"}});
-  c.push_back({"truncated_raw", withVolume("path: v.raw, dims: [8, 8, 8], voxel: uint16"),
+  c.push_back({"truncated_raw",
+               withVolume("path: v.raw, dims: [8, 8, 8], voxel: uint16"),
                [](const test::TempDir& d) { writeBytes(d.file("v.raw"), 1000); },
                {"v.raw", "file has 1000 bytes", "needs 1024", "truncated"}});
-  c.push_back({"truncated_gzip", withVolume("path: v.raw.gz, dims: [8, 8, 8]"),
+  c.push_back({"truncated_gzip",
+               withVolume("path: v.raw.gz, dims: [8, 8, 8]"),
                [](const test::TempDir& d) {
                  gzFile gz = gzopen(d.file("v.raw.gz").c_str(), "wb");
                  std::string data(300, 'x');
@@ -68,32 +93,46 @@ std::vector<Case> cases() {
                  gzclose(gz);
                },
                {"v.raw.gz", "truncated"}});
-  c.push_back({"header_dims_mismatch", withVolume("path: v.nhdr"),
+  c.push_back({"header_dims_mismatch",
+               withVolume("path: v.nhdr"),
                [](const test::TempDir& d) {
                  test::writeText(d.file("v.nhdr"),
-                                 "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 8 8 8\nencoding: raw\ndata file: v.bin\n");
+                                 "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 8 8 8\nencoding: "
+                                 "raw\ndata file: v.bin\n");
                  writeBytes(d.file("v.bin"), 100);
                },
                {"v.nhdr", "cannot read volume"}});
-  c.push_back({"dims_overflow", withVolume("path: v.raw, dims: [4000000000, 4000000000, 4000000000]"),
-               [](const test::TempDir& d) { writeBytes(d.file("v.raw"), 10); }, {"node 'vol'", "dims", "exceed"}});
-  c.push_back({"dims_over_gl_limit", withVolume("path: v.raw, dims: [100000, 2, 2]"),
+  c.push_back({"dims_overflow",
+               withVolume("path: v.raw, dims: [4000000000, 4000000000, 4000000000]"),
+               [](const test::TempDir& d) { writeBytes(d.file("v.raw"), 10); },
+               {"node 'vol'", "dims", "exceed"}});
+  c.push_back({"dims_over_gl_limit",
+               withVolume("path: v.raw, dims: [100000, 2, 2]"),
                [](const test::TempDir& d) { writeBytes(d.file("v.raw"), 10); },
                {"v.raw", "largest 3D texture"}});
-  c.push_back({"unsupported_voxel_type", withVolume("path: v.raw, dims: [2, 2, 2], voxel: complex64"), nullptr,
+  c.push_back({"unsupported_voxel_type",
+               withVolume("path: v.raw, dims: [2, 2, 2], voxel: complex64"),
+               nullptr,
                {"node 'vol'", "no choice 'complex64'", "uint8"}});
-  c.push_back({"unsupported_voxel_type_in_header", withVolume("path: v.nhdr"),
-               [](const test::TempDir& d) {
-                 test::writeText(d.file("v.nhdr"),
-                                 "NRRD0004\ntype: int64\ndimension: 3\nsizes: 2 2 2\nencoding: raw\nendian: little\n"
-                                 "data file: v.bin\n");
-                 writeBytes(d.file("v.bin"), 64);
-               },
-               {"v.nhdr", "unsupported voxel type"}});
+  c.push_back(
+      {"unsupported_voxel_type_in_header",
+       withVolume("path: v.nhdr"),
+       [](const test::TempDir& d) {
+         test::writeText(
+             d.file("v.nhdr"),
+             "NRRD0004\ntype: int64\ndimension: 3\nsizes: 2 2 2\nencoding: raw\nendian: little\n"
+             "data file: v.bin\n");
+         writeBytes(d.file("v.bin"), 64);
+       },
+       {"v.nhdr", "unsupported voxel type"}});
   std::string iso = withVolume("procedural: sphere");
   iso.replace(iso.find("iso: [0.5]"), 10, "iso: [5]");
-  c.push_back({"isovalue_outside_data_range", iso, nullptr, {"node 'hit'", "isovalue 5", "outside the data range"}});
-  Case unwritable{"unwritable_output_dir", withVolume("procedural: sphere"),
+  c.push_back({"isovalue_outside_data_range",
+               iso,
+               nullptr,
+               {"node 'hit'", "isovalue 5", "outside the data range"}});
+  Case unwritable{"unwritable_output_dir",
+                  withVolume("procedural: sphere"),
                   [](const test::TempDir& d) { test::writeText(d.file("afile"), "x"); },
                   {"cannot create output folder"}};
   unwritable.outDir = "afile/sub";
@@ -106,7 +145,9 @@ std::vector<Case> cases() {
 
 class BadInput : public ::testing::TestWithParam<Case> {};
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name;
+}
 
 }  // namespace
 
@@ -117,9 +158,11 @@ TEST_P(BadInput, ClearErrorNonZeroExitNoOutput) {
   if (c.prepare) c.prepare(dir);
   const auto before = dir.listing();
   std::string out;
-  const int rc = test::runStrata("render " + dir.file("g.yaml") + " -o " + dir.file(c.outDir), &out);
+  const int rc =
+      test::runStrata("render " + dir.file("g.yaml") + " -o " + dir.file(c.outDir), &out);
   EXPECT_EQ(rc, 1) << out;  // 1: the graph failed; never a crash (signals give -1)
-  for (const auto& e : c.expect) EXPECT_NE(out.find(e), std::string::npos) << "missing '" << e << "' in:\n" << out;
+  for (const auto& e : c.expect)
+    EXPECT_NE(out.find(e), std::string::npos) << "missing '" << e << "' in:\n" << out;
   if (c.outDir == "out") {
     EXPECT_NE(out.find("0 rendered, 1 failed"), std::string::npos) << out;
   }

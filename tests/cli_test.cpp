@@ -13,7 +13,8 @@ using namespace strata;
 namespace {
 
 std::string sphereGraph(const std::string& name) {
-  std::string y = test::sphereScene("iso: [0.5]", "kind: gradient", 24, test::kTwoLayerComposite, "hit.depth", 4, 4);
+  std::string y = test::sphereScene("iso: [0.5]", "kind: gradient", 24, test::kTwoLayerComposite,
+                                    "hit.depth", 4, 4);
   y.replace(y.find("path: o.exr"), 11, "path: " + name + ".exr, png: " + name + ".png");
   return y;
 }
@@ -61,7 +62,8 @@ TEST(Cli, SetSeedAndSizeApply) {
   EXPECT_EQ(img.height, 10);
   EXPECT_EQ(img.attributes.at("strata:seed"), "5");
   EXPECT_NE(img.attributes.at("strata:samples").find("diffuse_samples=3"), std::string::npos);
-  EXPECT_EQ(test::runStrata("render " + dir.file("a.yaml") + " --set beauty.diffuse_samples=0", &out), 1);
+  EXPECT_EQ(
+      test::runStrata("render " + dir.file("a.yaml") + " --set beauty.diffuse_samples=0", &out), 1);
   EXPECT_NE(out.find("out of range"), std::string::npos) << out;
   EXPECT_EQ(test::runStrata("render " + dir.file("a.yaml") + " --size 20by10", &out), 1);
   EXPECT_NE(out.find("--size expects WxH"), std::string::npos) << out;
@@ -74,8 +76,10 @@ TEST(Cli, ValidateChecksWithoutRendering) {
   EXPECT_EQ(test::runStrata("validate " + dir.file("a.yaml"), &out), 0) << out;
   EXPECT_NE(out.find(": ok"), std::string::npos);
   EXPECT_TRUE(dir.listing() == std::vector<std::string>{"a.yaml"});
-  test::writeText(dir.file("m.yaml"), "strata: 1\nname: m\nnodes:\n  v: {type: Volume, path: nothere.nii}\n"
-                                      "  c: {type: Composite, layers: []}\n  o: {type: Output, image: c, png: x.png}\n");
+  test::writeText(
+      dir.file("m.yaml"),
+      "strata: 1\nname: m\nnodes:\n  v: {type: Volume, path: nothere.nii}\n"
+      "  c: {type: Composite, layers: []}\n  o: {type: Output, image: c, png: x.png}\n");
   EXPECT_EQ(test::runStrata("validate " + dir.file("m.yaml"), &out), 1);
   EXPECT_NE(out.find("file not found"), std::string::npos) << out;
 }
@@ -84,9 +88,19 @@ TEST(Cli, CompareReportsLayersAndExitsByThreshold) {
   test::TempDir dir;
   test::writeText(dir.file("a.yaml"), sphereGraph("a"));
   std::string out;
-  ASSERT_EQ(test::runStrata("render " + dir.file("a.yaml") + " -o " + dir.file("one") + " --seed 1", &out), 0) << out;
-  ASSERT_EQ(test::runStrata("render " + dir.file("a.yaml") + " -o " + dir.file("two") + " --seed 2", &out), 0) << out;
-  EXPECT_EQ(test::runStrata("compare " + dir.file("one/a.exr") + " " + dir.file("one/a.exr") + " --max-rmse 0", &out), 0) << out;
+  ASSERT_EQ(test::runStrata("render " + dir.file("a.yaml") + " -o " + dir.file("one") + " --seed 1",
+                            &out),
+            0)
+      << out;
+  ASSERT_EQ(test::runStrata("render " + dir.file("a.yaml") + " -o " + dir.file("two") + " --seed 2",
+                            &out),
+            0)
+      << out;
+  EXPECT_EQ(
+      test::runStrata(
+          "compare " + dir.file("one/a.exr") + " " + dir.file("one/a.exr") + " --max-rmse 0", &out),
+      0)
+      << out;
   EXPECT_NE(out.find("PASS"), std::string::npos);
   EXPECT_EQ(test::runStrata("compare " + dir.file("two/a.exr") + " " + dir.file("one/a.exr") +
                                 " --max-rmse 1e-9 --diff " + dir.file("d.png"),
@@ -96,14 +110,16 @@ TEST(Cli, CompareReportsLayersAndExitsByThreshold) {
   for (const char* l : {"beauty", "depth", "rmse", "rel_mse", "max_abs", "psnr_db", "FAIL"})
     EXPECT_NE(out.find(l), std::string::npos) << l << "\n" << out;
   EXPECT_TRUE(std::filesystem::exists(dir.file("d.png")));
-  EXPECT_EQ(test::runStrata("compare " + dir.file("nope.exr") + " " + dir.file("one/a.exr"), &out), 2);
+  EXPECT_EQ(test::runStrata("compare " + dir.file("nope.exr") + " " + dir.file("one/a.exr"), &out),
+            2);
   EXPECT_NE(out.find("not found"), std::string::npos);
 }
 
 TEST(Cli, NodesPrintsTheReferenceFromTheDeclarations) {
   std::string out;
   ASSERT_EQ(test::runStrata("nodes", &out), 0);
-  for (const char* t : {"## Volume", "## FirstHit", "## IsoBeauty", "## Composite", "## Output", "diffuse_samples"})
+  for (const char* t :
+       {"## Volume", "## FirstHit", "## IsoBeauty", "## Composite", "## Output", "diffuse_samples"})
     EXPECT_NE(out.find(t), std::string::npos) << t;
 }
 
@@ -119,12 +135,21 @@ TEST(Cli, StatisticalGoldenPassesANewSeedAndCatchesABias) {
   test::TempDir dir;
   const std::string graph = STRATA_SOURCE_DIR "/graphs/sphere.yaml";
   std::string out;
-  ASSERT_EQ(test::runStrata("reference " + graph + " -o " + dir.file("ref") + " --size 32x32 --estimates 16", &out), 0)
+  ASSERT_EQ(
+      test::runStrata(
+          "reference " + graph + " -o " + dir.file("ref") + " --size 32x32 --estimates 16", &out),
+      0)
       << out;
-  ASSERT_EQ(test::runStrata("render " + graph + " -o " + dir.file("ok") + " --size 32x32 --seed 3", &out), 0);
+  ASSERT_EQ(
+      test::runStrata("render " + graph + " -o " + dir.file("ok") + " --size 32x32 --seed 3", &out),
+      0);
   // 10% less diffuse albedo: within the noise of one pixel, plain in the mean z.
-  ASSERT_EQ(test::runStrata("render " + graph + " -o " + dir.file("bad") + " --size 32x32 --seed 3 --set surf.kd=0.72", &out), 0);
-  const std::string ref = dir.file("ref/sphere.exr") + " --variance " + dir.file("ref/sphere.var.exr");
+  ASSERT_EQ(test::runStrata("render " + graph + " -o " + dir.file("bad") +
+                                " --size 32x32 --seed 3 --set surf.kd=0.72",
+                            &out),
+            0);
+  const std::string ref =
+      dir.file("ref/sphere.exr") + " --variance " + dir.file("ref/sphere.var.exr");
   EXPECT_EQ(test::runStrata("compare " + dir.file("ok/sphere.exr") + " " + ref, &out), 0) << out;
   EXPECT_EQ(test::runStrata("compare " + dir.file("bad/sphere.exr") + " " + ref, &out), 1) << out;
   EXPECT_NE(out.find("diffuse"), std::string::npos);

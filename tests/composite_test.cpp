@@ -15,7 +15,8 @@ test::Pixels composite(const std::string& layers, const std::string& extra = "")
   Executor exec(test::gpu(), builtinRegistry());
   const std::string comp = "  comp: {type: Composite, " + extra + "layers: [" + layers + "]}\n";
   exec.setGraph(test::graphFromText(
-      test::sphereScene("iso: [0.5], ks: 0.5", "kind: gradient", 32, comp, "", 4, 4), dir.path().string()));
+      test::sphereScene("iso: [0.5], ks: 0.5", "kind: gradient", 32, comp, "", 4, 4),
+      dir.path().string()));
   RunSettings rs;
   rs.outputDir = dir.path().string();
   exec.run(rs);
@@ -30,8 +31,10 @@ void expectEqual(const test::Pixels& a, const test::Pixels& b) {
 }  // namespace
 
 TEST(Composite, GainZeroEqualsTheLayerRemoved) {
-  expectEqual(composite("beauty.diffuse, {input: beauty.specular, gain: 0}"), composite("beauty.diffuse"));
-  expectEqual(composite("beauty.diffuse, {input: hit.mask, mode: multiply, gain: 0}"), composite("beauty.diffuse"));
+  expectEqual(composite("beauty.diffuse, {input: beauty.specular, gain: 0}"),
+              composite("beauty.diffuse"));
+  expectEqual(composite("beauty.diffuse, {input: hit.mask, mode: multiply, gain: 0}"),
+              composite("beauty.diffuse"));
 }
 
 TEST(Composite, GainTwoDoublesTheLayer) {
@@ -42,7 +45,8 @@ TEST(Composite, GainTwoDoublesTheLayer) {
 }
 
 TEST(Composite, DisabledEqualsAbsent) {
-  expectEqual(composite("beauty.diffuse, {input: beauty.specular, enabled: false}"), composite("beauty.diffuse"));
+  expectEqual(composite("beauty.diffuse, {input: beauty.specular, enabled: false}"),
+              composite("beauty.diffuse"));
 }
 
 TEST(Composite, AddLayersCommute) {
@@ -76,7 +80,8 @@ TEST(Composite, TransparentBackgroundKeepsCoverageInAlpha) {
 }
 
 TEST(Composite, EnvironmentBackgroundFillsUncoveredPixels) {
-  const auto img = composite("beauty.diffuse", "background: environment, environment: sky, camera: cam, ");
+  const auto img =
+      composite("beauty.diffuse", "background: environment, environment: sky, camera: cam, ");
   for (size_t i = 0; i < img.rgba.size(); i += 4) {
     ASSERT_EQ(img.rgba[i + 3], 1.0f);
     ASSERT_GT(img.rgba[i] + img.rgba[i + 1] + img.rgba[i + 2], 0.0f);

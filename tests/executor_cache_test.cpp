@@ -30,7 +30,8 @@ struct Fixture {
 };
 
 std::string scene() {
-  return test::sphereScene("iso: [0.5]", "kind: uniform", 32, test::kTwoLayerComposite, "hit.depth");
+  return test::sphereScene("iso: [0.5]", "kind: uniform", 32, test::kTwoLayerComposite,
+                           "hit.depth");
 }
 
 }  // namespace
@@ -64,7 +65,8 @@ TEST(ExecutorCache, ParameterChangeReRunsTheNodeAndWhatDependsOnIt) {
   f.exec.run(f.rs);
   f.g.find("hit")->setParam("step", 0.25);
   f.exec.setGraph(f.g);
-  EXPECT_EQ(f.executed(f.exec.run(f.rs)), (std::vector<std::string>{"hit", "beauty", "comp", "out"}));
+  EXPECT_EQ(f.executed(f.exec.run(f.rs)),
+            (std::vector<std::string>{"hit", "beauty", "comp", "out"}));
   // The seed reaches only stochastic passes and what reads them.
   f.rs.seed = 99;
   EXPECT_EQ(f.executed(f.exec.run(f.rs)), (std::vector<std::string>{"beauty", "comp", "out"}));
@@ -95,11 +97,13 @@ TEST(ExecutorCache, PrunedNodeCostsNothing) {
     const RunReport r = exec.run(rs);
     for (const auto& n : r.nodes) EXPECT_NE(n.id, "unused");
     EXPECT_EQ(exec.executions("unused"), 0);
-    return std::tuple{fresh.counters().dispatches, fresh.counters().textures, fresh.shaders().compileCount(),
-                      exec.compiled().pruned};
+    return std::tuple{fresh.counters().dispatches, fresh.counters().textures,
+                      fresh.shaders().compileCount(), exec.compiled().pruned};
   };
-  const auto with = cost(test::sphereScene("iso: [0.5]", "kind: uniform", 16, test::kTwoLayerComposite + extra, ""));
-  const auto without = cost(test::sphereScene("iso: [0.5]", "kind: uniform", 16, test::kTwoLayerComposite, ""));
+  const auto with = cost(
+      test::sphereScene("iso: [0.5]", "kind: uniform", 16, test::kTwoLayerComposite + extra, ""));
+  const auto without =
+      cost(test::sphereScene("iso: [0.5]", "kind: uniform", 16, test::kTwoLayerComposite, ""));
   EXPECT_EQ(std::get<0>(with), std::get<0>(without));
   EXPECT_EQ(std::get<1>(with), std::get<1>(without));
   EXPECT_EQ(std::get<2>(with), std::get<2>(without));

@@ -14,21 +14,29 @@ using namespace strata;
 namespace {
 
 struct Measured {
-  double maxRadialErr = 0, maxPosErr = 0, rmsPosErr = 0, maxNormalDeg = 0, meanNormalDeg = 0, maxDepthErr = 0;
+  double maxRadialErr = 0, maxPosErr = 0, rmsPosErr = 0, maxNormalDeg = 0, meanNormalDeg = 0,
+         maxDepthErr = 0;
   int hits = 0, maskMismatches = 0, grazing = 0;
   double step = 0;
 };
 
-Measured measure(double iso, double stepVoxels, int refine, int size) {
+Measured measure(double iso, double stepVoxels, int refine, int size,
+                 glm::dvec2 jitter = {0.5, 0.5}) {
   test::TempDir dir;
   const std::string yaml =
       "strata: 1\nname: fh\nnodes:\n"
       "  vol: {type: Volume, procedural: sphere, dims: [64, 64, 64]}\n"
-      "  cam: {type: Camera, width: " + std::to_string(size) + ", height: " + std::to_string(size) +
-      ", azimuth: 37, elevation: 23, distance: 1.3, target: [0.01, -0.02, 0.015]}\n"
-      "  surf: {type: Surfaces, iso: [" + std::to_string(iso) + "]}\n"
-      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf, step: " + std::to_string(stepVoxels) +
-      ", refine: " + std::to_string(refine) + "}\n"
+      "  cam: {type: Camera, width: " +
+      std::to_string(size) + ", height: " + std::to_string(size) +
+      ", azimuth: 37, elevation: 23, distance: 1.3, target: [0.01, -0.02, 0.015], jitter: [" +
+      std::to_string(jitter.x) + ", " + std::to_string(jitter.y) +
+      "]}\n"
+      "  surf: {type: Surfaces, iso: [" +
+      std::to_string(iso) +
+      "]}\n"
+      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf, step: " +
+      std::to_string(stepVoxels) + ", refine: " + std::to_string(refine) +
+      "}\n"
       "  out: {type: Output, image: hit.mask, path: o.exr}\n";
   // `image` must be Color: route the mask through a composite.
   std::string y = yaml;
@@ -52,17 +60,21 @@ Measured measure(double iso, double stepVoxels, int refine, int size) {
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
       // The shader's primary ray, in double precision.
-      const double sx = (2.0 * (x + 0.5) / size - 1.0) * tanHalf;
-      const double sy = (1.0 - 2.0 * (y + 0.5) / size) * tanHalf;
+      const double sx = (2.0 * (x + jitter.x) / size - 1.0) * tanHalf;
+      const double sy = (1.0 - 2.0 * (y + jitter.y) / size) * tanHalf;
       const glm::dvec3 o(c.position);
-      const glm::dvec3 d = glm::normalize(glm::dvec3(c.forward) + sx * glm::dvec3(c.right) + sy * glm::dvec3(c.up));
+      const glm::dvec3 d =
+          glm::normalize(glm::dvec3(c.forward) + sx * glm::dvec3(c.right) + sy * glm::dvec3(c.up));
       const double b = -glm::dot(o, d);
       const double disc = b * b - (glm::dot(o, o) - R * R);
       const bool analyticHit = disc > 0;
       const bool measuredHit = pos.at(x, y)[3] >= 0;
       if (analyticHit != measuredHit) {
         // Only rays passing within a quarter voxel of the silhouette may disagree.
-        if (std::fabs(disc) / (2 * R) < 0.25 / 64) ++m.grazing; else ++m.maskMismatches;
+        if (std::fabs(disc) / (2 * R) < 0.25 / 64)
+          ++m.grazing;
+        else
+          ++m.maskMismatches;
         continue;
       }
       if (!analyticHit) continue;
@@ -70,7 +82,8 @@ Measured measure(double iso, double stepVoxels, int refine, int size) {
       const glm::dvec3 p = o + t * d;
       const glm::dvec3 q(pos.at(x, y)[0], pos.at(x, y)[1], pos.at(x, y)[2]);
       const double e = glm::length(p - q);
-      const glm::dvec3 n = glm::normalize(glm::dvec3(nrm.at(x, y)[0], nrm.at(x, y)[1], nrm.at(x, y)[2]));
+      const glm::dvec3 n =
+          glm::normalize(glm::dvec3(nrm.at(x, y)[0], nrm.at(x, y)[1], nrm.at(x, y)[2]));
       const double deg = glm::degrees(std::acos(std::min(1.0, glm::dot(n, glm::normalize(p)))));
       const double z = t * glm::dot(d, glm::dvec3(c.forward));
       // Grazing hits have ill-conditioned positions; judge the well-posed ones.
@@ -92,11 +105,11 @@ Measured measure(double iso, double stepVoxels, int refine, int size) {
 
 TEST(FirstHit, SphereHitsMatchTheClosedForm) {
   const Measured m = measure(0.5, 0.5, 8, 96);
-  std::cout << "FirstHit sphere: step " << m.step << ", max radial error " << m.maxRadialErr
-            << " (" << m.maxRadialErr / m.step << " steps), max position error " << m.maxPosErr << " (rms "
-            << m.rmsPosErr << ") = " << m.maxPosErr / m.step << " steps; normal max " << m.maxNormalDeg
-            << " deg, mean " << m.meanNormalDeg << " deg; depth max error " << m.maxDepthErr << "; "
-            << m.hits << " hits, " << m.grazing << " grazing\n";
+  std::cout << "FirstHit sphere: step " << m.step << ", max radial error " << m.maxRadialErr << " ("
+            << m.maxRadialErr / m.step << " steps), max position error " << m.maxPosErr << " (rms "
+            << m.rmsPosErr << ") = " << m.maxPosErr / m.step << " steps; normal max "
+            << m.maxNormalDeg << " deg, mean " << m.meanNormalDeg << " deg; depth max error "
+            << m.maxDepthErr << "; " << m.hits << " hits, " << m.grazing << " grazing\n";
   ASSERT_GT(m.hits, 1500);
   EXPECT_EQ(m.maskMismatches, 0);
   // What remains is the trilinear reconstruction of the field (|x| is not trilinear), not the
@@ -125,4 +138,13 @@ TEST(FirstHit, SmallAndLargeSpheres) {
     EXPECT_LT(m.maxRadialErr, 0.1 * m.step) << iso;
     EXPECT_LT(m.maxNormalDeg, 3.0) << iso;
   }
+}
+
+TEST(FirstHit, SubPixelJitterMovesTheSample) {
+  // The closed form follows the jittered rays: if the shader ignored the offset, positions
+  // would be off by a fraction of a pixel (about 0.005 world units here), far above the bound.
+  const Measured m = measure(0.5, 0.5, 8, 64, {0.1, 0.85});
+  EXPECT_GT(m.hits, 500);
+  EXPECT_LT(m.maxRadialErr, 0.05 * m.step);
+  EXPECT_LT(m.rmsPosErr, 0.05 * m.step);
 }

@@ -28,13 +28,14 @@ struct Layer {
   }
 };
 
-std::pair<Layer, Layer> furnace(const std::string& surfaces, int diffuse, int specular, int size = 64,
-                                uint32_t seed = 1) {
+std::pair<Layer, Layer> furnace(const std::string& surfaces, int diffuse, int specular,
+                                int size = 64, uint32_t seed = 1) {
   test::TempDir dir;
   Executor exec(test::gpu(), builtinRegistry());
-  exec.setGraph(test::graphFromText(
-      test::sphereScene(surfaces, "kind: uniform, color: 1", size, test::kTwoLayerComposite, "", diffuse, specular),
-      dir.path().string()));
+  exec.setGraph(
+      test::graphFromText(test::sphereScene(surfaces, "kind: uniform, color: 1", size,
+                                            test::kTwoLayerComposite, "", diffuse, specular),
+                          dir.path().string()));
   RunSettings rs;
   rs.seed = seed;
   rs.outputDir = dir.path().string();
@@ -52,8 +53,11 @@ std::pair<Layer, Layer> furnace(const std::string& surfaces, int diffuse, int sp
 }
 
 // The diffuse estimator is 2/N Σ cos θi with θ uniform on the hemisphere: cos θ ~ U(0, 1), so
-// each term 2 cos θ has mean 1 and variance 4 · 1/12 = 1/3, and a pixel's estimate has σ = sqrt(1/(3N)).
-double sigma(int n) { return std::sqrt(1.0 / (3.0 * n)); }
+// each term 2 cos θ has mean 1 and variance 4 · 1/12 = 1/3, and a pixel's estimate has σ =
+// sqrt(1/(3N)).
+double sigma(int n) {
+  return std::sqrt(1.0 / (3.0 * n));
+}
 
 }  // namespace
 
@@ -84,7 +88,8 @@ TEST(Furnace, DiffuseScalesWithKdAndNoiseFallsAsOneOverRootN) {
 
 TEST(Furnace, SpecularNeverExceedsKsAndReachesItFacingTheViewer) {
   for (double shininess : {0.0, 1.0, 40.0, 1e4}) {
-    const auto [d, s] = furnace("iso: [0.5], kd: 0, ks: 1, shininess: " + std::to_string(shininess), 1, 32);
+    const auto [d, s] =
+        furnace("iso: [0.5], kd: 0, ks: 1, shininess: " + std::to_string(shininess), 1, 32);
     double maxv = 0;
     for (double v : s.values) {
       ASSERT_TRUE(std::isfinite(v));

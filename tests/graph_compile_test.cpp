@@ -48,7 +48,9 @@ TEST(Compile, OrdersDependenciesFirstAndPrunesWhatNoOutputReaches) {
   const Compiled c = compile(kStack);
   ASSERT_TRUE(c.compiled.ok) << c.errors;
   const auto order = c.order();
-  auto pos = [&](const std::string& id) { return std::find(order.begin(), order.end(), id) - order.begin(); };
+  auto pos = [&](const std::string& id) {
+    return std::find(order.begin(), order.end(), id) - order.begin();
+  };
   EXPECT_EQ(order.size(), 8u);
   EXPECT_LT(pos("vol"), pos("hit"));
   EXPECT_LT(pos("cam"), pos("hit"));
@@ -63,8 +65,9 @@ TEST(Compile, LinkToTheWrongPortTypeNamesBothTypes) {
       "  cam: {type: Camera}\n"
       "  hit: {type: FirstHit, volume: cam, camera: cam, surfaces: cam}\n"
       "  out: {type: Output, image: hit.depth, png: o.png}\n");
-  EXPECT_NE(c.errors.find("g.yaml:5:33: node 'hit': input 'volume' expects Volume, but 'cam' is Camera"),
-            std::string::npos)
+  EXPECT_NE(
+      c.errors.find("g.yaml:5:33: node 'hit': input 'volume' expects Volume, but 'cam' is Camera"),
+      std::string::npos)
       << c.errors;
   EXPECT_NE(c.errors.find("node 'out': input 'image' expects Color, but 'hit.depth' is Depth"),
             std::string::npos)
@@ -77,10 +80,12 @@ TEST(Compile, UnknownPortAndNodeSuggestTheClosest) {
       "  comp: {type: Composite, layers: [beauty.difuse, bauty]}\n"
       "  beauty: {type: IsoBeauty, hit: hit, environment: sky}\n"
       "  out: {type: Output, image: comp, png: o.png}\n");
-  EXPECT_NE(c.errors.find("IsoBeauty 'beauty' has no output 'difuse' \xE2\x80\x94 did you mean 'diffuse'?"),
+  EXPECT_NE(c.errors.find(
+                "IsoBeauty 'beauty' has no output 'difuse' \xE2\x80\x94 did you mean 'diffuse'?"),
             std::string::npos)
       << c.errors;
-  EXPECT_NE(c.errors.find("links to unknown node 'bauty' \xE2\x80\x94 did you mean 'beauty'?"), std::string::npos)
+  EXPECT_NE(c.errors.find("links to unknown node 'bauty' \xE2\x80\x94 did you mean 'beauty'?"),
+            std::string::npos)
       << c.errors;
 }
 
@@ -88,8 +93,9 @@ TEST(Compile, MissingRequiredInputSaysWhatItExpects) {
   const Compiled c = compile(
       "  hit: {type: FirstHit}\n"
       "  out: {type: Output, image: hit.mask, png: o.png}\n");
-  EXPECT_NE(c.errors.find("g.yaml:4:8: node 'hit': missing required input 'volume' (expects Volume)"),
-            std::string::npos)
+  EXPECT_NE(
+      c.errors.find("g.yaml:4:8: node 'hit': missing required input 'volume' (expects Volume)"),
+      std::string::npos)
       << c.errors;
 }
 
@@ -112,7 +118,8 @@ TEST(Compile, NodeChecksRunOnTheDeclaration) {
                     "  out: {type: Output, image: s, png: o.png}\n")
                 .errors.find("'kd' has 3 values for 2 surfaces"),
             std::string::npos);
-  EXPECT_NE(compile("  o: {type: Output, image: c}\n  c: {type: Composite}\n").errors.find("needs 'path'"),
+  EXPECT_NE(compile("  o: {type: Output, image: c}\n  c: {type: Composite}\n")
+                .errors.find("needs 'path'"),
             std::string::npos);
 }
 
@@ -129,13 +136,16 @@ TEST(Compile, LayerStackInputsAreValidated) {
   EXPECT_NE(compile(base + "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf}\n")
                 .errors.find("node 'sc': needs 2 surfaces (from: 0, to: 1), but 'surf' has 1"),
             std::string::npos);
-  EXPECT_NE(compile(base + "  sc: {type: FastScatter, hit: hit, environment: sky, transfer: tf, to: 0}\n")
-                .errors.find("'to' must name another surface"),
-            std::string::npos);
-  EXPECT_NE(compile(base + "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 0}\n")
+  EXPECT_NE(
+      compile(base + "  sc: {type: FastScatter, hit: hit, environment: sky, transfer: tf, to: 0}\n")
+          .errors.find("'to' must name another surface"),
+      std::string::npos);
+  EXPECT_NE(compile(base +
+                    "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 0}\n")
                 .errors.find("'primary' = 0 is out of range"),
             std::string::npos);
-  EXPECT_NE(compile(base + "  sc: {type: AmbientOcclusion, hit: hit, steps: -1}\n").errors.find("'steps' = -1 is out of range"),
+  EXPECT_NE(compile(base + "  sc: {type: AmbientOcclusion, hit: hit, steps: -1}\n")
+                .errors.find("'steps' = -1 is out of range"),
             std::string::npos);
   EXPECT_NE(compile(base + "  sc: {type: AmbientOcclusion, hit: hit, step_length: 0}\n")
                 .errors.find("'step_length' = 0 is out of range"),
@@ -143,5 +153,7 @@ TEST(Compile, LayerStackInputsAreValidated) {
   std::string ior = base + "  sc: {type: Transmission, hit: hit, environment: sky, transfer: tf}\n";
   ior.replace(ior.find("iso: [0.5]"), 10, "iso: [0.5], ior: 0");
   EXPECT_NE(compile(ior).errors.find("'ior' = 0 is out of range"), std::string::npos);
-  EXPECT_TRUE(compile(base + "  sc: {type: Transmission, hit: hit, environment: sky, transfer: tf}\n").compiled.ok);
+  EXPECT_TRUE(
+      compile(base + "  sc: {type: Transmission, hit: hit, environment: sky, transfer: tf}\n")
+          .compiled.ok);
 }

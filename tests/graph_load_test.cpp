@@ -35,12 +35,14 @@ TEST(GraphLoad, ReadsNodesInFileOrderWithLocations) {
 
 TEST(GraphLoad, UnknownNodeTypeSuggestsTheClosest) {
   EXPECT_EQ(errorsOf(std::string(kHeader) + "  beauty: {type: IsoBeuty}\n"),
-            "g.yaml:4:18: node 'beauty': unknown node type 'IsoBeuty' \xE2\x80\x94 did you mean 'IsoBeauty'?\n");
+            "g.yaml:4:18: node 'beauty': unknown node type 'IsoBeuty' \xE2\x80\x94 did you mean "
+            "'IsoBeauty'?\n");
 }
 
 TEST(GraphLoad, UnknownParameterSuggestsTheClosest) {
   EXPECT_EQ(errorsOf(std::string(kHeader) + "  cam: {type: Camera, widht: 64}\n"),
-            "g.yaml:4:23: node 'cam': Camera has no parameter or input 'widht' \xE2\x80\x94 did you mean 'width'?\n");
+            "g.yaml:4:23: node 'cam': Camera has no parameter or input 'widht' \xE2\x80\x94 did "
+            "you mean 'width'?\n");
 }
 
 TEST(GraphLoad, ValueOutOfRangeNamesTheRange) {
@@ -51,7 +53,8 @@ TEST(GraphLoad, ValueOutOfRangeNamesTheRange) {
 TEST(GraphLoad, WrongValueTypeSaysWhatIsExpected) {
   EXPECT_EQ(errorsOf(std::string(kHeader) + "  cam: {type: Camera, width: wide}\n"),
             "g.yaml:4:30: node 'cam': parameter 'width' expects an integer, got 'wide'\n");
-  EXPECT_NE(errorsOf(std::string(kHeader) + "  cam: {type: Camera, width: 1.5}\n").find("expects an integer"),
+  EXPECT_NE(errorsOf(std::string(kHeader) + "  cam: {type: Camera, width: 1.5}\n")
+                .find("expects an integer"),
             std::string::npos);
 }
 
@@ -76,11 +79,14 @@ TEST(GraphLoad, MissingOrWrongVersionIsAnError) {
 }
 
 TEST(GraphLoad, DuplicateIdsAndBadLinksAreReported) {
-  EXPECT_NE(errorsOf(std::string(kHeader) + "  a: {type: Camera}\n  a: {type: Camera}\n").find("used twice"),
+  EXPECT_NE(errorsOf(std::string(kHeader) + "  a: {type: Camera}\n  a: {type: Camera}\n")
+                .find("used twice"),
             std::string::npos);
-  EXPECT_NE(errorsOf(std::string(kHeader) + "  h: {type: FirstHit, volume: 'v..x'}\n").find("is not a link"),
+  EXPECT_NE(errorsOf(std::string(kHeader) + "  h: {type: FirstHit, volume: 'v..x'}\n")
+                .find("is not a link"),
             std::string::npos);
-  EXPECT_NE(errorsOf(std::string(kHeader) + "  v: {type: Volume, path: a.raw, path: b.raw}\n").find("key 'path' is given twice"),
+  EXPECT_NE(errorsOf(std::string(kHeader) + "  v: {type: Volume, path: a.raw, path: b.raw}\n")
+                .find("key 'path' is given twice"),
             std::string::npos);
 }
 
@@ -98,18 +104,24 @@ TEST(GraphLoad, MultiInputEntriesCarryTheirAttributes) {
   EXPECT_EQ(in->links[0].from.text(), "b.diffuse");
   EXPECT_EQ(in->links[1].from.text(), "b.specular");
   EXPECT_EQ(in->links[0].attrs.size(), 2u);
-  EXPECT_NE(errorsOf(std::string(kHeader) + "  c: {type: Composite, layers: [{input: b, gian: 2}]}\n")
-                .find("has no attribute 'gian' \xE2\x80\x94 did you mean 'gain'?"),
-            std::string::npos);
+  EXPECT_NE(
+      errorsOf(std::string(kHeader) + "  c: {type: Composite, layers: [{input: b, gian: 2}]}\n")
+          .find("has no attribute 'gian' \xE2\x80\x94 did you mean 'gain'?"),
+      std::string::npos);
 }
 
 TEST(GraphLoad, OverridesUseTheSameChecks) {
   Diagnostics d;
-  Graph g = parseGraph(std::string(kHeader) + "  cam: {type: Camera}\n", "g.yaml", builtinRegistry(), d);
+  Graph g =
+      parseGraph(std::string(kHeader) + "  cam: {type: Camera}\n", "g.yaml", builtinRegistry(), d);
   EXPECT_EQ(applyOverride(g, builtinRegistry(), "cam.width=128"), "");
   EXPECT_EQ(std::get<int64_t>(g.nodes[0].param("width")->value), 128);
-  EXPECT_NE(applyOverride(g, builtinRegistry(), "cam.fov=0").find("out of range"), std::string::npos);
-  EXPECT_NE(applyOverride(g, builtinRegistry(), "cma.fov=10").find("did you mean 'cam'"), std::string::npos);
-  EXPECT_NE(applyOverride(g, builtinRegistry(), "cam.fvo=10").find("did you mean 'fov'"), std::string::npos);
-  EXPECT_NE(applyOverride(g, builtinRegistry(), "camfov").find("node.param=value"), std::string::npos);
+  EXPECT_NE(applyOverride(g, builtinRegistry(), "cam.fov=0").find("out of range"),
+            std::string::npos);
+  EXPECT_NE(applyOverride(g, builtinRegistry(), "cma.fov=10").find("did you mean 'cam'"),
+            std::string::npos);
+  EXPECT_NE(applyOverride(g, builtinRegistry(), "cam.fvo=10").find("did you mean 'fov'"),
+            std::string::npos);
+  EXPECT_NE(applyOverride(g, builtinRegistry(), "camfov").find("node.param=value"),
+            std::string::npos);
 }

@@ -19,7 +19,8 @@ const char* kGraph =
     "nodes:\n"
     "  vol: {type: Volume, path: data/head.nii.gz, window: [0, 200]}\n"
     "  cam: {type: Camera, width: 320, height: 200, azimuth: 30.5, fov: 30}\n"
-    "  surf: {type: Surfaces, iso: [40, 90.25], kd: [0.8, 0.6], color: [[1, 0.5, 0.25], [1, 1, 1]]}\n"
+    "  surf: {type: Surfaces, iso: [40, 90.25], kd: [0.8, 0.6], color: [[1, 0.5, 0.25], [1, 1, "
+    "1]]}\n"
     "  sky: {type: Environment, kind: uniform, color: [1, 0.9, 0.8]}\n"
     "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
     "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 3}\n"
@@ -28,7 +29,8 @@ const char* kGraph =
     "    layers:\n"
     "      - {input: beauty.diffuse, gain: 0.1}\n"
     "      - {input: beauty.specular, gain: [1, 0.5, 2], mode: multiply, enabled: false}\n"
-    "  out: {type: Output, image: comp, path: o.exr, layers: [hit.depth, {input: hit.normal, name: nrm}]}\n"
+    "  out: {type: Output, image: comp, path: o.exr, layers: [hit.depth, {input: hit.normal, name: "
+    "nrm}]}\n"
     "editor:\n"
     "  positions: {vol: [10, 20.5], cam: [-3, 4]}\n";
 
@@ -49,7 +51,8 @@ void expectSameGraph(const Graph& a, const Graph& b) {
     // Same effective values (a value equal to its default may be left out when saved).
     const NodeDecl* decl = builtinRegistry().find(x.type);
     const ParamView px(decl->params, x.params), py(decl->params, y.params);
-    for (const auto& d : decl->params) EXPECT_EQ(px.get(d.name), py.get(d.name)) << x.id << "." << d.name;
+    for (const auto& d : decl->params)
+      EXPECT_EQ(px.get(d.name), py.get(d.name)) << x.id << "." << d.name;
     ASSERT_EQ(x.inputs.size(), y.inputs.size()) << x.id;
     for (size_t k = 0; k < x.inputs.size(); ++k) {
       ASSERT_EQ(x.inputs[k].links.size(), y.inputs[k].links.size());

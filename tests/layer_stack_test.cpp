@@ -17,12 +17,14 @@ struct Scene {
   test::TempDir dir;
   Executor exec{test::gpu(), builtinRegistry()};
   RunSettings rs;
-  explicit Scene(const std::string& nodes, const std::string& camera = "azimuth: 0, elevation: 0, distance: 1.6",
+  explicit Scene(const std::string& nodes,
+                 const std::string& camera = "azimuth: 0, elevation: 0, distance: 1.6",
                  int size = 33) {
-    const std::string yaml = "strata: 1\nname: s\nnodes:\n"
-                             "  vol: {type: Volume, procedural: sphere, dims: [96, 96, 96]}\n"
-                             "  cam: {type: Camera, width: " + std::to_string(size) + ", height: " +
-                             std::to_string(size) + ", " + camera + "}\n" + nodes;
+    const std::string yaml =
+        "strata: 1\nname: s\nnodes:\n"
+        "  vol: {type: Volume, procedural: sphere, dims: [96, 96, 96]}\n"
+        "  cam: {type: Camera, width: " +
+        std::to_string(size) + ", height: " + std::to_string(size) + ", " + camera + "}\n" + nodes;
     exec.setGraph(test::graphFromText(yaml, dir.path().string()));
     rs.outputDir = dir.path().string();
     exec.run(rs);
@@ -39,9 +41,10 @@ const char* kHitOneSurface =
 }  // namespace
 
 TEST(AmbientOcclusion, OutsideAConvexSphereIsExactlyOne) {
-  Scene s(std::string(kHitOneSurface) +
-          "  ao: {type: AmbientOcclusion, hit: hit, rays: 64, steps: 20, step_length: 2}\n"
-          "  out: {type: Output, image: comp, path: o.exr}\n  comp: {type: Composite, layers: [ao]}\n");
+  Scene s(
+      std::string(kHitOneSurface) +
+      "  ao: {type: AmbientOcclusion, hit: hit, rays: 64, steps: 20, step_length: 2}\n"
+      "  out: {type: Output, image: comp, path: o.exr}\n  comp: {type: Composite, layers: [ao]}\n");
   const auto ao = s.image("ao", "ao");
   int hits = 0;
   for (size_t i = 0; i < ao.rgba.size(); i += 4)
@@ -57,7 +60,8 @@ TEST(AmbientOcclusion, InsideAClosedSphereIsZero) {
   // its hemisphere crosses the sphere again within 20 × 4 voxels (the diameter is 48 voxels).
   Scene s(std::string(kHitOneSurface) +
               "  ao: {type: AmbientOcclusion, hit: hit, rays: 64, steps: 20, step_length: 4}\n"
-              "  out: {type: Output, image: comp, path: o.exr}\n  comp: {type: Composite, layers: [ao]}\n",
+              "  out: {type: Output, image: comp, path: o.exr}\n  comp: {type: Composite, layers: "
+              "[ao]}\n",
           "azimuth: 10, elevation: 5, distance: 0.01, fov: 90");
   const auto ao = s.image("ao", "ao");
   int hits = 0;
@@ -78,9 +82,15 @@ std::string nested(double opacity, const std::string& pass, const std::string& e
   const std::string a = std::to_string(opacity);
   return "  surf: {type: Surfaces, iso: [0.3, 0.7], kt: 1, kd: [1, 1], q: 1e6}\n"
          "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
-         "  tf: {type: TransferFunction, opacity: [[0, " + a + "], [1, " + a + "]]}\n"
-         "  sky: {type: Environment, " + env + "}\n"
-         "  sc: {type: " + pass + ", hit: hit, environment: sky, transfer: tf, step: 0.25}\n"
+         "  tf: {type: TransferFunction, opacity: [[0, " +
+         a + "], [1, " + a +
+         "]]}\n"
+         "  sky: {type: Environment, " +
+         env +
+         "}\n"
+         "  sc: {type: " +
+         pass +
+         ", hit: hit, environment: sky, transfer: tf, step: 0.25}\n"
          "  comp: {type: Composite, layers: [sc]}\n"
          "  out: {type: Output, image: comp, path: o.exr}\n";
 }
@@ -122,7 +132,9 @@ TEST(Scatter, FastEqualsFullWhereItsAssumptionHoldsExactly) {
 TEST(Scatter, MissParameterDecidesRaysThatNeverMeetTheSecondSurface) {
   // Only one surface is hit by the edge rays: aim past the inner sphere.
   const std::string env = "kind: uniform, color: 1";
-  Scene a(nested(0.0, "Scatter", env).replace(nested(0.0, "Scatter", env).find("step: 0.25"), 10, "step: 0.25, miss: none"));
+  Scene a(
+      nested(0.0, "Scatter", env)
+          .replace(nested(0.0, "Scatter", env).find("step: 0.25"), 10, "step: 0.25, miss: none"));
   Scene b(nested(0.0, "Scatter", env));
   const auto none = a.image("sc", "scatter");
   const auto envImg = b.image("sc", "scatter");
@@ -150,7 +162,8 @@ TEST(Accumulation, FramesAverageAndResetWhenUpstreamChanges) {
       "  sky: {type: Environment, kind: uniform}\n"
       "  surf: {type: Surfaces, iso: [0.5], kd: 1, ks: 0}\n"
       "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
-      "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 1, specular_samples: 1}\n"
+      "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 1, "
+      "specular_samples: 1}\n"
       "  comp: {type: Composite, layers: [beauty.diffuse]}\n"
       "  out: {type: Output, image: comp, path: o.exr}\n",
       dir.path().string());
@@ -173,7 +186,7 @@ TEST(Accumulation, FramesAverageAndResetWhenUpstreamChanges) {
     if (f == 63) spread64 = std::sqrt(s / n);
   }
   EXPECT_EQ(exec.frames("beauty"), 64);
-  EXPECT_EQ(exec.executions("hit"), 1);  // deterministic passes do not re-run per frame
+  EXPECT_EQ(exec.executions("hit"), 1);       // deterministic passes do not re-run per frame
   EXPECT_NEAR(spread1 / spread64, 8.0, 2.0);  // 64 frames: an eighth of the noise
   // An upstream edit starts the estimate over.
   g.find("surf")->setParam("kd", 0.5);

@@ -25,9 +25,10 @@ void render(const std::string& yaml, const test::TempDir& dir, uint32_t seed = 3
 }
 
 std::string scene(const std::string& outParams) {
-  std::string y = test::sphereScene("iso: [0.5]", "kind: gradient", 24, test::kTwoLayerComposite,
-                                    "beauty.diffuse, beauty.specular, hit.depth, hit.normal, "
-                                    "{input: hit.position, name: world}, {input: hit.mask, name: alpha_hit}");
+  std::string y =
+      test::sphereScene("iso: [0.5]", "kind: gradient", 24, test::kTwoLayerComposite,
+                        "beauty.diffuse, beauty.specular, hit.depth, hit.normal, "
+                        "{input: hit.position, name: world}, {input: hit.mask, name: alpha_hit}");
   y.replace(y.find("path: o.exr"), 11, outParams);
   return y;
 }
@@ -40,8 +41,9 @@ TEST(Output, ExrHasBeautyAndNamedLayers) {
   EXPECT_EQ(dir.listing(), (std::vector<std::string>{"o.exr", "o.png"}));
   const io::Image exr = io::readImage(dir.file("o.exr"));
   EXPECT_EQ(exr.width, 24);
-  for (const char* c : {"R", "G", "B", "A", "diffuse.R", "diffuse.G", "diffuse.B", "specular.R", "depth.Z",
-                        "N.X", "N.Y", "N.Z", "world.X", "world.Y", "world.Z", "alpha_hit.R"})
+  for (const char* c :
+       {"R", "G", "B", "A", "diffuse.R", "diffuse.G", "diffuse.B", "specular.R", "depth.Z", "N.X",
+        "N.Y", "N.Z", "world.X", "world.Y", "world.Z", "alpha_hit.R"})
     EXPECT_GE(exr.channelIndex(c), 0) << c;
   EXPECT_EQ(exr.channelIndex("depth.R"), -1);
   // Half for colour, float for depth and vectors.
@@ -50,11 +52,13 @@ TEST(Output, ExrHasBeautyAndNamedLayers) {
   EXPECT_TRUE(exr.floatChannel[exr.channelIndex("N.X")]);
   EXPECT_EQ(exr.attributes.at("strata:graph"), "scene");
   EXPECT_EQ(exr.attributes.at("strata:seed"), "3");
-  EXPECT_EQ(exr.attributes.at("strata:samples"), "beauty.diffuse_samples=16 beauty.frames=1 beauty.specular_samples=16");
+  EXPECT_EQ(exr.attributes.at("strata:samples"),
+            "beauty.diffuse_samples=16 beauty.frames=1 beauty.specular_samples=16");
   // The beauty equals the composite: diffuse + 0.5 specular (half precision).
   for (int y = 0; y < exr.height; ++y)
     for (int x = 0; x < exr.width; ++x) {
-      const float expect = exr.at(x, y, exr.channelIndex("diffuse.R")) + 0.5f * exr.at(x, y, exr.channelIndex("specular.R"));
+      const float expect = exr.at(x, y, exr.channelIndex("diffuse.R")) +
+                           0.5f * exr.at(x, y, exr.channelIndex("specular.R"));
       EXPECT_NEAR(exr.at(x, y, exr.channelIndex("R")), expect, 2e-3f * std::max(1.0f, expect));
     }
   const io::Image png = io::readImage(dir.file("o.png"));

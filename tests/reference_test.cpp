@@ -65,15 +65,19 @@ struct Gpu {
   explicit Gpu(const std::string& nodes) {
     graph = test::graphFromText(
         "strata: 1\nname: ref\nnodes:\n"
-        "  vol: {type: Volume, procedural: sphere, dims: [" + std::to_string(kDims) + ", " +
-            std::to_string(kDims) + ", " + std::to_string(kDims) + "]}\n"
-        "  cam: {type: Camera, width: " + std::to_string(kSize) + ", height: " + std::to_string(kSize) +
+        "  vol: {type: Volume, procedural: sphere, dims: [" +
+            std::to_string(kDims) + ", " + std::to_string(kDims) + ", " + std::to_string(kDims) +
+            "]}\n"
+            "  cam: {type: Camera, width: " +
+            std::to_string(kSize) + ", height: " + std::to_string(kSize) +
             ", azimuth: 20, elevation: 25, distance: 1.2}\n"
-        "  sky: {type: Environment, kind: gradient}\n" + nodes,
+            "  sky: {type: Environment, kind: gradient}\n" +
+            nodes,
         dir.path().string());
   }
   // Independent single-frame estimates (one seed each): the mean and variance of the estimator.
-  Moments run(int runs, const std::string& node, const std::string& port, std::shared_ptr<const HitResource>* hitOut) {
+  Moments run(int runs, const std::string& node, const std::string& port,
+              std::shared_ptr<const HitResource>* hitOut) {
     Moments m;
     m.mean.assign(kSize * kSize, glm::dvec3(0));
     m.var.assign(kSize * kSize, glm::dvec3(0));
@@ -85,7 +89,8 @@ struct Gpu {
       rs.outputDir = dir.path().string();
       exec.run(rs);
       const auto px = test::readBack(*exec.output(node, port));
-      for (int i = 0; i < kSize * kSize; ++i) add(m, i, glm::dvec3(px.rgba[4 * i], px.rgba[4 * i + 1], px.rgba[4 * i + 2]), r);
+      for (int i = 0; i < kSize * kSize; ++i)
+        add(m, i, glm::dvec3(px.rgba[4 * i], px.rgba[4 * i + 1], px.rgba[4 * i + 2]), r);
       if (r == 0) *hitOut = std::dynamic_pointer_cast<const HitResource>(exec.output("hit", "hit"));
     }
     return m;
@@ -95,11 +100,13 @@ struct Gpu {
 }  // namespace
 
 TEST(CpuReference, IsoBeautyDiffuseAndSpecular) {
-  Gpu gpu("  surf: {type: Surfaces, iso: [0.5], kd: 0.8, ks: 0.6, shininess: 12}\n"
-          "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
-          "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 4, specular_samples: 4}\n"
-          "  comp: {type: Composite, layers: [beauty.diffuse, beauty.specular]}\n"
-          "  out: {type: Output, image: comp, path: o.exr}\n");
+  Gpu gpu(
+      "  surf: {type: Surfaces, iso: [0.5], kd: 0.8, ks: 0.6, shininess: 12}\n"
+      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+      "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 4, "
+      "specular_samples: 4}\n"
+      "  comp: {type: Composite, layers: [beauty.diffuse, beauty.specular]}\n"
+      "  out: {type: Output, image: comp, path: o.exr}\n");
   const int runs = 96, cpuRuns = 4000;
   std::shared_ptr<const HitResource> hit;
   Moments gd = gpu.run(runs, "beauty", "diffuse", &hit);
@@ -133,12 +140,14 @@ TEST(CpuReference, IsoBeautyDiffuseAndSpecular) {
 
 TEST(CpuReference, ScatterThroughAnAttenuatingShell) {
   const double opacity = 0.03;
-  Gpu gpu("  surf: {type: Surfaces, iso: [0.3, 0.6], kd: [0.8, 0.7], kt: 0.9, q: 6}\n"
-          "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
-          "  tf: {type: TransferFunction, opacity: [[0, 0.03], [1, 0.03]]}\n"
-          "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 4, secondary: 2, step: 0.5}\n"
-          "  comp: {type: Composite, layers: [sc]}\n"
-          "  out: {type: Output, image: comp, path: o.exr}\n");
+  Gpu gpu(
+      "  surf: {type: Surfaces, iso: [0.3, 0.6], kd: [0.8, 0.7], kt: 0.9, q: 6}\n"
+      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+      "  tf: {type: TransferFunction, opacity: [[0, 0.03], [1, 0.03]]}\n"
+      "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 4, secondary: 2, "
+      "step: 0.5}\n"
+      "  comp: {type: Composite, layers: [sc]}\n"
+      "  out: {type: Output, image: comp, path: o.exr}\n");
   const int runs = 96, cpuRuns = 1500;
   std::shared_ptr<const HitResource> hit;
   Moments g = gpu.run(runs, "sc", "scatter", &hit);
@@ -163,7 +172,8 @@ TEST(CpuReference, ScatterThroughAnAttenuatingShell) {
     const glm::dvec3 p(pos.rgba[4 * i], pos.rgba[4 * i + 1], pos.rgba[4 * i + 2]);
     const glm::dvec3 n(nrm.rgba[4 * i], nrm.rgba[4 * i + 1], nrm.rgba[4 * i + 2]);
     const glm::dvec3 v = glm::normalize(glm::dvec3(hit->camera->position) - p);
-    for (int k = 0; k < cpuRuns; ++k) add(c, i, reference::scatterEstimate(s, p, n, v, 4, 2, rng), k);
+    for (int k = 0; k < cpuRuns; ++k)
+      add(c, i, reference::scatterEstimate(s, p, n, v, 4, 2, rng), k);
   }
   EXPECT_LE(outliers(g, runs, c, cpuRuns, "scatter"), 2);
 }

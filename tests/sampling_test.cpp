@@ -16,7 +16,7 @@ TEST(PaperSampling, MaxLobeAngleIsArccosOfTheRootOfT) {
 }
 
 TEST(PaperSampling, MaxLobeAngleLimitsAreFinite) {
-  EXPECT_DOUBLE_EQ(maxLobeAngle(0, 0.1), M_PI / 2);      // flat lobe: the hemisphere
+  EXPECT_DOUBLE_EQ(maxLobeAngle(0, 0.1), M_PI / 2);       // flat lobe: the hemisphere
   EXPECT_NEAR(maxLobeAngle(1e-6, 0.1), M_PI / 2, 1e-12);  // T^(1e6) underflows to 0
   EXPECT_DOUBLE_EQ(maxLobeAngle(30, 0), M_PI / 2);        // no threshold: everything
   EXPECT_DOUBLE_EQ(maxLobeAngle(30, 1), 0.0);             // threshold 1: only the peak
@@ -60,7 +60,7 @@ TEST(PaperSampling, FocusDirectionSurvivesCancellation) {
   const glm::dvec3 h(0, 0, 1);
   const glm::dvec3 d = focusDirection(-h, h, 0.5);  // the sum is exactly zero
   EXPECT_EQ(d, h);
-  EXPECT_EQ(focusDirection(glm::dvec3(1, 0, 0), h, 0.0), h);                // α = 0: the peak
+  EXPECT_EQ(focusDirection(glm::dvec3(1, 0, 0), h, 0.0), h);                    // α = 0: the peak
   EXPECT_EQ(focusDirection(glm::dvec3(1, 0, 0), h, 1.0), glm::dvec3(1, 0, 0));  // α = 1: as is
 }
 

@@ -13,9 +13,7 @@ namespace {
 
 struct ShaderDir {
   test::TempDir dir;
-  ShaderDir() {
-    std::filesystem::copy(STRATA_SHADER_DIR "/common", dir.path() / "common");
-  }
+  ShaderDir() { std::filesystem::copy(STRATA_SHADER_DIR "/common", dir.path() / "common"); }
 };
 
 }  // namespace
@@ -24,7 +22,8 @@ TEST(ShaderLibrary, ExpandsIncludesOnceAndPlacesDefines) {
   test::gpu();
   ShaderDir d;
   test::writeText(d.dir.file("a.glsl"), "float a() { return 1.0; }\n");
-  test::writeText(d.dir.file("t.comp"), "#include \"a.glsl\"\n#include \"a.glsl\"\nvoid main() {}\n");
+  test::writeText(d.dir.file("t.comp"),
+                  "#include \"a.glsl\"\n#include \"a.glsl\"\nvoid main() {}\n");
   unsetenv("STRATA_SHADER_DIR");
   gl::ShaderLibrary lib(d.dir.path().string());
   std::vector<std::string> files;
@@ -32,15 +31,18 @@ TEST(ShaderLibrary, ExpandsIncludesOnceAndPlacesDefines) {
   EXPECT_EQ(src.rfind("#version 450 core\n#define FOO 3\n", 0), 0u);
   EXPECT_EQ(files, (std::vector<std::string>{"t.comp", "a.glsl"}));
   size_t count = 0;
-  for (size_t p = src.find("float a()"); p != std::string::npos; p = src.find("float a()", p + 1)) ++count;
+  for (size_t p = src.find("float a()"); p != std::string::npos; p = src.find("float a()", p + 1))
+    ++count;
   EXPECT_EQ(count, 1u);
 }
 
 TEST(ShaderLibrary, CompileErrorNamesFileLineAndNode) {
   test::gpu();
   ShaderDir d;
-  test::writeText(d.dir.file("inc.glsl"), "float ok() { return 1.0; }\nfloat bad() { return undefined_name; }\n");
-  test::writeText(d.dir.file("t.comp"), "layout(local_size_x = 1) in;\n#include \"inc.glsl\"\nvoid main() {}\n");
+  test::writeText(d.dir.file("inc.glsl"),
+                  "float ok() { return 1.0; }\nfloat bad() { return undefined_name; }\n");
+  test::writeText(d.dir.file("t.comp"),
+                  "layout(local_size_x = 1) in;\n#include \"inc.glsl\"\nvoid main() {}\n");
   gl::ShaderLibrary lib(d.dir.path().string());
   try {
     lib.compute("t.comp", {}, "mynode");
@@ -55,7 +57,8 @@ TEST(ShaderLibrary, CompileErrorNamesFileLineAndNode) {
 TEST(ShaderLibrary, ProgramsAreCachedByDefines) {
   test::gpu();
   ShaderDir d;
-  test::writeText(d.dir.file("t.comp"), "layout(local_size_x = 1) in;\nvoid main() { int x = N; }\n");
+  test::writeText(d.dir.file("t.comp"),
+                  "layout(local_size_x = 1) in;\nvoid main() { int x = N; }\n");
   gl::ShaderLibrary lib(d.dir.path().string());
   auto a = lib.compute("t.comp", {{"N", "1"}}, "n");
   auto b = lib.compute("t.comp", {{"N", "1"}}, "n");

@@ -87,11 +87,13 @@ TEST(RawVolume, EveryVoxelTypeDecodes) {
   std::vector<unsigned char> fb(4), db(8);
   std::memcpy(fb.data(), &f, 4);
   std::memcpy(db.data(), &dbl, 8);
-  const std::vector<Case> cases = {
-      {VoxelType::UInt8, {200}, 200},         {VoxelType::Int8, {0xff}, -1},
-      {VoxelType::Int16, {0x00, 0x80}, -32768}, {VoxelType::UInt32, {1, 0, 1, 0}, 65537},
-      {VoxelType::Int32, {0xfe, 0xff, 0xff, 0xff}, -2}, {VoxelType::Float32, fb, -2.5f},
-      {VoxelType::Float64, db, 1e10f}};
+  const std::vector<Case> cases = {{VoxelType::UInt8, {200}, 200},
+                                   {VoxelType::Int8, {0xff}, -1},
+                                   {VoxelType::Int16, {0x00, 0x80}, -32768},
+                                   {VoxelType::UInt32, {1, 0, 1, 0}, 65537},
+                                   {VoxelType::Int32, {0xfe, 0xff, 0xff, 0xff}, -2},
+                                   {VoxelType::Float32, fb, -2.5f},
+                                   {VoxelType::Float64, db, 1e10f}};
   for (const auto& c : cases) {
     writeBytes(dir.file("v.raw"), c.bytes);
     RawVolumeSpec s;
@@ -108,10 +110,13 @@ TEST(RawVolume, SizeMismatchesAreClear) {
   RawVolumeSpec s;
   s.path = dir.file("short.raw");
   s.dims = {8, 8, 8};
-  EXPECT_NE(errorOf([&] { readRawVolume(s, 2048); }).find("file has 100 bytes, but header 0 + 8x8x8 uint8 needs 512 (truncated?)"),
+  EXPECT_NE(errorOf([&] {
+              readRawVolume(s, 2048);
+            }).find("file has 100 bytes, but header 0 + 8x8x8 uint8 needs 512 (truncated?)"),
             std::string::npos);
   s.dims = {4, 4, 4};
-  EXPECT_NE(errorOf([&] { readRawVolume(s, 2048); }).find("(wrong dims or type?)"), std::string::npos);
+  EXPECT_NE(errorOf([&] { readRawVolume(s, 2048); }).find("(wrong dims or type?)"),
+            std::string::npos);
 }
 
 TEST(RawVolume, TruncatedAndCorruptGzipAreClear) {
@@ -129,15 +134,21 @@ TEST(RawVolume, TruncatedAndCorruptGzipAreClear) {
   s.path = dir.file("cut.raw.gz");
   s.dims = {16, 16, 16};
   const std::string e = errorOf([&] { readRawVolume(s, 2048); });
-  EXPECT_TRUE(e.find("truncated") != std::string::npos || e.find("corrupt") != std::string::npos) << e;
+  EXPECT_TRUE(e.find("truncated") != std::string::npos || e.find("corrupt") != std::string::npos)
+      << e;
 }
 
 TEST(RawVolume, DimsAreCheckedBeforeAnyRead) {
-  EXPECT_NE(errorOf([] { checkVolumeDims("f", 3000000000LL, 3000000000LL, 3000000000LL, 0); }).find("exceed"),
+  EXPECT_NE(errorOf([] {
+              checkVolumeDims("f", 3000000000LL, 3000000000LL, 3000000000LL, 0);
+            }).find("exceed"),
             std::string::npos);
-  EXPECT_NE(errorOf([] { checkVolumeDims("f", 4096, 1, 1, 2048); }).find("largest 3D texture (2048 per axis)"),
+  EXPECT_NE(errorOf([] {
+              checkVolumeDims("f", 4096, 1, 1, 2048);
+            }).find("largest 3D texture (2048 per axis)"),
             std::string::npos);
-  EXPECT_NE(errorOf([] { checkVolumeDims("f", 0, 1, 1, 2048); }).find("must all be positive"), std::string::npos);
+  EXPECT_NE(errorOf([] { checkVolumeDims("f", 0, 1, 1, 2048); }).find("must all be positive"),
+            std::string::npos);
   EXPECT_NE(errorOf([] { checkVolumeDims("f", 1 << 20, 1 << 20, 1 << 20, 1 << 20); }).find("2^33"),
             std::string::npos);
   // No file is touched: the path does not exist, and the dims error comes first.
@@ -201,19 +212,28 @@ TEST(MedicalFormats, DetachedHeadersAndBadFilesAreClear) {
   writeBytes(dir.file("v.bin"), std::vector<unsigned char>(64, 9));
   EXPECT_EQ(readVolumeFile(dir.file("v.nhdr"), 2048).voxels[63], 9.0f);
   writeBytes(dir.file("v.bin"), std::vector<unsigned char>(10, 9));
-  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("v.nhdr"), 2048); }).find("cannot read volume"), std::string::npos);
+  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("v.nhdr"), 2048); }).find("cannot read volume"),
+            std::string::npos);
   // Unsupported voxel type: 64-bit integers.
   test::writeText(dir.file("l.nhdr"),
-                  "NRRD0004\ntype: int64\ndimension: 3\nsizes: 2 2 2\nencoding: raw\nendian: little\ndata file: l.bin\n");
+                  "NRRD0004\ntype: int64\ndimension: 3\nsizes: 2 2 2\nencoding: raw\nendian: "
+                  "little\ndata file: l.bin\n");
   writeBytes(dir.file("l.bin"), std::vector<unsigned char>(64, 0));
-  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("l.nhdr"), 2048); }).find("unsupported voxel type"), std::string::npos);
+  EXPECT_NE(
+      errorOf([&] { readVolumeFile(dir.file("l.nhdr"), 2048); }).find("unsupported voxel type"),
+      std::string::npos);
   // Too large for the GL limit: refused from the header alone.
-  test::writeText(dir.file("big.nhdr"),
-                  "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 4096 2 2\nencoding: raw\ndata file: v.bin\n");
-  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("big.nhdr"), 2048); }).find("largest 3D texture"), std::string::npos);
+  test::writeText(
+      dir.file("big.nhdr"),
+      "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 4096 2 2\nencoding: raw\ndata file: v.bin\n");
+  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("big.nhdr"), 2048); }).find("largest 3D texture"),
+            std::string::npos);
   test::writeText(dir.file("junk.nii"), "this is not nifti");
-  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("junk.nii"), 2048); }).find("junk.nii"), std::string::npos);
-  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("none.mha"), 2048); }).find("not found"), std::string::npos);
-  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("v.xyz"), 2048); }).find("unknown volume format"), std::string::npos);
+  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("junk.nii"), 2048); }).find("junk.nii"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("none.mha"), 2048); }).find("not found"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("v.xyz"), 2048); }).find("unknown volume format"),
+            std::string::npos);
 }
 #endif

@@ -128,7 +128,8 @@ RunReport Executor::run(const RunSettings& settings) {
         throw;
       }
       timer->end();
-      timing.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      timing.cpuMs =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       timing.executed = true;
       st.outputs = ctx.outputs();
       st.samples = ctx.samples();

@@ -12,8 +12,7 @@ GpuServices::GpuServices(std::string shaderDir, gl::ContextInfo info)
     : shaders_(std::move(shaderDir)), info_(std::move(info)) {}
 
 std::shared_ptr<gl::Texture> GpuServices::image(int w, int h, std::shared_ptr<gl::Texture> reuse) {
-  if (reuse && reuse.use_count() == 1 && reuse->width() == w && reuse->height() == h)
-    return reuse;
+  if (reuse && reuse.use_count() == 1 && reuse->width() == w && reuse->height() == h) return reuse;
   ++counters_.textures;
   return std::make_shared<gl::Texture>(gl::Texture::create2D(GL_RGBA32F, w, h));
 }

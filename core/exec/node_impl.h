@@ -20,9 +20,9 @@ struct RunSettings {
   // Progressive rendering: a stochastic pass whose inputs and parameters are unchanged adds
   // this frame's samples to its running estimate when `frame` differs from its last one.
   int frame = 0;
-  bool writeOutputs = true;  // false: Output nodes wait (intermediate progressive frames)
-  std::string graphDir = ".";   // relative input paths resolve here
-  std::string outputDir;        // relative output paths resolve here ("" = graphDir)
+  bool writeOutputs = true;    // false: Output nodes wait (intermediate progressive frames)
+  std::string graphDir = ".";  // relative input paths resolve here
+  std::string outputDir;       // relative output paths resolve here ("" = graphDir)
   std::string graphName;
 };
 
@@ -35,11 +35,16 @@ struct LinkInput {
 
 class ExecContext {
  public:
-  ExecContext(const NodeSpec& spec, const NodeDecl& decl, GpuServices& gpu,
-              const RunSettings& run, std::map<std::string, std::vector<LinkInput>> inputs,
+  ExecContext(const NodeSpec& spec, const NodeDecl& decl, GpuServices& gpu, const RunSettings& run,
+              std::map<std::string, std::vector<LinkInput>> inputs,
               const std::map<std::string, int64_t>& upstreamSamples)
-      : spec_(spec), decl_(decl), params_(decl.params, spec.params), gpu_(gpu), run_(run),
-        inputs_(std::move(inputs)), upstreamSamples_(upstreamSamples) {}
+      : spec_(spec),
+        decl_(decl),
+        params_(decl.params, spec.params),
+        gpu_(gpu),
+        run_(run),
+        inputs_(std::move(inputs)),
+        upstreamSamples_(upstreamSamples) {}
 
   const std::string& id() const { return spec_.id; }
   const ParamView& params() const { return params_; }

@@ -19,7 +19,8 @@ struct Resource {
 // the origin; voxel spacing sets the aspect. Axes are the file's voxel axes (for NIfTI:
 // x left→right, y posterior→anterior, z up), and strata's world is Z-up.
 struct VolumeResource : Resource {
-  std::shared_ptr<gl::Texture> texture;  // R16 normalized: (raw − window.lo) / (window.hi − window.lo)
+  std::shared_ptr<gl::Texture>
+      texture;  // R16 normalized: (raw − window.lo) / (window.hi − window.lo)
   glm::ivec3 dims{0};
   glm::vec3 spacing{1};  // per voxel, in the file's units (mm)
   glm::vec3 boxMin{0}, boxMax{0};
@@ -56,7 +57,7 @@ struct CameraResource : Resource {
   int width = 0, height = 0;
   glm::vec3 position{0}, target{0}, forward{0, 1, 0}, right{1, 0, 0}, up{0, 0, 1};
   float fovYDeg = 30;
-  bool jitter = false;
+  glm::vec2 jitter{0.5f};  // sub-pixel sample position
 };
 
 struct SurfacesResource : Resource {

@@ -1,8 +1,8 @@
 #include "gl/shader_library.h"
 
 #include <algorithm>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -20,7 +20,8 @@ ShaderLibrary::ShaderLibrary(std::string dir) {
 std::string ShaderLibrary::readFile(const std::string& rel) const {
   const std::string path = (std::filesystem::path(dir_) / rel).string();
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": shader file not found (set STRATA_SHADER_DIR to the shaders/ folder)");
+  if (!in)
+    throw Error(path + ": shader file not found (set STRATA_SHADER_DIR to the shaders/ folder)");
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -127,8 +128,12 @@ std::shared_ptr<Program> ShaderLibrary::compute(const std::string& file, const D
   return program;
 }
 
-void setUniform(GLuint p, const char* n, float v) { glProgramUniform1f(p, glGetUniformLocation(p, n), v); }
-void setUniform(GLuint p, const char* n, int v) { glProgramUniform1i(p, glGetUniformLocation(p, n), v); }
+void setUniform(GLuint p, const char* n, float v) {
+  glProgramUniform1f(p, glGetUniformLocation(p, n), v);
+}
+void setUniform(GLuint p, const char* n, int v) {
+  glProgramUniform1i(p, glGetUniformLocation(p, n), v);
+}
 void setUniform(GLuint p, const char* n, float x, float y) {
   glProgramUniform2f(p, glGetUniformLocation(p, n), x, y);
 }

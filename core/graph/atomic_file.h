@@ -8,7 +8,8 @@ namespace strata {
 
 // `write` receives the temporary path (same extension as `path`, so format libraries that
 // choose by extension still work). Throws Error; the temporary file never survives a failure.
-void writeFileAtomically(const std::string& path, const std::function<void(const std::string&)>& write);
+void writeFileAtomically(const std::string& path,
+                         const std::function<void(const std::string&)>& write);
 
 // A clear error when `dir` cannot take new files (missing, not a folder, read-only).
 void requireWritableDirectory(const std::string& dir);

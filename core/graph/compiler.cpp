@@ -12,7 +12,8 @@ namespace {
 std::string acceptsText(const InputDecl& in) {
   std::string s;
   for (size_t i = 0; i < in.accepts.size(); ++i)
-    s += (i ? (i + 1 == in.accepts.size() ? " or " : ", ") : "") + std::string(toString(in.accepts[i]));
+    s += (i ? (i + 1 == in.accepts.size() ? " or " : ", ") : "") +
+         std::string(toString(in.accepts[i]));
   return s;
 }
 
@@ -42,13 +43,15 @@ CompiledGraph compileGraph(const Graph& g, const Registry& reg, Diagnostics& dia
       // The loader reported it already when the graph came from a file; say it once here
       // for graphs built in memory.
       if (node.loc.line == 0)
-        diags.error(node.loc, node.id, "unknown node type '" + node.type + "'" +
-                                           suggestion(node.type, reg.typeNames()));
+        diags.error(
+            node.loc, node.id,
+            "unknown node type '" + node.type + "'" + suggestion(node.type, reg.typeNames()));
       continue;
     }
     for (const auto& p : decl->params)
       if (p.required && !node.param(p.name))
-        diags.error(node.loc, node.id, "missing required parameter '" + p.name + "' (" + p.doc + ")");
+        diags.error(node.loc, node.id,
+                    "missing required parameter '" + p.name + "' (" + p.doc + ")");
     for (const auto& in : node.inputs)
       if (!decl->input(in.name)) {
         std::vector<std::string> names;
@@ -63,8 +66,7 @@ CompiledGraph compileGraph(const Graph& g, const Registry& reg, Diagnostics& dia
       if (!spec || spec->links.empty()) {
         if (in.required)
           diags.error(node.loc, node.id,
-                      "missing required input '" + in.name + "' (expects " + acceptsText(in) +
-                          ")");
+                      "missing required input '" + in.name + "' (expects " + acceptsText(in) + ")");
         continue;
       }
       for (const auto& c : spec->links) {
@@ -137,14 +139,16 @@ CompiledGraph compileGraph(const Graph& g, const Registry& reg, Diagnostics& dia
 
   // Checks that look upstream, only on graphs whose links are sound.
   if (diags.items().size() == errorsBefore) {
-    const NodeDecl::Upstream upstream = [&](const NodeSpec& n, const std::string& input) -> const NodeSpec* {
+    const NodeDecl::Upstream upstream = [&](const NodeSpec& n,
+                                            const std::string& input) -> const NodeSpec* {
       const InputSpec* in = n.input(input);
       if (!in || in->links.empty()) return nullptr;
       return g.find(in->links.front().from.node);
     };
     for (int i = 0; i < n; ++i)
       if (all[i].decl && all[i].decl->checkLinks)
-        all[i].decl->checkLinks(g.nodes[i], ParamView(all[i].decl->params, g.nodes[i].params), upstream, diags);
+        all[i].decl->checkLinks(g.nodes[i], ParamView(all[i].decl->params, g.nodes[i].params),
+                                upstream, diags);
   }
 
   bool anyOutput = false;

@@ -67,7 +67,8 @@ std::string expect(const ParamDecl& d, const YAML::Node& n) {
   if (d.type == ParamType::TupleList)
     what = "list of [" + std::to_string(d.tupleSize) + " numbers] tuples";
   const bool vowel = std::string("aeiou").find(what[0]) != std::string::npos;
-  return "parameter '" + d.name + "' expects " + (vowel ? "an " : "a ") + what + ", got " + describe(n);
+  return "parameter '" + d.name + "' expects " + (vowel ? "an " : "a ") + what + ", got " +
+         describe(n);
 }
 
 std::string parseNumbers(const YAML::Node& n, const ParamDecl& d, std::vector<double>& out) {
@@ -140,8 +141,7 @@ std::string parseValue(const YAML::Node& n, const ParamDecl& d, Value& out) {
       if (!n.IsSequence() || n.size() == 0) return expect(d, n);
       std::vector<Tuple> t;
       for (const auto& item : n) {
-        if (!item.IsSequence() || static_cast<int>(item.size()) != d.tupleSize)
-          return expect(d, n);
+        if (!item.IsSequence() || static_cast<int>(item.size()) != d.tupleSize) return expect(d, n);
         Tuple x;
         if (auto e = parseNumbers(item, d, x); !e.empty()) return e;
         t.push_back(std::move(x));
@@ -285,8 +285,7 @@ struct Loader {
         parseInput(*in, kv.second, node);
       } else {
         diags.error(locOf(kv.first, file), id,
-                    node.type + " has no parameter or input '" + key + "'" +
-                        suggestion(key, keys));
+                    node.type + " has no parameter or input '" + key + "'" + suggestion(key, keys));
       }
     }
     g.nodes.push_back(std::move(node));
@@ -454,8 +453,7 @@ std::string saveGraph(const Graph& g, const Registry& reg) {
       if (idecl && idecl->multi) {
         e << YAML::BeginSeq;
         for (const auto& c : in.links) {
-          e << YAML::Flow << YAML::BeginMap << YAML::Key << "input" << YAML::Value
-            << c.from.text();
+          e << YAML::Flow << YAML::BeginMap << YAML::Key << "input" << YAML::Value << c.from.text();
           emitParams(e, idecl->linkParams, c.attrs);
           e << YAML::EndMap;
         }

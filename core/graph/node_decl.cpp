@@ -6,17 +6,28 @@ namespace strata {
 
 const char* toString(PortType t) {
   switch (t) {
-    case PortType::Volume: return "Volume";
-    case PortType::Transfer: return "TransferFunction";
-    case PortType::Environment: return "Environment";
-    case PortType::Camera: return "Camera";
-    case PortType::Surfaces: return "Surfaces";
-    case PortType::Hit: return "Hit";
-    case PortType::Color: return "Color";
-    case PortType::Scalar: return "Scalar";
-    case PortType::Depth: return "Depth";
-    case PortType::Normal: return "Normal";
-    case PortType::Position: return "Position";
+    case PortType::Volume:
+      return "Volume";
+    case PortType::Transfer:
+      return "TransferFunction";
+    case PortType::Environment:
+      return "Environment";
+    case PortType::Camera:
+      return "Camera";
+    case PortType::Surfaces:
+      return "Surfaces";
+    case PortType::Hit:
+      return "Hit";
+    case PortType::Color:
+      return "Color";
+    case PortType::Scalar:
+      return "Scalar";
+    case PortType::Depth:
+      return "Depth";
+    case PortType::Normal:
+      return "Normal";
+    case PortType::Position:
+      return "Position";
   }
   return "?";
 }
@@ -27,8 +38,10 @@ bool isImageType(PortType t) {
     case PortType::Scalar:
     case PortType::Depth:
     case PortType::Normal:
-    case PortType::Position: return true;
-    default: return false;
+    case PortType::Position:
+      return true;
+    default:
+      return false;
   }
 }
 

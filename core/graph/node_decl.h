@@ -51,8 +51,8 @@ struct InputDecl {
   std::vector<PortType> accepts;
   std::string doc;
   bool required = true;
-  bool multi = false;                  // a list of links, each with its own attributes
-  std::vector<ParamDecl> linkParams;   // per-link attributes of a multi input (gain, mode, ...)
+  bool multi = false;                 // a list of links, each with its own attributes
+  std::vector<ParamDecl> linkParams;  // per-link attributes of a multi input (gain, mode, ...)
   bool accepts_(PortType t) const;
 };
 

@@ -21,8 +21,8 @@ class ParamView {
   double number(const std::string& name) const;  // Float or Int
   int64_t integer(const std::string& name) const;
   bool flag(const std::string& name) const;
-  const std::string& text(const std::string& name) const;  // String, Path, Enum
-  glm::vec3 vec3(const std::string& name) const;           // Vec3, or Color broadcast to RGB
+  const std::string& text(const std::string& name) const;   // String, Path, Enum
+  glm::vec3 vec3(const std::string& name) const;            // Vec3, or Color broadcast to RGB
   std::vector<double> list(const std::string& name) const;  // FloatList (a scalar is one item)
   std::vector<Tuple> tuples(const std::string& name) const;
 

@@ -7,16 +7,26 @@ namespace strata {
 
 const char* toString(ParamType t) {
   switch (t) {
-    case ParamType::Bool: return "bool";
-    case ParamType::Int: return "integer";
-    case ParamType::Float: return "number";
-    case ParamType::String: return "string";
-    case ParamType::Path: return "path";
-    case ParamType::Enum: return "choice";
-    case ParamType::Vec3: return "3-vector";
-    case ParamType::Color: return "colour (number or [r, g, b])";
-    case ParamType::FloatList: return "list of numbers";
-    case ParamType::TupleList: return "list of tuples";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::Int:
+      return "integer";
+    case ParamType::Float:
+      return "number";
+    case ParamType::String:
+      return "string";
+    case ParamType::Path:
+      return "path";
+    case ParamType::Enum:
+      return "choice";
+    case ParamType::Vec3:
+      return "3-vector";
+    case ParamType::Color:
+      return "colour (number or [r, g, b])";
+    case ParamType::FloatList:
+      return "list of numbers";
+    case ParamType::TupleList:
+      return "list of tuples";
   }
   return "?";
 }
@@ -69,6 +79,8 @@ std::string formatValue(const Value& v) {
   return s.str();
 }
 
-bool valuesEqual(const Value& a, const Value& b) { return a == b; }
+bool valuesEqual(const Value& a, const Value& b) {
+  return a == b;
+}
 
 }  // namespace strata

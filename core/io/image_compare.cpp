@@ -52,8 +52,9 @@ Comparison compareImages(const Image& a, const Image& b) {
         for (int x = 0; x < a.width; ++x) {
           const double va = a.at(x, y, ia), vb = b.at(x, y, ib);
           // A NaN on either side is the largest possible error, never a silent pass.
-          const double d = (std::isfinite(va) && std::isfinite(vb)) ? va - vb
-                                                                      : std::numeric_limits<double>::infinity();
+          const double d = (std::isfinite(va) && std::isfinite(vb))
+                               ? va - vb
+                               : std::numeric_limits<double>::infinity();
           sum += d * d;
           rel += d * d / (vb * vb + 0.01);
           e.meanA += va;
@@ -91,9 +92,11 @@ std::vector<StatLayer> compareStatistical(const Image& a, const Image& m, const 
       }
       for (int y = 0; y < m.height; ++y)
         for (int x = 0; x < m.width; ++x) {
-          const double va = a.at(x, y, ia), vm = m.at(x, y, im), vv = std::max(0.0f, v.at(x, y, iv));
+          const double va = a.at(x, y, ia), vm = m.at(x, y, im),
+                       vv = std::max(0.0f, v.at(x, y, iv));
           const double floor = 2e-3 * std::fabs(vm) + 1e-4;
-          double z = (va - vm) / std::sqrt(vv * (1.0 + 1.0 / std::max(1, estimates)) + floor * floor);
+          double z =
+              (va - vm) / std::sqrt(vv * (1.0 + 1.0 / std::max(1, estimates)) + floor * floor);
           if (!std::isfinite(z)) z = std::numeric_limits<double>::infinity();
           if (std::fabs(z) > zLimit) ++outliers;
           l.maxZ = std::max(l.maxZ, std::fabs(z));
@@ -105,7 +108,8 @@ std::vector<StatLayer> compareStatistical(const Image& a, const Image& m, const 
     l.meanZ = n ? sumZ / n : 0;
     // Outliers catch local breakage; the mean z catches a bias spread thinly over the layer
     // (unbiased: |mean z| ~ 1/sqrt(n), under 0.05 at 64² here), which no per-pixel bound would see.
-    l.pass = l.pass && n > 0 && l.outlierFraction <= maxOutlierFraction && std::fabs(l.meanZ) <= 0.15;
+    l.pass =
+        l.pass && n > 0 && l.outlierFraction <= maxOutlierFraction && std::fabs(l.meanZ) <= 0.15;
     out.push_back(l);
   }
   return out;
@@ -128,7 +132,8 @@ Image differenceImage(const Image& a, const Image& b, double* scale) {
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x)
       for (size_t c = 0; c < chans.size(); ++c) {
-        const double v = std::fabs(a.at(x, y, a.channelIndex(chans[c])) - b.at(x, y, b.channelIndex(chans[c])));
+        const double v =
+            std::fabs(a.at(x, y, a.channelIndex(chans[c])) - b.at(x, y, b.channelIndex(chans[c])));
         const float f = std::isfinite(v) ? float(v) : 1e30f;
         d.pixels[(size_t(y) * a.width + x) * 3 + c] = f;
         maxAbs = std::max(maxAbs, double(f));

@@ -13,7 +13,7 @@ struct LayerError {
   double rmse = 0;
   double relMse = 0;  // mean of (a − b)² / (b² + 0.01): scale-free, as in Mitsuba's tests
   double maxAbs = 0;
-  double psnr = 0;    // dB, against the reference's peak (at least 1); inf when identical
+  double psnr = 0;              // dB, against the reference's peak (at least 1); inf when identical
   double meanA = 0, meanB = 0;  // layer means: their ratio shows a bias that RMSE hides
 };
 

@@ -9,9 +9,9 @@ namespace strata::io {
 
 struct Image {
   int width = 0, height = 0;
-  std::vector<std::string> channels;  // e.g. R G B A diffuse.R ... depth.Z
-  std::vector<bool> floatChannel;     // EXR: 32-bit float where true, half elsewhere
-  std::vector<float> pixels;          // interleaved, row 0 at the top
+  std::vector<std::string> channels;              // e.g. R G B A diffuse.R ... depth.Z
+  std::vector<bool> floatChannel;                 // EXR: 32-bit float where true, half elsewhere
+  std::vector<float> pixels;                      // interleaved, row 0 at the top
   std::map<std::string, std::string> attributes;  // header metadata
 
   int channelIndex(const std::string& name) const {
@@ -19,7 +19,9 @@ struct Image {
       if (channels[i] == name) return static_cast<int>(i);
     return -1;
   }
-  float at(int x, int y, int c) const { return pixels[(size_t(y) * width + x) * channels.size() + c]; }
+  float at(int x, int y, int c) const {
+    return pixels[(size_t(y) * width + x) * channels.size() + c];
+  }
 };
 
 // Writes atomically (temporary file, then rename); the format follows the extension.

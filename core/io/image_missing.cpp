@@ -4,7 +4,9 @@
 
 namespace strata::io {
 
-bool imageFormatsAvailable() { return false; }
+bool imageFormatsAvailable() {
+  return false;
+}
 
 void writeImage(const std::string& path, const Image&) {
   throw Error(path + ": this strata was built without OpenImageIO (STRATA_WITH_OIIO=OFF)");

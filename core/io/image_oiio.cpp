@@ -8,7 +8,9 @@
 
 namespace strata::io {
 
-bool imageFormatsAvailable() { return true; }
+bool imageFormatsAvailable() {
+  return true;
+}
 
 void writeImage(const std::string& path, const Image& img) {
   writeFileAtomically(path, [&](const std::string& tmp) {
@@ -16,7 +18,8 @@ void writeImage(const std::string& path, const Image& img) {
     if (!out) throw Error(path + ": no image writer for this extension (" + OIIO::geterror() + ")");
     const bool exr = std::filesystem::path(path).extension() == ".exr";
     const int nch = static_cast<int>(img.channels.size());
-    OIIO::ImageSpec spec(img.width, img.height, nch, exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
+    OIIO::ImageSpec spec(img.width, img.height, nch,
+                         exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
     spec.channelnames = img.channels;
     spec.alpha_channel = img.channelIndex("A");
     if (exr) {
@@ -52,7 +55,8 @@ Image readImage(const std::string& path) {
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
     throw Error(path + ": cannot read image: " + in->geterror());
   for (const auto& a : spec.extra_attribs)
-    if (a.name().string().rfind("strata:", 0) == 0) img.attributes[a.name().string()] = a.get_string();
+    if (a.name().string().rfind("strata:", 0) == 0)
+      img.attributes[a.name().string()] = a.get_string();
   return img;
 }
 

@@ -4,11 +4,14 @@
 
 namespace strata::io {
 
-bool volumeFormatsAvailable() { return false; }
+bool volumeFormatsAvailable() {
+  return false;
+}
 
 VolumeData readVolumeFile(const std::string& path, int) {
-  throw Error(path + ": this strata was built without ITK (STRATA_WITH_ITK=OFF), so it reads "
-                     "raw volumes only; give dims and type for a raw file");
+  throw Error(path +
+              ": this strata was built without ITK (STRATA_WITH_ITK=OFF), so it reads "
+              "raw volumes only; give dims and type for a raw file");
 }
 
 }  // namespace strata::io

@@ -2,8 +2,8 @@
 // Volume readers. Raw data is read here (dims, voxel type, byte order come from the graph);
 // NIfTI, NRRD and MetaImage go through ITK's readers. Everything returns raw voxel values
 // as float, x fastest, then y, then z.
-#include <glm/glm.hpp>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
 

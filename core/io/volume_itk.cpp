@@ -13,7 +13,9 @@
 
 namespace strata::io {
 
-bool volumeFormatsAvailable() { return true; }
+bool volumeFormatsAvailable() {
+  return true;
+}
 
 namespace {
 
@@ -37,8 +39,9 @@ void convert(const std::vector<char>& buf, std::vector<float>& out) {
 VolumeData readVolumeFile(const std::string& path, int maxDim) {
   auto io = ioFor(path);
   if (!io)
-    throw Error(path + ": unknown volume format (valid: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, "
-                       "or raw with dims and type given)");
+    throw Error(path +
+                ": unknown volume format (valid: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, "
+                "or raw with dims and type given)");
   if (!std::filesystem::exists(path)) throw Error(path + ": volume file not found");
   VolumeData v;
   v.source = path;
@@ -78,14 +81,30 @@ VolumeData readVolumeFile(const std::string& path, int maxDim) {
     v.voxels.resize(count);
     using C = itk::IOComponentEnum;
     switch (io->GetComponentType()) {
-      case C::UCHAR: convert<uint8_t>(buf, v.voxels); break;
-      case C::CHAR: convert<int8_t>(buf, v.voxels); break;
-      case C::USHORT: convert<uint16_t>(buf, v.voxels); break;
-      case C::SHORT: convert<int16_t>(buf, v.voxels); break;
-      case C::UINT: convert<uint32_t>(buf, v.voxels); break;
-      case C::INT: convert<int32_t>(buf, v.voxels); break;
-      case C::FLOAT: convert<float>(buf, v.voxels); break;
-      case C::DOUBLE: convert<double>(buf, v.voxels); break;
+      case C::UCHAR:
+        convert<uint8_t>(buf, v.voxels);
+        break;
+      case C::CHAR:
+        convert<int8_t>(buf, v.voxels);
+        break;
+      case C::USHORT:
+        convert<uint16_t>(buf, v.voxels);
+        break;
+      case C::SHORT:
+        convert<int16_t>(buf, v.voxels);
+        break;
+      case C::UINT:
+        convert<uint32_t>(buf, v.voxels);
+        break;
+      case C::INT:
+        convert<int32_t>(buf, v.voxels);
+        break;
+      case C::FLOAT:
+        convert<float>(buf, v.voxels);
+        break;
+      case C::DOUBLE:
+        convert<double>(buf, v.voxels);
+        break;
       default:
         throw Error(path + ": unsupported voxel type " +
                     itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType()) +

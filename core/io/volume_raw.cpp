@@ -20,20 +20,23 @@ const std::vector<std::string>& voxelTypeNames() {
 int voxelBytes(VoxelType t) {
   switch (t) {
     case VoxelType::UInt8:
-    case VoxelType::Int8: return 1;
+    case VoxelType::Int8:
+      return 1;
     case VoxelType::UInt16:
-    case VoxelType::Int16: return 2;
+    case VoxelType::Int16:
+      return 2;
     case VoxelType::UInt32:
     case VoxelType::Int32:
-    case VoxelType::Float32: return 4;
-    case VoxelType::Float64: return 8;
+    case VoxelType::Float32:
+      return 4;
+    case VoxelType::Float64:
+      return 8;
   }
   return 1;
 }
 
 void checkVolumeDims(const std::string& path, int64_t x, int64_t y, int64_t z, int maxDim) {
-  const std::string dims =
-      std::to_string(x) + "x" + std::to_string(y) + "x" + std::to_string(z);
+  const std::string dims = std::to_string(x) + "x" + std::to_string(y) + "x" + std::to_string(z);
   if (x <= 0 || y <= 0 || z <= 0)
     throw Error(path + ": dimensions " + dims + " must all be positive");
   // Reject before multiplying: the product of three in-range dims cannot overflow 64 bits.
@@ -96,7 +99,8 @@ VolumeData readRawVolume(const RawVolumeSpec& s, int maxDim) {
     uint64_t skipped = 0;
     std::vector<unsigned char> skip(1 << 16);
     while (skipped < s.headerBytes) {
-      const unsigned n = static_cast<unsigned>(std::min<uint64_t>(skip.size(), s.headerBytes - skipped));
+      const unsigned n =
+          static_cast<unsigned>(std::min<uint64_t>(skip.size(), s.headerBytes - skipped));
       const int r = gzread(gz, skip.data(), n);
       if (r <= 0) break;
       skipped += r;
@@ -122,8 +126,8 @@ VolumeData readRawVolume(const RawVolumeSpec& s, int maxDim) {
                   std::to_string(got) + " of " + std::to_string(need) + " bytes");
     if (got < need)
       throw Error(s.path + ": truncated: holds " + std::to_string(got + skipped) +
-                  " bytes uncompressed, but header " + std::to_string(s.headerBytes) +
-                  " + " + dimsText + " needs " + std::to_string(need + s.headerBytes));
+                  " bytes uncompressed, but header " + std::to_string(s.headerBytes) + " + " +
+                  dimsText + " needs " + std::to_string(need + s.headerBytes));
     if (more > 0)
       throw Error(s.path + ": holds more data than " + dimsText +
                   " needs: are the dims or the voxel type wrong?");
@@ -150,14 +154,30 @@ VolumeData readRawVolume(const RawVolumeSpec& s, int maxDim) {
   for (uint64_t i = 0; i < count; ++i) {
     const unsigned char* p = bytes.data() + i * b;
     switch (s.type) {
-      case VoxelType::UInt8: v.voxels[i] = p[0]; break;
-      case VoxelType::Int8: v.voxels[i] = static_cast<int8_t>(p[0]); break;
-      case VoxelType::UInt16: v.voxels[i] = decode<uint16_t>(p, swap); break;
-      case VoxelType::Int16: v.voxels[i] = decode<int16_t>(p, swap); break;
-      case VoxelType::UInt32: v.voxels[i] = decode<uint32_t>(p, swap); break;
-      case VoxelType::Int32: v.voxels[i] = decode<int32_t>(p, swap); break;
-      case VoxelType::Float32: v.voxels[i] = decode<float>(p, swap); break;
-      case VoxelType::Float64: v.voxels[i] = decode<double>(p, swap); break;
+      case VoxelType::UInt8:
+        v.voxels[i] = p[0];
+        break;
+      case VoxelType::Int8:
+        v.voxels[i] = static_cast<int8_t>(p[0]);
+        break;
+      case VoxelType::UInt16:
+        v.voxels[i] = decode<uint16_t>(p, swap);
+        break;
+      case VoxelType::Int16:
+        v.voxels[i] = decode<int16_t>(p, swap);
+        break;
+      case VoxelType::UInt32:
+        v.voxels[i] = decode<uint32_t>(p, swap);
+        break;
+      case VoxelType::Int32:
+        v.voxels[i] = decode<int32_t>(p, swap);
+        break;
+      case VoxelType::Float32:
+        v.voxels[i] = decode<float>(p, swap);
+        break;
+      case VoxelType::Float64:
+        v.voxels[i] = decode<double>(p, swap);
+        break;
     }
   }
   return v;

@@ -43,7 +43,8 @@ double SphereVolume::sample(const glm::dvec3& w) const {
   double c = 0;
   for (int k = 0; k < 8; ++k) {
     const int dx = k & 1, dy = (k >> 1) & 1, dz = (k >> 2) & 1;
-    c += texel(x + dx, y + dy, z + dz) * (dx ? t.x : 1 - t.x) * (dy ? t.y : 1 - t.y) * (dz ? t.z : 1 - t.z);
+    c += texel(x + dx, y + dy, z + dz) * (dx ? t.x : 1 - t.x) * (dy ? t.y : 1 - t.y) *
+         (dz ? t.z : 1 - t.z);
   }
   return c;
 }
@@ -70,10 +71,13 @@ bool SphereVolume::exitDistance(const glm::dvec3& o, const glm::dvec3& d, double
 
 glm::dvec3 Gradient::operator()(const glm::dvec3& d) const {
   const double t = std::clamp(d.z, -1.0, 1.0);
-  return t >= 0 ? glm::mix(horizon, zenith, std::sqrt(t)) : glm::mix(horizon, ground, std::sqrt(-t));
+  return t >= 0 ? glm::mix(horizon, zenith, std::sqrt(t))
+                : glm::mix(horizon, ground, std::sqrt(-t));
 }
 
-static glm::dvec3 sphereSample(sampling::Pcg32& rng) { return uniformSphere(rng.uniform(), rng.uniform()); }
+static glm::dvec3 sphereSample(sampling::Pcg32& rng) {
+  return uniformSphere(rng.uniform(), rng.uniform());
+}
 
 glm::dvec3 diffuseEstimate(const glm::dvec3& n, int samples, const Gradient& env, const Material& m,
                            sampling::Pcg32& rng) {
@@ -85,8 +89,8 @@ glm::dvec3 diffuseEstimate(const glm::dvec3& n, int samples, const Gradient& env
   return m.kd * 2.0 / samples * sum;
 }
 
-glm::dvec3 specularEstimate(const glm::dvec3& n, const glm::dvec3& v, int samples, const Gradient& env,
-                            const Material& m, sampling::Pcg32& rng) {
+glm::dvec3 specularEstimate(const glm::dvec3& n, const glm::dvec3& v, int samples,
+                            const Gradient& env, const Material& m, sampling::Pcg32& rng) {
   const glm::dvec3 r = 2.0 * n * glm::dot(n, v) - v;
   glm::dvec3 acc(0);
   double wsum = 0;
@@ -109,7 +113,8 @@ double depthToExit(const ScatterScene& s, const glm::dvec3& o, const glm::dvec3&
   return std::min(s.sigma * tf, 30.0 + s.sigma * s.step);
 }
 
-bool marchToSurface(const ScatterScene& s, const glm::dvec3& o, const glm::dvec3& d, double& tHit, double& tau) {
+bool marchToSurface(const ScatterScene& s, const glm::dvec3& o, const glm::dvec3& d, double& tHit,
+                    double& tau) {
   double tf;
   tau = 0;
   if (!s.volume->exitDistance(o, d, tf)) return false;
@@ -145,13 +150,14 @@ bool marchToSurface(const ScatterScene& s, const glm::dvec3& o, const glm::dvec3
 
 }  // namespace
 
-glm::dvec3 scatterEstimate(const ScatterScene& s, const glm::dvec3& p1, const glm::dvec3& n1, const glm::dvec3& v,
-                           int primary, int secondary, sampling::Pcg32& rng) {
+glm::dvec3 scatterEstimate(const ScatterScene& s, const glm::dvec3& p1, const glm::dvec3& n1,
+                           const glm::dvec3& v, int primary, int secondary, sampling::Pcg32& rng) {
   const glm::dvec3 axis = -v;
   glm::dvec3 sum(0);
   double wsum = 0;
   for (int i = 0; i < primary; ++i) {
-    const glm::dvec3 d1 = focusDirection(foldToHemisphere(sphereSample(rng), axis), axis, s.first.alphaT);
+    const glm::dvec3 d1 =
+        focusDirection(foldToHemisphere(sphereSample(rng), axis), axis, s.first.alphaT);
     const double w = lobeWeight(glm::dot(axis, d1), s.first.q);
     wsum += w;
     if (glm::dot(d1, n1) >= 0 || w == 0) continue;

@@ -41,19 +41,19 @@ struct Material {
 // One draw of each estimator at one pixel (random numbers from rng).
 glm::dvec3 diffuseEstimate(const glm::dvec3& n, int samples, const Gradient& env, const Material& m,
                            sampling::Pcg32& rng);
-glm::dvec3 specularEstimate(const glm::dvec3& n, const glm::dvec3& v, int samples, const Gradient& env,
-                            const Material& m, sampling::Pcg32& rng);
+glm::dvec3 specularEstimate(const glm::dvec3& n, const glm::dvec3& v, int samples,
+                            const Gradient& env, const Material& m, sampling::Pcg32& rng);
 
 struct ScatterScene {
   const SphereVolume* volume;
   Gradient env;
-  double isoTo;       // normalized isovalue of the second surface
-  double sigma;       // constant extinction, per world unit
-  double step;        // world units
+  double isoTo;  // normalized isovalue of the second surface
+  double sigma;  // constant extinction, per world unit
+  double step;   // world units
   int refine = 8;
   Material first, second;
 };
-glm::dvec3 scatterEstimate(const ScatterScene& s, const glm::dvec3& p1, const glm::dvec3& n1, const glm::dvec3& v,
-                           int primary, int secondary, sampling::Pcg32& rng);
+glm::dvec3 scatterEstimate(const ScatterScene& s, const glm::dvec3& p1, const glm::dvec3& n1,
+                           const glm::dvec3& v, int primary, int secondary, sampling::Pcg32& rng);
 
 }  // namespace strata::reference

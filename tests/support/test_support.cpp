@@ -22,7 +22,8 @@ GpuServices& gpu() {
 
 Graph graphFromText(const std::string& yaml, const std::string& dir) {
   Diagnostics diags;
-  Graph g = parseGraph(yaml, (std::filesystem::path(dir) / "test.yaml").string(), builtinRegistry(), diags);
+  Graph g = parseGraph(yaml, (std::filesystem::path(dir) / "test.yaml").string(), builtinRegistry(),
+                       diags);
   EXPECT_TRUE(diags.ok()) << diags.str();
   return g;
 }
@@ -32,7 +33,8 @@ Pixels readTexture(const gl::Texture& t) {
   p.width = t.width();
   p.height = t.height();
   p.rgba.resize(size_t(p.width) * p.height * 4);
-  glGetTextureImage(t.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(p.rgba.size() * sizeof(float)), p.rgba.data());
+  glGetTextureImage(t.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(p.rgba.size() * sizeof(float)),
+                    p.rgba.data());
   return p;
 }
 
@@ -57,7 +59,8 @@ TempDir::~TempDir() {
 
 std::vector<std::string> TempDir::listing() const {
   std::vector<std::string> out;
-  for (const auto& e : std::filesystem::directory_iterator(path_)) out.push_back(e.path().filename().string());
+  for (const auto& e : std::filesystem::directory_iterator(path_))
+    out.push_back(e.path().filename().string());
   std::sort(out.begin(), out.end());
   return out;
 }
