@@ -47,10 +47,7 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
         // are left out: file writing is not what is measured.
         Executor fresh(session->gpu(), builtinRegistry());
         fresh.setGraph(*g);
-        RunSettings rs;
-        rs.seed = 1000 + i;
-        rs.graphDir = g->directory();
-        rs.graphName = g->name;
+        RunSettings rs = runSettingsFor(*g, 1000 + i, "");
         rs.writeOutputs = false;
         const RunReport r = fresh.run(rs);
         samples = r.samples;

@@ -50,11 +50,7 @@ void addReferenceCommand(CLI::App& cli, int& exitCode) {
       for (int i = 0; i < o->estimates; ++i) {
         Executor exec(session->gpu(), builtinRegistry());
         exec.setGraph(*g);
-        RunSettings rs;
-        rs.seed = o->seed + i;
-        rs.graphDir = g->directory();
-        rs.outputDir = scratch.string();
-        rs.graphName = g->name;
+        const RunSettings rs = runSettingsFor(*g, o->seed + i, scratch.string());
         const RunReport r = exec.run(rs);
         for (const auto& f : r.files) {
           if (fs::path(f).extension() != ".exr") continue;

@@ -59,11 +59,7 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
       try {
         const auto t0 = std::chrono::steady_clock::now();
         Executor exec(session->gpu(), builtinRegistry());
-        RunSettings rs;
-        rs.seed = o->seed;
-        rs.graphDir = g->directory();
-        rs.outputDir = o->outDir;
-        rs.graphName = g->name;
+        RunSettings rs = runSettingsFor(*g, o->seed, o->outDir);
         exec.setGraph(*g);
         RunReport r;
         for (int f = 0; f < o->frames; ++f) {

@@ -72,6 +72,15 @@ std::unique_ptr<GpuSession> GpuSession::open() {
   return s;
 }
 
+RunSettings runSettingsFor(const Graph& g, uint32_t seed, const std::string& outputDir) {
+  RunSettings rs;
+  rs.seed = seed;
+  rs.graphDir = g.directory();
+  rs.outputDir = outputDir;
+  rs.graphName = g.name;
+  return rs;
+}
+
 void printTimings(const RunReport& r) {
   std::printf("    %-16s %-18s %10s %10s\n", "node", "type", "gpu ms", "cpu ms");
   double gpu = 0, cpu = 0;

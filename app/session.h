@@ -33,6 +33,9 @@ class GpuSession {
   std::unique_ptr<GpuServices> gpu_;
 };
 
+// Run settings for a loaded graph: its folder for inputs, `outputDir` for outputs.
+RunSettings runSettingsFor(const Graph& g, uint32_t seed, const std::string& outputDir);
+
 std::string shaderDirectory();
 void printTimings(const RunReport& r);
 

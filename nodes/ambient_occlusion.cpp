@@ -25,16 +25,11 @@ class AmbientOcclusionNode : public NodeImpl {
     const float voxel = hit->volume->minVoxelWorld();
     bindVolume(prog, *hit->volume);
     bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.accumulatedFrames()));
-    glProgramUniform2i(prog, glGetUniformLocation(prog, "uImageSize"), w, h);
-    gl::setUniformArray(prog, "uIso", hit->isoNormalized);
     gl::setUniform(prog, "uRays", int(p.integer("rays")));
     gl::setUniform(prog, "uSteps", int(p.integer("steps")));
     gl::setUniform(prog, "uStepLength", float(p.number("step_length")) * voxel);
     gl::setUniform(prog, "uOffset", float(p.number("offset")) * voxel);
-    gl::setUniform(prog, "uPosition", 1);
-    gl::setUniform(prog, "uNormal", 2);
-    bindImageTexture(1, *hit->position);
-    bindImageTexture(2, *hit->normal);
+    bindHit(prog, *hit);
     frame_ = ctx.gpu().image(w, h, std::move(frame_));
     bindStorage(0, *frame_);
     ctx.gpu().dispatch2D(prog, w, h);

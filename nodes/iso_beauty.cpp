@@ -40,13 +40,9 @@ class IsoBeautyNode : public NodeImpl {
     gl::setUniformArray3(prog, "uAlbedo", albedo);
     gl::setUniform(prog, "uDiffuseSamples", nd);
     gl::setUniform(prog, "uSpecularSamples", ns);
-    glProgramUniform2i(prog, glGetUniformLocation(prog, "uImageSize"), w, h);
     const glm::vec3 eye = hit->camera->position;
     gl::setUniform(prog, "uEye", eye.x, eye.y, eye.z);
-    gl::setUniform(prog, "uPosition", 1);
-    gl::setUniform(prog, "uNormal", 2);
-    bindImageTexture(1, *hit->position);
-    bindImageTexture(2, *hit->normal);
+    bindHit(prog, *hit);
     bindEnvironment(prog, *env);
     bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.accumulatedFrames()));
 

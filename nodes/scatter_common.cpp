@@ -52,10 +52,8 @@ class ScatterNode : public NodeImpl {
     glBindTextureUnit(kUnitTransfer, tf->lut->id());
     gl::setUniform(prog, "uTransfer", kUnitTransfer);
     gl::setUniform(prog, "uSigmaScale", 1.0f / (tf->referenceStepVoxels * voxel));
-    glProgramUniform2i(prog, glGetUniformLocation(prog, "uImageSize"), w, h);
     const glm::vec3 eye = hit->camera->position;
     gl::setUniform(prog, "uEye", eye.x, eye.y, eye.z);
-    gl::setUniformArray(prog, "uIso", hit->isoNormalized);
     gl::setUniformArray(prog, "uKt", s.kt);
     gl::setUniformArray(prog, "uQ", s.q);
     gl::setUniformArray(prog, "uAlphaT", alphaT);
@@ -72,10 +70,7 @@ class ScatterNode : public NodeImpl {
     gl::setUniform(prog, "uRefine", 8);
     gl::setUniform(prog, "uMissEnvironment",
                    mode_ == ScatterMode::Transmission || p.text("miss") == "environment" ? 1 : 0);
-    gl::setUniform(prog, "uPosition", 1);
-    gl::setUniform(prog, "uNormal", 2);
-    bindImageTexture(1, *hit->position);
-    bindImageTexture(2, *hit->normal);
+    bindHit(prog, *hit);
 
     frameOut_ = ctx.gpu().image(w, h, std::move(frameOut_));
     frameAtt_ = ctx.gpu().image(w, h, std::move(frameAtt_));

@@ -61,6 +61,16 @@ void bindRandom(GLuint p, GpuServices& gpu, uint32_t seed, int frame) {
   glProgramUniform1ui(p, glGetUniformLocation(p, "uRandomSeed"), mixed);
 }
 
+void bindHit(GLuint p, const HitResource& hit) {
+  glProgramUniform2i(p, glGetUniformLocation(p, "uImageSize"), hit.camera->width,
+                     hit.camera->height);
+  gl::setUniformArray(p, "uIso", hit.isoNormalized);
+  setUniform(p, "uPosition", 1);
+  setUniform(p, "uNormal", 2);
+  bindImageTexture(1, *hit.position);
+  bindImageTexture(2, *hit.normal);
+}
+
 void bindImageTexture(int unit, const gl::Texture& t) {
   glBindTextureUnit(unit, t.id());
 }

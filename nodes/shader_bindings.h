@@ -18,6 +18,9 @@ gl::Defines environmentDefines(const EnvironmentResource& env);
 void bindEnvironment(GLuint program, const EnvironmentResource& env);
 gl::Defines randomDefines();
 void bindRandom(GLuint program, GpuServices& gpu, uint32_t seed, int frame);
+// FirstHit's G-buffer for passes that continue from the hit: uPosition (unit 1), uNormal
+// (unit 2), uImageSize, and uIso (the surfaces' normalized isovalues, when the shader has it).
+void bindHit(GLuint program, const HitResource& hit);
 void bindImageTexture(int unit, const gl::Texture& t);  // sampler read, nearest
 void bindStorage(int unit, const gl::Texture& t);       // image load/store
 
