@@ -37,11 +37,20 @@ class FirstHitNode : public NodeImpl {
     hit->depth = ctx.gpu().image(w, h, std::move(depth_));
     hit->mask = ctx.gpu().image(w, h, std::move(mask_));
 
-    const gl::Defines defines{{"NUM_SURFACES", std::to_string(surf->count())}};
+    const bool skip = p.flag("skip_empty");
+    const gl::Defines defines{{"NUM_SURFACES", std::to_string(surf->count())},
+                              {"SKIP_EMPTY", skip ? "1" : "0"},
+                              {"BRICK_SIZE", std::to_string(VolumeResource::kBrickSize)}};
     auto program = ctx.gpu().shaders().compute("first_hit.comp", defines, ctx.id());
     const GLuint prog = program->id();
     bindCamera(prog, *cam);
     bindVolume(prog, *vol);
+    if (skip) {
+      glBindTextureUnit(kUnitBricks, vol->bricks->id());
+      gl::setUniform(prog, "uBricks", kUnitBricks);
+      glProgramUniform3i(prog, glGetUniformLocation(prog, "uBrickDims"), vol->brickDims.x,
+                         vol->brickDims.y, vol->brickDims.z);
+    }
     gl::setUniformArray(prog, "uIso", hit->isoNormalized);
     gl::setUniform(prog, "uStep", float(p.number("step")) * vol->minVoxelWorld());
     gl::setUniform(prog, "uRefine", int(p.integer("refine")));
@@ -49,7 +58,21 @@ class FirstHitNode : public NodeImpl {
     bindStorage(1, *hit->normal);
     bindStorage(2, *hit->depth);
     bindStorage(3, *hit->mask);
+    if (!counter_) {
+      GLuint id = 0;
+      glCreateBuffers(1, &id);
+      counter_ = gl::Buffer(id);
+      glNamedBufferStorage(id, sizeof(GLuint), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    }
+    const GLuint zero = 0;
+    glNamedBufferSubData(counter_.id(), 0, sizeof zero, &zero);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counter_.id());
     ctx.gpu().dispatch2D(prog, w, h);
+    // What empty-space skipping saves, per ray: reported with the sample counts.
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    GLuint samples = 0;
+    glGetNamedBufferSubData(counter_.id(), 0, sizeof samples, &samples);
+    ctx.reportSamples("volume_samples_per_ray", (int64_t(samples) + w * h / 2) / (int64_t(w) * h));
 
     auto image = [&](const std::shared_ptr<gl::Texture>& t, PortType type) {
       auto r = std::make_shared<ImageResource>();
@@ -70,6 +93,7 @@ class FirstHitNode : public NodeImpl {
 
  private:
   std::shared_ptr<gl::Texture> position_, normal_, depth_, mask_;
+  gl::Buffer counter_;
 };
 
 }  // namespace
@@ -84,6 +108,8 @@ NodeDecl firstHitDecl() {
   d.params = {
       floatParam("step", 0.5, "march step, in voxels (of the finest axis)", 1e-3, 64),
       intParam("refine", 8, "bisection steps on the crossing (then one secant step)", 0, 40),
+      boolParam("skip_empty", true,
+                "skip bricks of 8³ voxels that hold no isovalue (same result, fewer samples)"),
   };
   d.inputs = {
       inputPort("volume", {PortType::Volume}, "the scalar field"),

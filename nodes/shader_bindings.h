@@ -11,6 +11,7 @@ constexpr int kUnitVolume = 8;
 constexpr int kUnitEnvironment = 9;
 constexpr int kUnitRandom = 10;
 constexpr int kUnitTransfer = 11;
+constexpr int kUnitBricks = 12;
 
 void bindCamera(GLuint program, const CameraResource& cam);
 void bindVolume(GLuint program, const VolumeResource& vol);

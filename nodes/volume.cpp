@@ -77,6 +77,35 @@ io::VolumeData resample(const io::VolumeData& in, const std::vector<double>& dim
   return out;
 }
 
+// Min and max per brick over the texels a trilinear sample inside it can read: the brick's
+// own voxels and one more on each side.
+void buildBricks(ExecContext& ctx, VolumeResource& v, const std::vector<uint16_t>& texels) {
+  const int B = VolumeResource::kBrickSize;
+  const glm::ivec3 d = v.dims;
+  const glm::ivec3 n = (d + B - 1) / B;
+  std::vector<float> mm(size_t(n.x) * n.y * n.z * 2);
+  for (int bz = 0; bz < n.z; ++bz)
+    for (int by = 0; by < n.y; ++by)
+      for (int bx = 0; bx < n.x; ++bx) {
+        uint16_t lo = 65535, hi = 0;
+        for (int z = std::max(0, bz * B - 1); z <= std::min(d.z - 1, (bz + 1) * B); ++z)
+          for (int y = std::max(0, by * B - 1); y <= std::min(d.y - 1, (by + 1) * B); ++y)
+            for (int x = std::max(0, bx * B - 1); x <= std::min(d.x - 1, (bx + 1) * B); ++x) {
+              const uint16_t t = texels[(size_t(z) * d.y + y) * d.x + x];
+              lo = std::min(lo, t);
+              hi = std::max(hi, t);
+            }
+        const size_t i = (size_t(bz) * n.y + by) * n.x + bx;
+        mm[2 * i] = lo / 65535.0f;
+        mm[2 * i + 1] = hi / 65535.0f;
+      }
+  v.brickDims = n;
+  v.bricks = std::make_shared<gl::Texture>(gl::Texture::create3D(GL_RG32F, n.x, n.y, n.z));
+  v.bricks->setFilter(GL_NEAREST, GL_CLAMP_TO_EDGE);
+  ctx.gpu().countTexture();
+  glTextureSubImage3D(v.bricks->id(), 0, 0, 0, 0, n.x, n.y, n.z, GL_RG, GL_FLOAT, mm.data());
+}
+
 class VolumeNode : public NodeImpl {
  public:
   void execute(ExecContext& ctx) override {
@@ -159,6 +188,7 @@ class VolumeNode : public NodeImpl {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTextureSubImage3D(v->texture->id(), 0, 0, 0, 0, d.dims.x, d.dims.y, d.dims.z, GL_RED,
                         GL_UNSIGNED_SHORT, texels.data());
+    buildBricks(ctx, *v, texels);
     const glm::vec3 extent = glm::vec3(d.dims) * v->spacing;
     const float longest = std::max(extent.x, std::max(extent.y, extent.z));
     v->boxMax = 0.5f * extent / longest;

@@ -14,7 +14,42 @@ uniform float uIso[NUM_SURFACES];
 uniform float uStep;  // world units
 uniform int uRefine;
 
+#if SKIP_EMPTY
+// Empty-space skipping. A brick whose value range holds no isovalue, entered from a sample on
+// the same side of every isovalue, cannot contain a crossing: the march jumps to its last
+// sample inside it. The samples taken are the same ones the plain march takes (same grid of
+// steps), so results are identical; only the samples in between are not fetched.
+uniform sampler3D uBricks;  // RG: min, max
+uniform ivec3 uBrickDims;
+const float kBrickMargin = 1.0 / 1024.0;  // texture filtering is not exactly convex
+
+// The last step index whose sample stays in the brick at step i, or i when it may hold a
+// surface.
+int skipEmpty(Ray ray, float t0, int i, float prev) {
+  vec3 p = ray.o + ray.d * (t0 + float(i) * uStep);
+  vec3 cell = toTexture(p) * vec3(uDims) / float(BRICK_SIZE);
+  ivec3 b = clamp(ivec3(floor(cell)), ivec3(0), uBrickDims - 1);
+  vec2 mm = texelFetch(uBricks, b, 0).rg;
+  for (int k = 0; k < NUM_SURFACES; ++k) {
+    float iso = uIso[k];
+    bool below = iso < mm.x - kBrickMargin && prev > iso;
+    bool above = iso > mm.y + kBrickMargin && prev < iso;
+    if (!below && !above) return i;
+  }
+  vec3 voxel = (uBoxMax - uBoxMin) / vec3(uDims);
+  vec3 lo = uBoxMin + vec3(b * BRICK_SIZE) * voxel;
+  vec3 hi = min(uBoxMin + vec3((b + 1) * BRICK_SIZE) * voxel, uBoxMax);
+  vec3 inv = 1.0 / ray.d;
+  vec3 tb = max((lo - ray.o) * inv, (hi - ray.o) * inv);
+  float tExit = min(min(tb.x, tb.y), tb.z);
+  return max(i, int(floor((tExit - t0) / uStep)));
+}
+#endif
+
 const float kMissDepth = 1e10;
+
+// Volume samples taken by the march (refinement included), summed over all rays.
+layout(std430, binding = 0) buffer SampleCount { uint uSamples; };
 
 void main() {
   ivec2 px = ivec2(gl_GlobalInvocationID.xy);
@@ -23,15 +58,29 @@ void main() {
 
   float tHit = -1.0;
   int surface = -1;
+  uint marched = 0u;
   float tNear, tFar;
   if (intersectBox(ray.o, ray.d, tNear, tFar)) {
     float t0 = max(tNear, 0.0);
     float prev = sampleVolume(ray.o + ray.d * t0);
     float prevT = t0;
+    marched = 1;
     int steps = int(ceil((tFar - t0) / uStep));
     for (int i = 1; i <= steps && surface < 0; ++i) {
+#if SKIP_EMPTY
+      int last = min(skipEmpty(ray, t0, i, prev), steps - 1);
+      if (last > i) {
+        // Land on the brick's last sample: it becomes the start of the next bracket.
+        i = last;
+        prevT = t0 + float(i) * uStep;
+        prev = sampleVolume(ray.o + ray.d * prevT);
+        ++marched;
+        continue;
+      }
+#endif
       float t = min(t0 + float(i) * uStep, tFar);
       float s = sampleVolume(ray.o + ray.d * t);
+      ++marched;
       float best = t + 1.0;
       for (int k = 0; k < NUM_SURFACES; ++k) {
         float fa = prev - uIso[k];
@@ -49,6 +98,8 @@ void main() {
     }
   }
 
+  if (surface >= 0) marched += uint(uRefine);
+  atomicAdd(uSamples, marched);
   if (surface < 0) {
     imageStore(uPosition, px, vec4(0.0, 0.0, 0.0, -1.0));
     imageStore(uNormal, px, vec4(0.0));

@@ -148,3 +148,50 @@ TEST(FirstHit, SubPixelJitterMovesTheSample) {
   EXPECT_LT(m.maxRadialErr, 0.05 * m.step);
   EXPECT_LT(m.rmsPosErr, 0.05 * m.step);
 }
+
+TEST(FirstHit, EmptySpaceSkippingChangesNothingButTheWork) {
+  // Two nested surfaces, dims that are not multiples of the brick size, oblique views: the
+  // skipping march takes exactly the samples the plain march takes, so the G-buffers agree
+  // bit for bit.
+  auto gbuffer = [](bool skip, const std::string& camera) {
+    test::TempDir dir;
+    Executor exec(test::gpu(), builtinRegistry());
+    exec.setGraph(test::graphFromText(
+        "strata: 1\nname: skip\nnodes:\n"
+        "  vol: {type: Volume, procedural: sphere, dims: [40, 57, 33], spacing: [1, 0.8, 1.5]}\n"
+        "  cam: {type: Camera, width: 48, height: 40, " +
+            camera +
+            "}\n"
+            "  surf: {type: Surfaces, iso: [0.3, 0.7]}\n"
+            "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf, skip_empty: " +
+            std::string(skip ? "true" : "false") +
+            "}\n"
+            "  comp: {type: Composite, layers: [hit.mask]}\n"
+            "  out: {type: Output, image: comp, path: o.exr}\n",
+        dir.path().string()));
+    RunSettings rs;
+    rs.outputDir = dir.path().string();
+    const RunReport r = exec.run(rs);
+    auto hit = std::dynamic_pointer_cast<const HitResource>(exec.output("hit", "hit"));
+    return std::tuple{test::readTexture(*hit->position), test::readTexture(*hit->normal),
+                      r.samples.at("hit.volume_samples_per_ray")};
+  };
+  for (const char* camera : {"azimuth: 33, elevation: 21, distance: 1.4",
+                             "azimuth: -70, elevation: -40, distance: 0.9, fov: 70",
+                             "azimuth: 10, elevation: 5, distance: 0.05, fov: 100"}) {
+    const auto [p0, n0, s0] = gbuffer(false, camera);
+    const auto [p1, n1, s1] = gbuffer(true, camera);
+    EXPECT_LE(s1, s0) << camera;
+    // From outside the sphere the air is skipped (inside, the wall is too close to skip to).
+    if (std::string(camera).find("distance: 1.4") != std::string::npos) {
+      EXPECT_LT(s1, s0 * 0.7);
+    }
+    int hits = 0;
+    for (size_t i = 0; i < p0.rgba.size(); ++i)
+      ASSERT_EQ(p0.rgba[i], p1.rgba[i]) << camera << " " << i;
+    for (size_t i = 0; i < n0.rgba.size(); ++i)
+      ASSERT_EQ(n0.rgba[i], n1.rgba[i]) << camera << " " << i;
+    for (size_t i = 3; i < p0.rgba.size(); i += 4) hits += p0.rgba[i] >= 0;
+    EXPECT_GT(hits, 100) << camera;
+  }
+}

@@ -52,8 +52,11 @@ TEST(Output, ExrHasBeautyAndNamedLayers) {
   EXPECT_TRUE(exr.floatChannel[exr.channelIndex("N.X")]);
   EXPECT_EQ(exr.attributes.at("strata:graph"), "scene");
   EXPECT_EQ(exr.attributes.at("strata:seed"), "3");
-  EXPECT_EQ(exr.attributes.at("strata:samples"),
-            "beauty.diffuse_samples=16 beauty.frames=1 beauty.specular_samples=16");
+  const std::string samples = exr.attributes.at("strata:samples");
+  EXPECT_NE(samples.find("beauty.diffuse_samples=16 beauty.frames=1 beauty.specular_samples=16"),
+            std::string::npos)
+      << samples;
+  EXPECT_NE(samples.find("hit.volume_samples_per_ray="), std::string::npos) << samples;
   // The beauty equals the composite: diffuse + 0.5 specular (half precision).
   for (int y = 0; y < exr.height; ++y)
     for (int x = 0; x < exr.width; ++x) {

@@ -27,6 +27,11 @@ struct VolumeResource : Resource {
   double windowLo = 0, windowHi = 1;  // raw values mapped to 0 and 1
   double dataMin = 0, dataMax = 1;    // raw range of the data (finite voxels)
   std::string source;
+  // Empty-space skipping: per brick of kBrickSize³ voxels, the smallest and largest texel value
+  // any trilinear sample inside the brick can mix (RG32F, normalized like the texture).
+  static constexpr int kBrickSize = 8;
+  std::shared_ptr<gl::Texture> bricks;
+  glm::ivec3 brickDims{0};
   glm::vec3 voxelWorld() const { return (boxMax - boxMin) / glm::vec3(dims); }
   float minVoxelWorld() const {
     const glm::vec3 v = voxelWorld();
