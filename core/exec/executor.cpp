@@ -161,10 +161,6 @@ int64_t Executor::frames(const std::string& id) const {
   return it == states_.end() ? 0 : it->second.frames;
 }
 
-int64_t Executor::version(const std::string& id) const {
-  const auto it = states_.find(id);
-  return it == states_.end() ? 0 : it->second.version;
-}
 
 std::shared_ptr<const Resource> Executor::output(const std::string& id,
                                                  const std::string& port) const {

@@ -44,7 +44,6 @@ class Executor {
 
   int executions(const std::string& id) const;  // since the node was first seen
   std::shared_ptr<const Resource> output(const std::string& id, const std::string& port) const;
-  int64_t version(const std::string& id) const;
   int64_t frames(const std::string& id) const;  // frames in a stochastic node's estimate
 
  private:
