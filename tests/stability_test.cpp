@@ -1,0 +1,180 @@
+// Numerical sanity at extreme parameters: every output stays finite, whatever the sliders say.
+// (A first part of issue 5's grid: the sampling exponents and thresholds, refraction and total
+// internal reflection, opacity 0 and 1, tiny and huge steps, 1×1 images, NaN and Inf in the
+// volume and the environment.)
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "exec/executor.h"
+#include "io/image_io.h"
+#include "nodes.h"
+#include "support/test_support.h"
+
+using namespace strata;
+
+namespace {
+
+// Renders a stack with every pass; returns how many non-finite values any layer holds.
+int nonFinite(const std::string& volume, const std::string& surfaces, const std::string& env,
+              const std::string& tf, const std::string& passes, int size,
+              const test::TempDir& dir) {
+  Executor exec(test::gpu(), builtinRegistry());
+  const std::string yaml =
+      "strata: 1\nname: grid\nnodes:\n"
+      "  vol: {type: Volume, " +
+      volume +
+      "}\n"
+      "  cam: {type: Camera, width: " +
+      std::to_string(size) + ", height: " + std::to_string(size) +
+      ", azimuth: 25, elevation: 15, distance: 1.3}\n"
+      "  sky: {type: Environment, " +
+      env +
+      "}\n"
+      "  tf: {type: TransferFunction, " +
+      tf +
+      "}\n"
+      "  surf: {type: Surfaces, " +
+      surfaces +
+      "}\n"
+      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n" +
+      passes +
+      "  comp: {type: Composite, background: environment, environment: sky, camera: cam, layers: "
+      "[beauty.diffuse, beauty.specular, {input: ao, mode: multiply}, sc, fast, glow]}\n"
+      "  out: {type: Output, image: comp, path: o.exr}\n";
+  exec.setGraph(test::graphFromText(yaml, dir.path().string()));
+  RunSettings rs;
+  rs.graphDir = rs.outputDir = dir.path().string();
+  exec.run(rs);
+  int bad = 0;
+  for (const auto& [node, port] :
+       std::vector<std::pair<std::string, std::string>>{{"beauty", "diffuse"},
+                                                        {"beauty", "specular"},
+                                                        {"ao", "ao"},
+                                                        {"sc", "scatter"},
+                                                        {"sc", "attenuation"},
+                                                        {"fast", "scatter"},
+                                                        {"glow", "transmission"},
+                                                        {"comp", "image"}}) {
+    const auto px = test::readBack(*exec.output(node, port));
+    for (float v : px.rgba) bad += !std::isfinite(v);
+  }
+  return bad;
+}
+
+std::string passes(const std::string& beauty = "", const std::string& scatter = "",
+                   const std::string& ao = "") {
+  return "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 4, "
+         "specular_samples: 4" +
+         beauty +
+         "}\n"
+         "  ao: {type: AmbientOcclusion, hit: hit, rays: 4, steps: 4" +
+         ao +
+         "}\n"
+         "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 2, secondary: "
+         "2" +
+         scatter +
+         "}\n"
+         "  fast: {type: FastScatter, hit: hit, environment: sky, transfer: tf, primary: 2" +
+         scatter +
+         "}\n"
+         "  glow: {type: Transmission, hit: hit, environment: sky, transfer: tf, primary: 2}\n";
+}
+
+const char* kSphere = "procedural: sphere, dims: [24, 24, 24]";
+const char* kSky = "kind: gradient";
+const char* kTf = "opacity: [[0, 0], [1, 0.05]]";
+
+std::string num(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+}  // namespace
+
+TEST(Stability, LobeExponentsAndThresholds) {
+  test::TempDir dir;
+  for (double s : {0.0, 1e-6, 1.0, 1e3, 1e6})
+    for (double T : {0.0, 1e-12, 0.5, 1 - 1e-7, 1.0}) {
+      const std::string surf =
+          "iso: [0.3, 0.6], shininess: " + num(s) + ", q: " + num(s) + ", threshold: " + num(T);
+      EXPECT_EQ(nonFinite(kSphere, surf, kSky, kTf, passes(), 8, dir), 0)
+          << "s " << s << " T " << T;
+    }
+}
+
+TEST(Stability, RefractionAndTotalInternalReflection) {
+  test::TempDir dir;
+  for (double ior : {1.0, 1.0001, 1.5, 3.0, 0.5, 0.01})
+    EXPECT_EQ(nonFinite(kSphere, "iso: [0.3, 0.6], ior: " + num(ior), kSky, kTf, passes(), 8, dir),
+              0)
+        << ior;
+}
+
+TEST(Stability, OpacityExtremesAndTransmittanceUnderflow) {
+  test::TempDir dir;
+  for (const char* tf : {"opacity: [[0, 0], [1, 0]]", "opacity: [[0, 1], [1, 1]]",
+                         "opacity: [[0, 0.999999], [1, 0.999999]]",
+                         "opacity: [[0, 1], [1, 1]], reference_step: 1e-6",
+                         "opacity: [[0, 0.5], [1, 0.5]], reference_step: 1e6"})
+    EXPECT_EQ(nonFinite(kSphere, "iso: [0.3, 0.6]", kSky, tf, passes(), 8, dir), 0) << tf;
+}
+
+TEST(Stability, StepsTinyAndHugeAndOneByOneImages) {
+  test::TempDir dir;
+  EXPECT_EQ(nonFinite(kSphere, "iso: [0.3, 0.6]", kSky, kTf,
+                      passes("", ", step: 0.01", ", step_length: 0.001"), 4, dir),
+            0);
+  EXPECT_EQ(nonFinite(kSphere, "iso: [0.3, 0.6]", kSky, kTf,
+                      passes("", ", step: 64", ", step_length: 10000"), 8, dir),
+            0);
+  EXPECT_EQ(nonFinite(kSphere, "iso: [0.3, 0.6]", kSky, kTf, passes(), 1, dir), 0);
+}
+
+TEST(Stability, IsovaluesAtTheDataRangeEndsAndPlateaus) {
+  test::TempDir dir;
+  // Isovalues at the ends of the data range (normalized 0 and 1), a repeated isovalue, and a
+  // constant volume whose gradient is zero everywhere.
+  for (const char* surf :
+       {"iso: [0, 0.5], units: normalized", "iso: [1, 0.5], units: normalized", "iso: [0.5, 0.5]"})
+    EXPECT_EQ(nonFinite(kSphere, surf, kSky, kTf, passes(), 8, dir), 0) << surf;
+  std::vector<float> flat(8 * 8 * 8, 3.0f);
+  std::ofstream(dir.file("flat.raw"), std::ios::binary)
+      .write(reinterpret_cast<char*>(flat.data()), flat.size() * 4);
+  EXPECT_EQ(nonFinite("path: flat.raw, dims: [8, 8, 8], voxel: float32", "iso: [3, 3]", kSky, kTf,
+                      passes(), 8, dir),
+            0);
+}
+
+TEST(Stability, NanAndInfInTheVolumeAndTheEnvironment) {
+  test::TempDir dir;
+  std::vector<float> v(16 * 16 * 16);
+  for (int z = 0; z < 16; ++z)
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x) {
+        const float r =
+            std::sqrt(float((x - 7.5) * (x - 7.5) + (y - 7.5) * (y - 7.5) + (z - 7.5) * (z - 7.5)));
+        float f = 10 - r;
+        if ((x + y + z) % 7 == 0) f = std::nanf("");
+        if ((x * y + z) % 11 == 0) f = (x % 2) ? INFINITY : -INFINITY;
+        v[(z * 16 + y) * 16 + x] = f;
+      }
+  std::ofstream(dir.file("nan.raw"), std::ios::binary)
+      .write(reinterpret_cast<char*>(v.data()), v.size() * 4);
+  io::Image env;
+  env.width = 16;
+  env.height = 8;
+  env.channels = {"R", "G", "B"};
+  env.pixels.assign(16 * 8 * 3, 1.0f);
+  env.pixels[5] = std::nanf("");
+  env.pixels[40] = INFINITY;
+  env.pixels[41] = -INFINITY;
+  env.floatChannel = {true, true, true};
+  io::writeImage(dir.file("nan.exr"), env);
+  EXPECT_EQ(nonFinite("path: nan.raw, dims: [16, 16, 16], voxel: float32", "iso: [4, 7]",
+                      "path: nan.exr", kTf, passes(), 8, dir),
+            0);
+}
