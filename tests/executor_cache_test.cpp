@@ -120,3 +120,34 @@ TEST(ExecutorCache, GpuTimesAreMeasured) {
   }
   EXPECT_GT(total, 0.0);
 }
+
+TEST(ExecutorCache, ShadersAreSpecializedToTheGraph) {
+  // Refraction code is compiled only where a surface refracts; the surface count and the
+  // environment kind are compiled in.
+  auto keys = [](const std::string& ior) {
+    GpuServices fresh(STRATA_SHADER_DIR, test::gpu().info());
+    test::TempDir dir;
+    Executor exec(fresh, builtinRegistry());
+    exec.setGraph(test::graphFromText(
+        test::sphereScene("iso: [0.3, 0.6], ior: " + ior, "kind: gradient", 8,
+                          "  tf: {type: TransferFunction}\n"
+                          "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf}\n"
+                          "  comp: {type: Composite, layers: [sc]}\n",
+                          ""),
+        dir.path().string()));
+    RunSettings rs;
+    rs.outputDir = dir.path().string();
+    exec.run(rs);
+    std::string all;
+    for (const auto& k : fresh.shaders().compiledKeys()) all += k + "\n";
+    return all;
+  };
+  const std::string straight = keys("1"), refracting = keys("1.4");
+  EXPECT_NE(straight.find("scatter.comp|NUM_SURFACES=2|MODE=0|REFRACTION=0|ENV_KIND=1"),
+            std::string::npos)
+      << straight;
+  EXPECT_EQ(straight.find("REFRACTION=1"), std::string::npos) << straight;
+  EXPECT_NE(refracting.find("REFRACTION=1"), std::string::npos) << refracting;
+  EXPECT_EQ(straight.find("iso_beauty.comp"), std::string::npos)
+      << "IsoBeauty is pruned: no shader";
+}

@@ -128,6 +128,12 @@ std::shared_ptr<Program> ShaderLibrary::compute(const std::string& file, const D
   return program;
 }
 
+std::vector<std::string> ShaderLibrary::compiledKeys() const {
+  std::vector<std::string> keys;
+  for (const auto& [k, program] : cache_) keys.push_back(k);
+  return keys;
+}
+
 void setUniform(GLuint p, const char* n, float v) {
   glProgramUniform1f(p, glGetUniformLocation(p, n), v);
 }

@@ -26,6 +26,8 @@ class ShaderLibrary {
                      std::vector<std::string>& fileTable) const;
 
   int compileCount() const { return compiles_; }
+  // "file|NAME=value|..." of every program compiled so far: what a graph made the GPU build.
+  std::vector<std::string> compiledKeys() const;
   const std::string& directory() const { return dir_; }
 
  private:
