@@ -2,7 +2,7 @@
 add_library(strata_core STATIC
   graph/diagnostics.cpp graph/value.cpp graph/node_decl.cpp graph/graph.cpp
   graph/param_view.cpp graph/registry.cpp graph/graph_yaml.cpp graph/compiler.cpp
-  graph/atomic_file.cpp
+  graph/atomic_file.cpp graph/graph_editor.cpp
   gl/context.cpp gl/objects.cpp gl/shader_library.cpp
   exec/gpu_services.cpp exec/node_impl.cpp exec/executor.cpp exec/accumulator.cpp
   sampling/paper_sampling.cpp

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "graph/atomic_file.h"
+#include "graph/graph_editor.h"
 
 namespace strata {
 
@@ -509,25 +510,10 @@ std::string applyOverride(Graph& g, const Registry& reg, const std::string& assi
     return "--set expects node.param=value, got '" + assignment + "'";
   const std::string id = assignment.substr(0, dot);
   const std::string name = assignment.substr(dot + 1, eq - dot - 1);
-  NodeSpec* node = g.find(id);
-  if (!node) {
-    std::vector<std::string> ids;
-    for (const auto& n : g.nodes) ids.push_back(n.id);
-    return "--set: graph has no node '" + id + "'" + suggestion(id, ids);
-  }
-  const NodeDecl* decl = reg.find(node->type);
-  if (!decl) return "--set: node '" + id + "' has an unknown type";
-  const ParamDecl* p = decl->param(name);
-  if (!p) {
-    std::vector<std::string> names;
-    for (const auto& d : decl->params) names.push_back(d.name);
-    return "--set: " + node->type + " has no parameter '" + name + "'" + suggestion(name, names);
-  }
-  Value v;
-  if (auto e = parseValueText(assignment.substr(eq + 1), *p, v); !e.empty())
-    return "--set " + id + "." + name + ": " + e;
-  node->setParam(name, std::move(v));
-  return "";
+  GraphEditor editor(std::move(g), reg);
+  const std::string e = editor.setParam(id, name, assignment.substr(eq + 1));
+  g = editor.graph();
+  return e.empty() ? "" : "--set " + id + "." + name + ": " + e;
 }
 
 }  // namespace strata

@@ -1,0 +1,241 @@
+#include "graph/graph_editor.h"
+
+#include <algorithm>
+
+#include "graph/diagnostics.h"
+#include "graph/graph_yaml.h"
+
+namespace strata {
+
+namespace {
+
+std::vector<std::string> ids(const Graph& g) {
+  std::vector<std::string> v;
+  for (const auto& n : g.nodes) v.push_back(n.id);
+  return v;
+}
+
+template <typename T>
+std::vector<std::string> names(const std::vector<T>& decls) {
+  std::vector<std::string> v;
+  for (const auto& d : decls) v.push_back(d.name);
+  return v;
+}
+
+}  // namespace
+
+const NodeDecl* GraphEditor::declOf(const std::string& id, std::string& error) const {
+  const NodeSpec* n = graph_.find(id);
+  if (!n) {
+    error = "no node '" + id + "'" + suggestion(id, ids(graph_));
+    return nullptr;
+  }
+  const NodeDecl* d = reg_.find(n->type);
+  if (!d) error = "node '" + id + "' has an unknown type '" + n->type + "'";
+  return d;
+}
+
+std::string GraphEditor::commit(Graph next, const std::string& mergeKey) {
+  const bool merge = !mergeKey.empty() && !undo_.empty() && undo_.back().mergeKey == mergeKey &&
+                     undo_.back().revision == revision_ && redo_.empty();
+  if (!merge) undo_.push_back({graph_, mergeKey, 0});
+  redo_.clear();
+  graph_ = std::move(next);
+  revision_ = nextRevision_++;
+  undo_.back().revision = revision_;
+  return "";
+}
+
+bool GraphEditor::undo() {
+  if (undo_.empty()) return false;
+  Step s = std::move(undo_.back());
+  undo_.pop_back();
+  redo_.push_back({graph_, "", revision_});
+  graph_ = std::move(s.before);
+  revision_ = undo_.empty() ? 0 : undo_.back().revision;
+  return true;
+}
+
+bool GraphEditor::redo() {
+  if (redo_.empty()) return false;
+  Step s = std::move(redo_.back());
+  redo_.pop_back();
+  undo_.push_back({graph_, "", s.revision});
+  graph_ = std::move(s.before);
+  revision_ = s.revision;
+  return true;
+}
+
+std::string GraphEditor::addNode(const std::string& type, const std::string& id,
+                                 std::array<double, 2> xy) {
+  if (!reg_.find(type))
+    return "unknown node type '" + type + "'" + suggestion(type, reg_.typeNames());
+  if (!LinkRef::parse(id) || id.find('.') != std::string::npos)
+    return "'" + id + "' is not a node id (letters, digits, _ and -)";
+  if (graph_.find(id)) return "a node '" + id + "' exists already";
+  Graph next = graph_;
+  NodeSpec n;
+  n.id = id;
+  n.type = type;
+  next.nodes.push_back(std::move(n));
+  next.editor.push_back({id, xy});
+  return commit(std::move(next), "");
+}
+
+std::string GraphEditor::removeNode(const std::string& id) {
+  if (!graph_.find(id)) return "no node '" + id + "'" + suggestion(id, ids(graph_));
+  Graph next = graph_;
+  next.nodes.erase(next.nodes.begin() + next.indexOf(id));
+  for (auto& n : next.nodes)
+    for (auto& in : n.inputs)
+      std::erase_if(in.links, [&](const Connection& c) { return c.from.node == id; });
+  for (auto& n : next.nodes)
+    std::erase_if(n.inputs, [](const InputSpec& in) { return in.links.empty(); });
+  std::erase_if(next.editor, [&](const EditorPosition& p) { return p.node == id; });
+  return commit(std::move(next), "");
+}
+
+std::string GraphEditor::renameNode(const std::string& id, const std::string& newId) {
+  if (!graph_.find(id)) return "no node '" + id + "'" + suggestion(id, ids(graph_));
+  if (!LinkRef::parse(newId) || newId.find('.') != std::string::npos)
+    return "'" + newId + "' is not a node id (letters, digits, _ and -)";
+  if (graph_.find(newId)) return "a node '" + newId + "' exists already";
+  Graph next = graph_;
+  next.find(id)->id = newId;
+  for (auto& n : next.nodes)
+    for (auto& in : n.inputs)
+      for (auto& c : in.links)
+        if (c.from.node == id) c.from.node = newId;
+  for (auto& p : next.editor)
+    if (p.node == id) p.node = newId;
+  return commit(std::move(next), "");
+}
+
+std::string GraphEditor::connect(const std::string& node, const std::string& input,
+                                 const std::string& from) {
+  std::string err;
+  const NodeDecl* d = declOf(node, err);
+  if (!d) return err;
+  const InputDecl* in = d->input(input);
+  if (!in) return d->type + " has no input '" + input + "'" + suggestion(input, names(d->inputs));
+  auto link = LinkRef::parse(from);
+  if (!link) return "'" + from + "' is not a link (node or node.port)";
+  const NodeDecl* sd = declOf(link->node, err);
+  if (!sd) return err;
+  const int port = link->port.empty() ? 0 : sd->outputIndex(link->port);
+  if (port < 0 || sd->outputs.empty())
+    return sd->type + " '" + link->node + "' has no output '" + link->port + "'" +
+           suggestion(link->port, names(sd->outputs));
+  const PortType t = sd->outputs[port].type;
+  if (!in->accepts_(t))
+    return "input '" + input + "' does not take " + toString(t) + " ('" + from + "')";
+  if (link->node == node) return "a node cannot feed itself";
+  Graph next = graph_;
+  InputSpec& spec = next.find(node)->inputRef(input);
+  Connection c;
+  c.from = *link;
+  if (in->multi)
+    spec.links.push_back(std::move(c));
+  else
+    spec.links = {std::move(c)};
+  return commit(std::move(next), "");
+}
+
+std::string GraphEditor::disconnect(const std::string& node, const std::string& input, int index) {
+  const NodeSpec* n = graph_.find(node);
+  if (!n) return "no node '" + node + "'" + suggestion(node, ids(graph_));
+  const InputSpec* in = n->input(input);
+  if (!in || index < 0 || index >= int(in->links.size()))
+    return "node '" + node + "' has no link " + std::to_string(index) + " on input '" + input + "'";
+  Graph next = graph_;
+  NodeSpec* m = next.find(node);
+  InputSpec& spec = m->inputRef(input);
+  spec.links.erase(spec.links.begin() + index);
+  if (spec.links.empty()) m->removeInput(input);
+  return commit(std::move(next), "");
+}
+
+std::string GraphEditor::setParam(const std::string& node, const std::string& param,
+                                  const std::string& text) {
+  std::string err;
+  const NodeDecl* d = declOf(node, err);
+  if (!d) return err;
+  const ParamDecl* p = d->param(param);
+  if (!p)
+    return d->type + " has no parameter '" + param + "'" + suggestion(param, names(d->params));
+  Value v;
+  if (auto e = parseValueText(text, *p, v); !e.empty()) return e;
+  Graph next = graph_;
+  next.find(node)->setParam(param, std::move(v));
+  return commit(std::move(next), "param:" + node + "." + param);
+}
+
+std::string GraphEditor::resetParam(const std::string& node, const std::string& param) {
+  std::string err;
+  const NodeDecl* d = declOf(node, err);
+  if (!d) return err;
+  if (!d->param(param))
+    return d->type + " has no parameter '" + param + "'" + suggestion(param, names(d->params));
+  Graph next = graph_;
+  if (!next.find(node)->removeParam(param)) return "";  // already the default: nothing to undo
+  return commit(std::move(next), "");
+}
+
+std::string GraphEditor::setLinkAttr(const std::string& node, const std::string& input, int index,
+                                     const std::string& attr, const std::string& text) {
+  std::string err;
+  const NodeDecl* d = declOf(node, err);
+  if (!d) return err;
+  const InputDecl* in = d->input(input);
+  const InputSpec* spec = graph_.find(node)->input(input);
+  if (!in || !spec || index < 0 || index >= int(spec->links.size()))
+    return "node '" + node + "' has no link " + std::to_string(index) + " on input '" + input + "'";
+  const ParamDecl* p = nullptr;
+  for (const auto& lp : in->linkParams)
+    if (lp.name == attr) p = &lp;
+  if (!p)
+    return "'" + input + "' links have no attribute '" + attr + "'" +
+           suggestion(attr, names(in->linkParams));
+  Value v;
+  if (auto e = parseValueText(text, *p, v); !e.empty()) return e;
+  Graph next = graph_;
+  auto& attrs = next.find(node)->inputRef(input).links[index].attrs;
+  auto it =
+      std::find_if(attrs.begin(), attrs.end(), [&](const ParamSpec& a) { return a.name == attr; });
+  if (it == attrs.end())
+    attrs.push_back({attr, std::move(v), {}});
+  else
+    it->value = std::move(v);
+  return commit(std::move(next),
+                "attr:" + node + "." + input + "." + std::to_string(index) + "." + attr);
+}
+
+std::string GraphEditor::moveLink(const std::string& node, const std::string& input, int from,
+                                  int to) {
+  const NodeSpec* n = graph_.find(node);
+  const InputSpec* in = n ? n->input(input) : nullptr;
+  const int count = in ? int(in->links.size()) : 0;
+  if (from < 0 || from >= count || to < 0 || to >= count)
+    return "node '" + node + "' input '" + input + "' has no links " + std::to_string(from) +
+           " and " + std::to_string(to);
+  Graph next = graph_;
+  auto& links = next.find(node)->inputRef(input).links;
+  Connection c = std::move(links[from]);
+  links.erase(links.begin() + from);
+  links.insert(links.begin() + to, std::move(c));
+  return commit(std::move(next), "");
+}
+
+std::string GraphEditor::moveNode(const std::string& id, std::array<double, 2> xy) {
+  if (!graph_.find(id)) return "no node '" + id + "'" + suggestion(id, ids(graph_));
+  Graph next = graph_;
+  auto it =
+      std::find_if(next.editor.begin(), next.editor.end(), [&](auto& p) { return p.node == id; });
+  if (it == next.editor.end())
+    next.editor.push_back({id, xy});
+  else
+    it->xy = xy;
+  return commit(std::move(next), "move:" + id);
+}
+
+}  // namespace strata

@@ -1,0 +1,116 @@
+// The command layer: every edit checked, all-or-nothing, undoable; slider drags merge.
+#include <gtest/gtest.h>
+
+#include "graph/compiler.h"
+#include "graph/graph_editor.h"
+#include "graph/graph_yaml.h"
+#include "nodes.h"
+
+using namespace strata;
+
+namespace {
+
+Graph start() {
+  Diagnostics d;
+  Graph g = parseGraph(
+      "strata: 1\nname: e\nnodes:\n"
+      "  vol: {type: Volume, procedural: sphere}\n"
+      "  cam: {type: Camera}\n"
+      "  sky: {type: Environment, kind: uniform}\n"
+      "  surf: {type: Surfaces, iso: [0.5]}\n"
+      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+      "  beauty: {type: IsoBeauty, hit: hit, environment: sky}\n"
+      "  comp: {type: Composite, layers: [beauty.diffuse, {input: beauty.specular, gain: 0.5}]}\n"
+      "  out: {type: Output, image: comp, path: o.exr}\n",
+      "e.yaml", builtinRegistry(), d);
+  EXPECT_TRUE(d.ok()) << d.str();
+  return g;
+}
+
+std::string text(const GraphEditor& e) {
+  return saveGraph(e.graph(), builtinRegistry());
+}
+
+bool compiles(const Graph& g) {
+  Diagnostics d;
+  return compileGraph(g, builtinRegistry(), d).ok;
+}
+
+}  // namespace
+
+TEST(GraphEditor, AddConnectAndUndoEverything) {
+  GraphEditor e(start(), builtinRegistry());
+  const std::string original = text(e);
+  EXPECT_EQ(e.addNode("AmbientOcclusion", "ao", {120, 40}), "");
+  EXPECT_EQ(e.connect("ao", "hit", "hit"), "");
+  EXPECT_EQ(e.connect("comp", "layers", "ao"), "");
+  EXPECT_EQ(e.setLinkAttr("comp", "layers", 2, "mode", "multiply"), "");
+  EXPECT_TRUE(compiles(e.graph()));
+  EXPECT_NE(text(e).find("{input: ao, mode: multiply}"), std::string::npos) << text(e);
+  EXPECT_NE(text(e).find("ao: [120, 40]"), std::string::npos) << text(e);
+  EXPECT_TRUE(e.dirty());
+  while (e.undo()) {
+  }
+  EXPECT_EQ(text(e), original);
+  EXPECT_FALSE(e.dirty());
+  while (e.redo()) {
+  }
+  EXPECT_NE(text(e).find("{input: ao, mode: multiply}"), std::string::npos);
+}
+
+TEST(GraphEditor, RefusedEditsSayWhyAndChangeNothing) {
+  GraphEditor e(start(), builtinRegistry());
+  const std::string before = text(e);
+  EXPECT_NE(e.addNode("IsoBeuty", "x").find("did you mean 'IsoBeauty'"), std::string::npos);
+  EXPECT_NE(e.addNode("Camera", "cam").find("exists already"), std::string::npos);
+  EXPECT_NE(e.connect("hit", "volume", "cam").find("does not take Camera"), std::string::npos);
+  EXPECT_NE(e.connect("comp", "layers", "beauty.difuse").find("did you mean 'diffuse'"),
+            std::string::npos);
+  EXPECT_NE(e.setParam("cam", "fov", "500").find("out of range"), std::string::npos);
+  EXPECT_NE(e.setParam("cam", "fvo", "5").find("did you mean 'fov'"), std::string::npos);
+  EXPECT_NE(e.setLinkAttr("comp", "layers", 1, "gian", "2").find("did you mean 'gain'"),
+            std::string::npos);
+  EXPECT_NE(e.disconnect("comp", "layers", 7).find("no link 7"), std::string::npos);
+  EXPECT_EQ(text(e), before);
+  EXPECT_FALSE(e.canUndo());
+}
+
+TEST(GraphEditor, SliderDragsMergeIntoOneUndoStep) {
+  GraphEditor e(start(), builtinRegistry());
+  for (double g : {0.6, 0.7, 0.8, 0.9})
+    EXPECT_EQ(e.setLinkAttr("comp", "layers", 1, "gain", std::to_string(g)), "");
+  EXPECT_EQ(e.setParam("cam", "azimuth", "10"), "");
+  EXPECT_EQ(e.setParam("cam", "azimuth", "20"), "");
+  EXPECT_TRUE(e.undo());  // azimuth back to the default
+  EXPECT_EQ(e.graph().find("cam")->param("azimuth"), nullptr);
+  EXPECT_TRUE(e.undo());  // the whole drag
+  EXPECT_EQ(std::get<double>(e.graph().find("comp")->input("layers")->links[1].attrs[0].value),
+            0.5);
+  EXPECT_FALSE(e.canUndo());
+}
+
+TEST(GraphEditor, RemovingANodeRemovesItsLinks) {
+  GraphEditor e(start(), builtinRegistry());
+  EXPECT_EQ(e.removeNode("beauty"), "");
+  EXPECT_EQ(e.graph().find("comp")->input("layers"), nullptr);
+  EXPECT_EQ(e.graph().find("beauty"), nullptr);
+  EXPECT_TRUE(e.undo());
+  EXPECT_EQ(e.graph().find("comp")->input("layers")->links.size(), 2u);
+}
+
+TEST(GraphEditor, ReorderRenameAndMove) {
+  GraphEditor e(start(), builtinRegistry());
+  EXPECT_EQ(e.moveLink("comp", "layers", 1, 0), "");
+  EXPECT_EQ(e.graph().find("comp")->input("layers")->links[0].from.text(), "beauty.specular");
+  EXPECT_EQ(e.renameNode("beauty", "lit"), "");
+  EXPECT_EQ(e.graph().find("comp")->input("layers")->links[0].from.text(), "lit.specular");
+  EXPECT_TRUE(compiles(e.graph()));
+  EXPECT_EQ(e.moveNode("lit", {5, 6}), "");
+  EXPECT_EQ(e.moveNode("lit", {7, 8}), "");
+  EXPECT_EQ(e.graph().editor.back().xy, (std::array<double, 2>{7, 8}));
+  e.undo();  // both moves are one step
+  EXPECT_TRUE(e.graph().editor.empty());
+  EXPECT_EQ(e.resetParam("comp", "background"), "");  // already the default: no step
+  e.markSaved();
+  EXPECT_FALSE(e.dirty());
+}
