@@ -1,4 +1,6 @@
 // strata render GRAPH... : batch rendering; one failing graph does not stop the others.
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -66,6 +68,8 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
           rs.frame = f;
           rs.writeOutputs = f + 1 == o->frames;
           const RunReport fr = exec.run(rs);
+          if (o->frames > 1 && isatty(fileno(stderr)))
+            std::fprintf(stderr, "\r    frame %d/%d", f + 1, o->frames);
           if (f == 0 || rs.writeOutputs) {
             // Report the first frame's times (everything ran) and the last frame's files.
             if (f == 0) r = fr;
@@ -75,6 +79,7 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
             }
           }
         }
+        if (o->frames > 1 && isatty(fileno(stderr))) std::fprintf(stderr, "\n");
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count();
