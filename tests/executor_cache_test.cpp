@@ -151,3 +151,14 @@ TEST(ExecutorCache, ShadersAreSpecializedToTheGraph) {
   EXPECT_EQ(straight.find("iso_beauty.comp"), std::string::npos)
       << "IsoBeauty is pruned: no shader";
 }
+
+TEST(ExecutorCache, ReRunningANodeReusesItsTextures) {
+  // A gain change re-runs the composite; it writes into the texture it had, not a new one.
+  Fixture f(scene());
+  f.exec.run(f.rs);
+  const auto textures = test::gpu().counters().textures;
+  f.g.find("comp")->inputRef("layers").links[1].attrs[0].value = 0.25;
+  f.exec.setGraph(f.g);
+  f.exec.run(f.rs);
+  EXPECT_EQ(test::gpu().counters().textures, textures);
+}

@@ -119,7 +119,10 @@ RunReport Executor::run(const RunSettings& settings) {
       ctx.setAccumulatedFrames(accumulate ? st.frames : 0);
       auto timer = std::make_unique<gl::TimerQuery>();
       const auto t0 = std::chrono::steady_clock::now();
+      // Release the previous result first: nothing downstream keeps it, and a node that kept
+      // its textures then gets them back from GpuServices::image instead of new ones each run.
       st.valid = false;
+      st.outputs.clear();
       timer->begin();
       try {
         st.impl->execute(ctx);
@@ -160,7 +163,6 @@ int64_t Executor::frames(const std::string& id) const {
   const auto it = states_.find(id);
   return it == states_.end() ? 0 : it->second.frames;
 }
-
 
 std::shared_ptr<const Resource> Executor::output(const std::string& id,
                                                  const std::string& port) const {
