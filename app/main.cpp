@@ -11,6 +11,9 @@ int main(int argc, char** argv) {
   strata::app::addBenchCommand(cli, exitCode);
   strata::app::addReferenceCommand(cli, exitCode);
   strata::app::addNodesCommand(cli, exitCode);
+#ifdef STRATA_HAVE_EDITOR
+  strata::app::addEditCommand(cli, exitCode);
+#endif
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -92,8 +92,8 @@ NodeDecl compositeDecl() {
   };
   d.inputs = {
       multiInput("layers", {PortType::Color, PortType::Scalar}, "the stack, first to last",
-                 {colorParam("gain", 1.0, "scale (number or [r, g, b])", 0, 1e6),
-                  colorParam("color", 1.0, "tint (number or [r, g, b])", 0, 1e6),
+                 {sliderRange(colorParam("gain", 1.0, "scale (number or [r, g, b])", 0, 1e6), 0, 4),
+                  sliderRange(colorParam("color", 1.0, "tint (number or [r, g, b])", 0, 1e6), 0, 1),
                   enumParam("mode", "add", {"add", "multiply"}, "how the layer blends in"),
                   boolParam("enabled", true, "off: the layer is skipped")}),
       inputPort("environment", {PortType::Environment}, "background light", false),

@@ -78,6 +78,13 @@ inline ParamDecl tuplesParam(std::string name, Value def, int size, std::string 
           size,
           false};
 }
+// A slider range narrower than the valid one (see ParamDecl::uiMin).
+inline ParamDecl sliderRange(ParamDecl p, double lo, double hi) {
+  p.uiMin = lo;
+  p.uiMax = hi;
+  return p;
+}
+
 inline ParamDecl required(ParamDecl p) {
   p.required = true;
   return p;

@@ -73,7 +73,7 @@ NodeDecl surfacesDecl() {
                 "raw: the volume's own values; normalized: 0..1 over the volume's window"),
       listParam("kd", 0.8, "diffuse reflectance", 0, 1),
       listParam("ks", 0.2, "specular reflectance", 0, 1),
-      listParam("shininess", 20.0, "Phong exponent s of the specular lobe", 0, 1e7),
+      sliderRange(listParam("shininess", 20.0, "Phong exponent s of the specular lobe", 0, 1e7), 0, 200),
       listParam("kt", 0.5, "transmission weight", 0, 1),
       listParam("q", 10.0, "Phong exponent of the transmission lobe", 0, 1e7),
       listParam("ior", 1.0, "index of refraction (1: straight through)", 1e-3, 10),

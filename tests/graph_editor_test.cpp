@@ -63,7 +63,9 @@ TEST(GraphEditor, RefusedEditsSayWhyAndChangeNothing) {
   const std::string before = text(e);
   EXPECT_NE(e.addNode("IsoBeuty", "x").find("did you mean 'IsoBeauty'"), std::string::npos);
   EXPECT_NE(e.addNode("Camera", "cam").find("exists already"), std::string::npos);
-  EXPECT_NE(e.connect("hit", "volume", "cam").find("does not take Camera"), std::string::npos);
+  EXPECT_NE(e.connect("hit", "volume", "cam").find("takes Volume, not Camera"), std::string::npos);
+  EXPECT_NE(e.connect("surf", "volume", "hit").find("no input"), std::string::npos);
+  EXPECT_NE(e.canConnect("comp", "layers", "comp").find("cannot feed itself"), std::string::npos);
   EXPECT_NE(e.connect("comp", "layers", "beauty.difuse").find("did you mean 'diffuse'"),
             std::string::npos);
   EXPECT_NE(e.setParam("cam", "fov", "500").find("out of range"), std::string::npos);
@@ -113,4 +115,37 @@ TEST(GraphEditor, ReorderRenameAndMove) {
   EXPECT_EQ(e.resetParam("comp", "background"), "");  // already the default: no step
   e.markSaved();
   EXPECT_FALSE(e.dirty());
+}
+
+TEST(GraphEditor, RefusesLinksThatCloseACycle) {
+  GraphEditor e(start(), builtinRegistry());
+  EXPECT_EQ(e.addNode("AmbientOcclusion", "ao"), "");
+  EXPECT_EQ(e.canConnect("ao", "hit", "hit"), "");
+  EXPECT_EQ(e.connect("ao", "hit", "hit"), "");
+  // FirstHit takes no image, so build the cycle through Composite: comp → comp2 → comp.
+  EXPECT_EQ(e.addNode("Composite", "comp2"), "");
+  EXPECT_EQ(e.connect("comp2", "layers", "comp"), "");
+  const std::string why = e.canConnect("comp", "layers", "comp2");
+  EXPECT_NE(why.find("cycle"), std::string::npos) << why;
+  EXPECT_EQ(e.connect("comp", "layers", "comp2"), why);
+  EXPECT_TRUE(compiles(e.graph()));
+}
+
+TEST(GraphEditor, GroupsAreOneUndoStepAndFreshIdsAreFree) {
+  GraphEditor e(start(), builtinRegistry());
+  const std::string before = text(e);
+  e.beginGroup();
+  EXPECT_EQ(e.moveNode("cam", {10, 10}), "");
+  EXPECT_EQ(e.moveNode("vol", {10, 90}), "");
+  EXPECT_EQ(e.setParam("cam", "azimuth", "40"), "");
+  e.endGroup();
+  EXPECT_EQ(e.setParam("cam", "azimuth", "50"), "");
+  EXPECT_TRUE(e.undo());  // the azimuth after the group
+  EXPECT_NE(text(e).find("azimuth: 40"), std::string::npos);
+  EXPECT_TRUE(e.undo());  // the whole group
+  EXPECT_EQ(text(e), before);
+  EXPECT_FALSE(e.canUndo());
+  EXPECT_EQ(e.freshId("Camera"), "camera");
+  EXPECT_EQ(e.addNode("Camera", "camera"), "");
+  EXPECT_EQ(e.freshId("Camera"), "camera2");
 }

@@ -81,11 +81,16 @@ TEST(GraphSave, RoundTripKeepsEverything) {
   EXPECT_EQ(saveGraph(b, builtinRegistry()), saved) << "saving is not stable";
 }
 
-TEST(GraphSave, DefaultsAreNotWrittenOut) {
+TEST(GraphSave, WritesWhatTheUserWroteAndNothingElse) {
   const std::string saved = saveGraph(load(kGraph), builtinRegistry());
-  EXPECT_EQ(saved.find("fov"), std::string::npos) << saved;  // fov: 30 is the default
+  // fov: 30 equals the default but was written, so it stays: its meaning must not depend on a
+  // later version's default. Unwritten parameters (FirstHit's step) stay unwritten.
+  EXPECT_NE(saved.find("fov: 30"), std::string::npos) << saved;
   EXPECT_NE(saved.find("azimuth: 30.5"), std::string::npos) << saved;
   EXPECT_EQ(saved.find("step"), std::string::npos) << saved;
+  // Links without attributes stay bare names.
+  EXPECT_NE(saved.find("{input: hit.normal, name: nrm}"), std::string::npos) << saved;
+  EXPECT_NE(saved.find("- hit.depth"), std::string::npos) << saved;
 }
 
 TEST(GraphSave, AtomicSaveLeavesNoTemporaryFiles) {

@@ -1,5 +1,6 @@
 #include "exec/executor.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <system_error>
@@ -42,9 +43,9 @@ void appendParams(std::string& k, const std::vector<ParamDecl>& decls,
 
 }  // namespace
 
-void Executor::setGraph(Graph g) {
+void Executor::setGraph(Graph g, const CompileOptions& options) {
   Diagnostics diags;
-  CompiledGraph c = compileGraph(g, reg_, diags);
+  CompiledGraph c = compileGraph(g, reg_, diags, options);
   if (!diags.ok()) throw Error(diags.str().substr(0, diags.str().size() - 1));
   graph_ = std::move(g);
   compiled_ = std::move(c);
@@ -95,7 +96,23 @@ RunReport Executor::run(const RunSettings& settings) {
     st.type = spec.type;
     NodeTiming timing{spec.id, spec.type, false, 0, 0};
     if (!settings.writeOutputs && cn.decl->category == NodeCategory::Output) continue;
+    bool upstreamFailed = false;
+    for (const auto& list : cn.inputs)
+      for (const auto& l : list) {
+        const std::string& src = graph_.nodes[l.source].id;
+        if (report.failed.count(src) ||
+            std::find(report.skipped.begin(), report.skipped.end(), src) != report.skipped.end())
+          upstreamFailed = true;
+      }
+    if (upstreamFailed) {
+      report.skipped.push_back(spec.id);
+      continue;
+    }
     const uint64_t key = nodeKey(cn, settings);
+    if (settings.continueOnError && st.failedKey == key && !st.failure.empty()) {
+      report.failed[spec.id] = st.failure;
+      continue;
+    }
     const bool sameKey = st.valid && st.key == key;
     const bool stochastic = cn.decl->stochastic;
     if (!(sameKey && (!stochastic || st.lastFrame == settings.frame))) {
@@ -126,14 +143,21 @@ RunReport Executor::run(const RunSettings& settings) {
       timer->begin();
       try {
         st.impl->execute(ctx);
-      } catch (...) {
+      } catch (const std::exception& e) {
         timer->end();
-        throw;
+        if (!settings.continueOnError) throw;
+        // A half-run node may have left GL state behind; nothing of it is kept.
+        st.impl.reset();
+        st.failedKey = key;
+        st.failure = e.what();
+        report.failed[spec.id] = e.what();
+        continue;
       }
       timer->end();
       timing.cpuMs =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       timing.executed = true;
+      st.failure.clear();
       st.outputs = ctx.outputs();
       st.samples = ctx.samples();
       st.key = key;

@@ -27,6 +27,10 @@ struct RunReport {
   int executed = 0;
   std::vector<std::string> files;
   std::map<std::string, int64_t> samples;
+  // With RunSettings::continueOnError: nodes that threw (id → message), and nodes not run
+  // because something upstream failed.
+  std::map<std::string, std::string> failed;
+  std::vector<std::string> skipped;
 };
 
 class Executor {
@@ -35,7 +39,7 @@ class Executor {
 
   // Compiles `g`; throws Error with every diagnostic when it does not compile. Results of
   // nodes whose id and type survive are kept, and stay valid while their key does.
-  void setGraph(Graph g);
+  void setGraph(Graph g, const CompileOptions& options = {});
   const Graph& graph() const { return graph_; }
   const CompiledGraph& compiled() const { return compiled_; }
 
@@ -58,6 +62,9 @@ class Executor {
     std::map<std::string, int64_t> samples;
     int lastFrame = 0;
     int64_t frames = 0;  // in the running estimate (stochastic nodes)
+    // A node that failed is not retried until its key changes (continueOnError runs).
+    uint64_t failedKey = 0;
+    std::string failure;
   };
 
   uint64_t nodeKey(const CompiledNode& cn, const RunSettings& s) const;

@@ -24,6 +24,9 @@ struct RunSettings {
   std::string graphDir = ".";  // relative input paths resolve here
   std::string outputDir;       // relative output paths resolve here ("" = graphDir)
   std::string graphName;
+  // The editor keeps drawing what it can: a node that fails is reported, not thrown, and only
+  // the nodes downstream of it wait.
+  bool continueOnError = false;
 };
 
 struct LinkInput {

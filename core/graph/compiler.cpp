@@ -25,7 +25,8 @@ std::vector<std::string> outputNames(const NodeDecl& d) {
 
 }  // namespace
 
-CompiledGraph compileGraph(const Graph& g, const Registry& reg, Diagnostics& diags) {
+CompiledGraph compileGraph(const Graph& g, const Registry& reg, Diagnostics& diags,
+                           const CompileOptions& options) {
   CompiledGraph out;
   const int n = static_cast<int>(g.nodes.size());
   std::vector<CompiledNode> all(n);
@@ -154,7 +155,7 @@ CompiledGraph compileGraph(const Graph& g, const Registry& reg, Diagnostics& dia
   bool anyOutput = false;
   for (int i = 0; i < n; ++i)
     if (all[i].decl && all[i].decl->category == NodeCategory::Output) anyOutput = true;
-  if (!anyOutput && n > 0)
+  if (!anyOutput && n > 0 && options.requireOutput)
     diags.error({g.file, 0, 0}, "", "the graph has no Output node, so nothing would be rendered");
 
   if (diags.items().size() != errorsBefore) return out;
@@ -168,6 +169,8 @@ CompiledGraph compileGraph(const Graph& g, const Registry& reg, Diagnostics& dia
   };
   for (int i = 0; i < n; ++i)
     if (all[i].decl->category == NodeCategory::Output) mark(i);
+  for (const auto& id : options.roots)
+    if (const int i = g.indexOf(id); i >= 0) mark(i);
   std::vector<char> placed(n, 0);
   std::function<void(int)> place = [&](int v) {
     if (placed[v]) return;

@@ -29,6 +29,14 @@ struct CompiledGraph {
   bool ok = false;
 };
 
-CompiledGraph compileGraph(const Graph& g, const Registry& reg, Diagnostics& diags);
+// What a compile keeps. Batch runs keep what an Output reaches; the editor also keeps the node
+// its viewport shows and accepts a graph that has no Output yet.
+struct CompileOptions {
+  std::vector<std::string> roots;  // extra nodes to keep, with everything upstream of them
+  bool requireOutput = true;
+};
+
+CompiledGraph compileGraph(const Graph& g, const Registry& reg, Diagnostics& diags,
+                           const CompileOptions& options = {});
 
 }  // namespace strata

@@ -1,6 +1,7 @@
 #include "graph/graph_editor.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include "graph/diagnostics.h"
 #include "graph/graph_yaml.h"
@@ -30,12 +31,13 @@ const NodeDecl* GraphEditor::declOf(const std::string& id, std::string& error) c
     error = "no node '" + id + "'" + suggestion(id, ids(graph_));
     return nullptr;
   }
-  const NodeDecl* d = reg_.find(n->type);
+  const NodeDecl* d = reg_->find(n->type);
   if (!d) error = "node '" + id + "' has an unknown type '" + n->type + "'";
   return d;
 }
 
-std::string GraphEditor::commit(Graph next, const std::string& mergeKey) {
+std::string GraphEditor::commit(Graph next, const std::string& ownKey) {
+  const std::string& mergeKey = groupKey_.empty() ? ownKey : groupKey_;
   const bool merge = !mergeKey.empty() && !undo_.empty() && undo_.back().mergeKey == mergeKey &&
                      undo_.back().revision == revision_ && redo_.empty();
   if (!merge) undo_.push_back({graph_, mergeKey, 0});
@@ -68,8 +70,8 @@ bool GraphEditor::redo() {
 
 std::string GraphEditor::addNode(const std::string& type, const std::string& id,
                                  std::array<double, 2> xy) {
-  if (!reg_.find(type))
-    return "unknown node type '" + type + "'" + suggestion(type, reg_.typeNames());
+  if (!reg_->find(type))
+    return "unknown node type '" + type + "'" + suggestion(type, reg_->typeNames());
   if (!LinkRef::parse(id) || id.find('.') != std::string::npos)
     return "'" + id + "' is not a node id (letters, digits, _ and -)";
   if (graph_.find(id)) return "a node '" + id + "' exists already";
@@ -111,8 +113,8 @@ std::string GraphEditor::renameNode(const std::string& id, const std::string& ne
   return commit(std::move(next), "");
 }
 
-std::string GraphEditor::connect(const std::string& node, const std::string& input,
-                                 const std::string& from) {
+std::string GraphEditor::canConnect(const std::string& node, const std::string& input,
+                                    const std::string& from) const {
   std::string err;
   const NodeDecl* d = declOf(node, err);
   if (!d) return err;
@@ -127,13 +129,36 @@ std::string GraphEditor::connect(const std::string& node, const std::string& inp
     return sd->type + " '" + link->node + "' has no output '" + link->port + "'" +
            suggestion(link->port, names(sd->outputs));
   const PortType t = sd->outputs[port].type;
-  if (!in->accepts_(t))
-    return "input '" + input + "' does not take " + toString(t) + " ('" + from + "')";
+  if (!in->accepts_(t)) {
+    std::string want;
+    for (PortType a : in->accepts) want += std::string(want.empty() ? "" : " or ") + toString(a);
+    return "'" + input + "' takes " + want + ", not " + toString(t);
+  }
   if (link->node == node) return "a node cannot feed itself";
+  // A cycle would appear when `node` is already upstream of the source.
+  std::vector<std::string> stack{link->node}, seen;
+  while (!stack.empty()) {
+    const std::string id = stack.back();
+    stack.pop_back();
+    if (id == node)
+      return "this link would close a cycle (" + node + " already feeds " + link->node + ")";
+    if (std::find(seen.begin(), seen.end(), id) != seen.end()) continue;
+    seen.push_back(id);
+    if (const NodeSpec* n = graph_.find(id))
+      for (const auto& i : n->inputs)
+        for (const auto& c : i.links) stack.push_back(c.from.node);
+  }
+  return "";
+}
+
+std::string GraphEditor::connect(const std::string& node, const std::string& input,
+                                 const std::string& from) {
+  if (auto e = canConnect(node, input, from); !e.empty()) return e;
+  const InputDecl* in = reg_->find(graph_.find(node)->type)->input(input);
   Graph next = graph_;
   InputSpec& spec = next.find(node)->inputRef(input);
   Connection c;
-  c.from = *link;
+  c.from = *LinkRef::parse(from);
   if (in->multi)
     spec.links.push_back(std::move(c));
   else
@@ -210,6 +235,18 @@ std::string GraphEditor::setLinkAttr(const std::string& node, const std::string&
                 "attr:" + node + "." + input + "." + std::to_string(index) + "." + attr);
 }
 
+std::string GraphEditor::resetLinkAttr(const std::string& node, const std::string& input, int index,
+                                       const std::string& attr) {
+  const NodeSpec* n = graph_.find(node);
+  const InputSpec* spec = n ? n->input(input) : nullptr;
+  if (!spec || index < 0 || index >= int(spec->links.size()))
+    return "node '" + node + "' has no link " + std::to_string(index) + " on input '" + input + "'";
+  Graph next = graph_;
+  auto& attrs = next.find(node)->inputRef(input).links[index].attrs;
+  if (std::erase_if(attrs, [&](const ParamSpec& a) { return a.name == attr; }) == 0) return "";
+  return commit(std::move(next), "");
+}
+
 std::string GraphEditor::moveLink(const std::string& node, const std::string& input, int from,
                                   int to) {
   const NodeSpec* n = graph_.find(node);
@@ -236,6 +273,30 @@ std::string GraphEditor::moveNode(const std::string& id, std::array<double, 2> x
   else
     it->xy = xy;
   return commit(std::move(next), "move:" + id);
+}
+
+}  // namespace strata
+
+namespace strata {
+
+std::string GraphEditor::freshId(const std::string& type) const {
+  std::string base;
+  for (char c : type) base += char(std::tolower(static_cast<unsigned char>(c)));
+  if (!graph_.find(base)) return base;
+  for (int i = 2;; ++i)
+    if (!graph_.find(base + std::to_string(i))) return base + std::to_string(i);
+}
+
+void GraphEditor::beginGroup() {
+  groupKey_ = "group:" + std::to_string(++groups_);
+}
+
+void GraphEditor::endGroup() {
+  groupKey_.clear();
+}
+
+std::string GraphEditor::replaceGraph(Graph g) {
+  return commit(std::move(g), "");
 }
 
 }  // namespace strata

@@ -14,7 +14,7 @@ namespace strata {
 
 class GraphEditor {
  public:
-  GraphEditor(Graph g, const Registry& reg) : graph_(std::move(g)), reg_(reg) {}
+  GraphEditor(Graph g, const Registry& reg) : graph_(std::move(g)), reg_(&reg) {}
   const Graph& graph() const { return graph_; }
 
   // Every command returns "" on success or what was wrong.
@@ -22,6 +22,10 @@ class GraphEditor {
                       std::array<double, 2> xy = {0, 0});
   std::string removeNode(const std::string& id);  // and every link to it
   std::string renameNode(const std::string& id, const std::string& newId);
+  // Why `from` cannot feed node.input ("" when it can): unknown names, port types, a node
+  // feeding itself, or a link that would close a cycle. The canvas asks while a link is dragged.
+  std::string canConnect(const std::string& node, const std::string& input,
+                         const std::string& from) const;
   // A single input is replaced; a list input gets the link appended.
   std::string connect(const std::string& node, const std::string& input, const std::string& from);
   std::string disconnect(const std::string& node, const std::string& input, int index = 0);
@@ -30,8 +34,28 @@ class GraphEditor {
   std::string resetParam(const std::string& node, const std::string& param);  // back to default
   std::string setLinkAttr(const std::string& node, const std::string& input, int index,
                           const std::string& attr, const std::string& yamlValue);
+  std::string resetLinkAttr(const std::string& node, const std::string& input, int index,
+                            const std::string& attr);  // back to the declared default
   std::string moveLink(const std::string& node, const std::string& input, int from, int to);
   std::string moveNode(const std::string& id, std::array<double, 2> xy);
+
+  // An id for a new node of `type` that no node has yet: "ambientocclusion", "...2", ...
+  std::string freshId(const std::string& type) const;
+
+  // Commands between begin and end are one undo step (moving a selection of nodes, a camera
+  // orbit drag). Groups do not nest; end without begin does nothing.
+  void beginGroup();
+  void endGroup();
+  // The last step takes no more merges: the slider was released, the next drag is its own step.
+  void sealStep() {
+    if (!undo_.empty()) undo_.back().mergeKey.clear();
+  }
+  // Changes with every edit, undo and redo: what a view compares to know it must refresh.
+  int revision() const { return revision_; }
+  // Where the graph lives (after Save As). Not an edit: nothing to undo.
+  void setFile(const std::string& path) { graph_.file = path; }
+  // Replaces the whole graph in one undoable step (restoring a recovery file).
+  std::string replaceGraph(Graph g);
 
   bool canUndo() const { return !undo_.empty(); }
   bool canRedo() const { return !redo_.empty(); }
@@ -50,9 +74,11 @@ class GraphEditor {
   const NodeDecl* declOf(const std::string& id, std::string& error) const;
 
   Graph graph_;
-  const Registry& reg_;
+  const Registry* reg_;
   std::vector<Step> undo_, redo_;
   int revision_ = 0, savedRevision_ = 0, nextRevision_ = 1;
+  std::string groupKey_;
+  int groups_ = 0;
 };
 
 }  // namespace strata

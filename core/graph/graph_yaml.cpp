@@ -395,16 +395,10 @@ void emitValue(YAML::Emitter& e, const Value& v) {
       v);
 }
 
-bool isDefault(const std::vector<ParamDecl>& decls, const ParamSpec& p) {
-  for (const auto& d : decls)
-    if (d.name == p.name) return valuesEqual(d.def, p.value);
-  return false;
-}
-
-void emitParams(YAML::Emitter& e, const std::vector<ParamDecl>& decls,
-                const std::vector<ParamSpec>& params) {
+void emitParams(YAML::Emitter& e, const std::vector<ParamSpec>& params) {
+  // Everything the user wrote goes back, defaults included: a value spelled out in the file
+  // keeps its meaning even if a later version changes the default.
   for (const auto& p : params) {
-    if (isDefault(decls, p)) continue;
     e << YAML::Key << p.name << YAML::Value;
     emitValue(e, p.value);
   }
@@ -439,23 +433,29 @@ std::string saveGraph(const Graph& g, const Registry& reg) {
   e << YAML::Key << "nodes" << YAML::Value << YAML::BeginMap;
   for (const auto& n : g.nodes) {
     const NodeDecl* decl = reg.find(n.type);
-    static const std::vector<ParamDecl> none;
-    const auto& decls = decl ? decl->params : none;
     bool hasMulti = false;
     for (const auto& in : n.inputs)
       if (decl && decl->input(in.name) && decl->input(in.name)->multi) hasMulti = true;
     e << YAML::Key << n.id << YAML::Value;
     if (!hasMulti) e << YAML::Flow;
     e << YAML::BeginMap << YAML::Key << "type" << YAML::Value << n.type;
-    emitParams(e, decls, n.params);
+    emitParams(e, n.params);
     for (const auto& in : n.inputs) {
       const InputDecl* idecl = decl ? decl->input(in.name) : nullptr;
       e << YAML::Key << in.name << YAML::Value;
       if (idecl && idecl->multi) {
+        // Links without attributes stay bare names, as users write them: [a, b.port].
+        const bool bare = std::all_of(in.links.begin(), in.links.end(),
+                                      [](const Connection& c) { return c.attrs.empty(); });
+        if (bare) e << YAML::Flow;
         e << YAML::BeginSeq;
         for (const auto& c : in.links) {
+          if (c.attrs.empty()) {
+            e << c.from.text();
+            continue;
+          }
           e << YAML::Flow << YAML::BeginMap << YAML::Key << "input" << YAML::Value << c.from.text();
-          emitParams(e, idecl->linkParams, c.attrs);
+          emitParams(e, c.attrs);
           e << YAML::EndMap;
         }
         e << YAML::EndSeq;

@@ -44,6 +44,10 @@ struct ParamDecl {
   std::vector<std::string> choices;  // Enum
   int tupleSize = 0;                 // TupleList
   bool required = false;
+  // The range a slider spans when the valid range is wider than anyone drags (a gain is valid
+  // up to 1e6 but lives in [0, 4]); typed values may still go to min/max. NaN: min/max.
+  double uiMin = std::numeric_limits<double>::quiet_NaN();
+  double uiMax = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct InputDecl {

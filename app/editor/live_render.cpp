@@ -1,0 +1,186 @@
+#include "editor/live_render.h"
+
+#include <algorithm>
+#include <set>
+
+#include "graph/compiler.h"
+#include "graph/param_view.h"
+
+namespace strata::editor {
+
+namespace {
+
+// Removes `ids` and, transitively, every node that links to a removed one; `waiting` learns
+// which failed node each downstream node waits for.
+void removeWithDownstream(Graph& g, const std::set<std::string>& ids,
+                          std::map<std::string, std::string>& waiting) {
+  std::map<std::string, std::string> gone;  // removed id → the failed node behind it
+  for (const auto& id : ids) gone[id] = id;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& n : g.nodes) {
+      if (gone.count(n.id)) continue;
+      for (const auto& in : n.inputs)
+        for (const auto& c : in.links)
+          if (const auto it = gone.find(c.from.node); it != gone.end() && !gone.count(n.id)) {
+            gone[n.id] = it->second;
+            waiting[n.id] = it->second;
+            changed = true;
+          }
+    }
+  }
+  std::erase_if(g.nodes, [&](const NodeSpec& n) { return gone.count(n.id) > 0; });
+}
+
+}  // namespace
+
+std::string LiveRender::failedUpstream(const std::string& id,
+                                       const std::map<std::string, std::string>& failed) const {
+  std::vector<std::string> stack{id};
+  std::set<std::string> seen;
+  while (!stack.empty()) {
+    const std::string n = stack.back();
+    stack.pop_back();
+    if (n != id && failed.count(n)) return n;
+    if (!seen.insert(n).second) continue;
+    if (const NodeSpec* spec = executor_.graph().find(n))
+      for (const auto& in : spec->inputs)
+        for (const auto& c : in.links) stack.push_back(c.from.node);
+  }
+  return "";
+}
+
+LiveRender::LiveRender(GpuServices& gpu, const Registry& reg, Log& log)
+    : gpu_(gpu), reg_(reg), log_(log), executor_(gpu, reg) {}
+
+void LiveRender::setGraph(const Graph& g, int revision, const std::string& viewNode, int divisor) {
+  if (revision == revision_ && viewNode == view_ && divisor == divisor_) return;
+  rendered_ = false;
+  const auto before = status_;
+  revision_ = revision;
+  view_ = viewNode;
+  divisor_ = std::max(1, divisor);
+  graphDir_ = g.directory();
+  graphName_ = g.name;
+  status_.clear();
+  graphErrors_.clear();
+
+  Graph work = g;
+  for (auto& n : work.nodes) {
+    if (n.type != "Camera" || divisor_ == 1) continue;
+    const NodeDecl* d = reg_.find(n.type);
+    const ParamView p(d->params, n.params);
+    n.setParam("width", std::max<int64_t>(1, p.integer("width") / divisor_));
+    n.setParam("height", std::max<int64_t>(1, p.integer("height") / divisor_));
+  }
+  CompileOptions opts;
+  opts.requireOutput = false;
+  if (!viewNode.empty()) opts.roots = {viewNode};
+
+  std::map<std::string, std::string> waiting;
+  compiled_ = false;
+  for (int attempt = 0; attempt < 64 && !work.nodes.empty(); ++attempt) {
+    Diagnostics d;
+    compileGraph(work, reg_, d, opts);
+    if (d.ok()) {
+      compiled_ = true;
+      break;
+    }
+    std::set<std::string> failing;
+    for (const auto& item : d.items()) {
+      if (item.node.empty()) {
+        graphErrors_.push_back(item.format());
+        continue;
+      }
+      auto& e = status_[item.node].error;
+      e += (e.empty() ? "" : "\n") + item.message;
+      failing.insert(item.node);
+    }
+    if (failing.empty()) break;  // graph-level problem: nothing can be set aside to fix it
+    removeWithDownstream(work, failing, waiting);
+  }
+  for (const auto& [id, src] : waiting) status_[id].waitingOn = src;
+  if (compiled_) {
+    try {
+      executor_.setGraph(std::move(work), opts);
+      for (const auto& cn : executor_.compiled().order)
+        status_[executor_.graph().nodes[cn.node].id].scheduled = true;
+    } catch (const std::exception& e) {
+      compiled_ = false;
+      graphErrors_.push_back(e.what());
+    }
+  }
+  // Timings survive an edit: they describe the node's last run, which the cache still holds.
+  for (const auto& [id, st] : before)
+    if (st.gpuMs >= 0 && status_.count(id) && status_[id].error.empty())
+      status_[id].gpuMs = st.gpuMs;
+  logChanges(before);
+  settled_ = false;
+}
+
+void LiveRender::render(bool refine) {
+  executedLast_ = 0;
+  if (!compiled_) {
+    settled_ = rendered_ = true;
+    return;
+  }
+  bool room = false;
+  for (const auto& cn : executor_.compiled().order)
+    if (cn.decl->stochastic && executor_.frames(executor_.graph().nodes[cn.node].id) < maxFrames)
+      room = true;
+  if (refine && room) ++frame_;
+  RunSettings rs;
+  rs.seed = 1;
+  rs.frame = frame_;
+  rs.writeOutputs = false;
+  rs.graphDir = graphDir_;
+  rs.graphName = graphName_;
+  rs.continueOnError = true;
+  const auto before = status_;
+  RunReport r;
+  try {
+    r = executor_.run(rs);
+  } catch (const std::exception& e) {  // not a node's failure: the executor itself
+    graphErrors_.push_back(e.what());
+    compiled_ = false;
+    settled_ = rendered_ = true;
+    logChanges(before);
+    return;
+  }
+  executedLast_ = r.executed;
+  rendered_ = true;
+  for (const auto& t : r.nodes)
+    if (t.executed) status_[t.id].gpuMs = t.gpuMs;
+  for (const auto& [id, msg] : r.failed) {
+    status_[id].error = msg;
+    status_[id].gpuMs = -1;
+  }
+  for (const auto& id : r.skipped) status_[id].waitingOn = failedUpstream(id, r.failed);
+  for (const auto& [k, v] : r.samples) samples_[k] = v;
+  settled_ = r.executed == 0 || !(refine && room);
+  if (!r.failed.empty()) settled_ = true;
+  logChanges(before);
+}
+
+void LiveRender::logChanges(const std::map<std::string, NodeStatus>& before) {
+  for (const auto& [id, st] : status_) {
+    const auto it = before.find(id);
+    if (!st.error.empty() && (it == before.end() || it->second.error != st.error))
+      log_.error(id + ": " + st.error);
+  }
+  if (graphErrors_ != loggedGraphErrors_)
+    for (const auto& e : graphErrors_) log_.error(e);
+  loggedGraphErrors_ = graphErrors_;
+}
+
+const NodeStatus* LiveRender::status(const std::string& id) const {
+  const auto it = status_.find(id);
+  return it == status_.end() ? nullptr : &it->second;
+}
+
+std::shared_ptr<const Resource> LiveRender::output(const std::string& id,
+                                                   const std::string& port) const {
+  return executor_.output(id, port);
+}
+
+}  // namespace strata::editor

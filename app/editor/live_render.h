@@ -1,0 +1,72 @@
+#pragma once
+// Keeps rendering whatever the edited graph allows. Each edit hands over the graph; nodes that
+// do not compile are set aside with everything downstream of them, the rest runs, and a node
+// that fails while running only stops the nodes it feeds. While the user is idle, stochastic
+// passes add frames to their estimates (progressive refinement) up to a cap.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "editor/log_panel.h"
+#include "exec/executor.h"
+
+namespace strata::editor {
+
+struct NodeStatus {
+  std::string error;       // why this node does not render (compile or run time)
+  std::string waitingOn;   // the failed node upstream that keeps it from rendering
+  double gpuMs = -1;       // of its last execution
+  bool scheduled = false;  // part of what the current view or an Output needs
+};
+
+class LiveRender {
+ public:
+  LiveRender(GpuServices& gpu, const Registry& reg, Log& log);
+
+  // `revision` identifies the graph's content: a new one means recompile. `viewNode` is kept
+  // even when no Output reaches it. `divisor` shrinks every camera's image (1, 2, 4, ...).
+  void setGraph(const Graph& g, int revision, const std::string& viewNode, int divisor);
+  // One executor run. With `refine`, stochastic passes whose inputs did not change add a
+  // frame, until `maxFrames`.
+  void render(bool refine);
+
+  const NodeStatus* status(const std::string& id) const;
+  const std::vector<std::string>& graphErrors() const { return graphErrors_; }
+  std::shared_ptr<const Resource> output(const std::string& id, const std::string& port) const;
+  int64_t frames(const std::string& id) const { return executor_.frames(id); }
+  const std::map<std::string, int64_t>& samplesPerFrame() const { return samples_; }
+  int executedLastRun() const { return executedLast_; }
+  int executions(const std::string& id) const { return executor_.executions(id); }
+  // True when the last render ran the current graph and had nothing left to refine.
+  bool settled() const { return settled_; }
+  // True once a render has finished since the graph last changed.
+  bool upToDate() const { return rendered_; }
+  int revision() const { return revision_; }
+  // Forget the graph: the next setGraph recompiles even with an equal revision (a new file).
+  void invalidate() {
+    compiled_ = false;
+    revision_ = -1;
+  }
+  int64_t maxFrames = 256;
+
+ private:
+  std::string failedUpstream(const std::string& id,
+                             const std::map<std::string, std::string>& failed) const;
+  void logChanges(const std::map<std::string, NodeStatus>& before);
+
+  GpuServices& gpu_;
+  const Registry& reg_;
+  Log& log_;
+  Executor executor_;
+  std::map<std::string, NodeStatus> status_;
+  std::vector<std::string> graphErrors_, loggedGraphErrors_;
+  std::map<std::string, int64_t> samples_;
+  std::string graphDir_, graphName_;
+  int revision_ = -1, divisor_ = 1;
+  std::string view_;
+  bool compiled_ = false, settled_ = false, rendered_ = false;
+  int frame_ = 0, executedLast_ = 0;
+};
+
+}  // namespace strata::editor

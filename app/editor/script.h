@@ -1,0 +1,82 @@
+#pragma once
+// Script mode (`strata edit --script FILE`): real mouse and keyboard input, fed to ImGui frame
+// by frame exactly where the window system's would be, so a test exercises the same code a
+// user's hand does. Targets are the names the editor marks on screen each frame
+// ("out:hit.hit", "in:ao.hit", "comp.layers.1.gain", "node:ao", "canvas"), optionally with a
+// position inside the rectangle (@0.25,0.5) and a pixel offset (+10,-4).
+//
+//   move TARGET              glide the mouse there
+//   click TARGET [BUTTON]    left, right or middle
+//   double-click TARGET
+//   drag FROM TO [BUTTON]    press at FROM, glide to TO, release
+//   scroll TARGET AMOUNT     the wheel, in notches (positive: away from the user)
+//   key CHORD                ctrl+s, ctrl+shift+z, delete, enter, escape, f, ...
+//   type TEXT                characters into the focused field
+//   wait FRAMES
+//   settle [FRAMES]          until the viewport shows the current graph (default limit 600)
+//   screenshot PATH [TARGET] the window, or one marked rectangle of it, as PNG
+//   crash                    exit at once without cleanup (tests crash recovery)
+// Lines starting with # are comments.
+#include <imgui.h>
+
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "editor/ui_marks.h"
+
+namespace strata::editor {
+
+class ScriptHost {
+ public:
+  virtual ~ScriptHost() = default;
+  virtual bool settled() const = 0;
+  // Captures the window after this frame is drawn; a rectangle crops it.
+  virtual void requestScreenshot(const std::string& path, const MarkedRect* crop) = 0;
+  [[noreturn]] virtual void crash() = 0;
+};
+
+class ScriptPlayer {
+ public:
+  // Throws Error naming the file and line of an unknown command or a malformed argument.
+  static ScriptPlayer load(const std::string& path);
+  // Between the platform backend's NewFrame and ImGui::NewFrame.
+  void feed(ImGuiIO& io, const UiMarks& marks, ScriptHost& host);
+  bool finished() const { return steps_.empty() && micro_.empty() && !failed(); }
+  bool failed() const { return !error_.empty(); }
+  const std::string& error() const { return error_; }
+
+ private:
+  struct Step {
+    int line = 0;
+    std::string verb;
+    std::vector<std::string> args;
+  };
+  struct Micro {
+    enum Kind { Glide, Down, Up, KeysDown, KeysUp, Chars, Wait, Settle, Shot, Wheel, Crash };
+    Kind kind = Wait;
+    std::string target;  // Glide, Shot
+    int button = 0;
+    int frames = 0;
+    std::vector<int> keys;  // GLFW key codes
+    std::string text;
+    float amount = 0;
+  };
+  static Micro micro(Micro::Kind k, int button = 0, int frames = 0);
+  void expand(const Step& s);
+  bool resolve(const std::string& target, const UiMarks& marks, ImVec2& at) const;
+  void fail(const std::string& why);
+
+  std::string file_;
+  std::deque<Step> steps_;
+  std::deque<Micro> micro_;
+  int stepLine_ = 0;
+  std::string error_;
+  ImVec2 mouse_{10, 10}, glideFrom_{0, 0}, glideTo_{0, 0};
+  int glideFrame_ = -1, waitFrames_ = 0, resolveTries_ = 0;
+  bool down_[5] = {false, false, false, false, false};
+  std::vector<int> held_;
+  float wheel_ = 0;
+};
+
+}  // namespace strata::editor

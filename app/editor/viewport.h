@@ -1,0 +1,33 @@
+#pragma once
+// Shows any port of the viewed node, with exposure and a preview resolution. Dragging the
+// image orbits the camera that feeds it and the wheel moves it closer: both are ordinary
+// parameter edits, so they undo like any other.
+#include <memory>
+#include <string>
+
+#include "editor/display_pass.h"
+#include "editor/editor_context.h"
+
+namespace strata::editor {
+
+class Viewport {
+ public:
+  explicit Viewport(GpuServices& gpu) : display_(gpu) {}
+  // Before the GL frame: converts the viewed port for display.
+  void refresh(EditorContext& ctx);
+  void draw(EditorContext& ctx);
+  int divisor = 1;  // preview resolution: camera size / divisor
+  float exposure = 0;
+
+ private:
+  std::string cameraFor(EditorContext& ctx, const std::string& node) const;
+  // The node and port the viewport shows: an Output shows what feeds its image.
+  bool resolveView(EditorContext& ctx, std::string& node, std::string& port, PortType& type) const;
+
+  DisplayPass display_;
+  bool hasImage_ = false;
+  std::string description_;
+  bool orbiting_ = false;
+};
+
+}  // namespace strata::editor
