@@ -16,7 +16,10 @@ namespace strata::editor {
 std::string recoveryPathFor(const std::string& graphFile) {
   if (!graphFile.empty()) {
     const fs::path p(graphFile);
-    return (p.parent_path() / ("." + p.filename().string() + ".recovery")).string();
+    std::string hidden(1, '.');  // appended piecewise: GCC 12 warns wrongly on "." + string
+    hidden += p.filename().string();
+    hidden += ".recovery";
+    return (p.parent_path() / hidden).string();
   }
   const char* home = std::getenv("HOME");
   const fs::path cache = std::getenv("XDG_CACHE_HOME") ? fs::path(std::getenv("XDG_CACHE_HOME"))
