@@ -8,7 +8,7 @@ PACKAGES=(
   libglm-dev libyaml-cpp-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri zlib1g-dev
   libopenimageio-dev libcli11-dev
   libinsighttoolkit5-dev libgdcm-tools
-  libglfw3-dev libimgui-dev
+  libglfw3-dev libimgui-dev xvfb xauth libgl1 libglx-mesa0 fonts-dejavu-core
   libgtest-dev libbenchmark-dev
   mricron-data blender-data
 )

@@ -52,3 +52,24 @@ foreach(graph ${STRATA_GRAPHS})
       -DGOLDEN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/golden -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/golden
       -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.cmake)
 endforeach()
+
+# The editor in a real window: each test runs under its own Xvfb (xvfb-run, from the project's
+# setup). They share one lock so two X servers never race for a display number.
+if(STRATA_WITH_EDITOR)
+  find_program(XVFB_RUN xvfb-run)
+  if(NOT XVFB_RUN)
+    message(WARNING "xvfb-run not found: the editor tests will fail; scripts/setup.sh installs it")
+    set(XVFB_RUN xvfb-run)
+  endif()
+  add_executable(test_editor editor_test.cpp)
+  target_link_libraries(test_editor PRIVATE strata_test_support GTest::gtest_main)
+  foreach(t DragsLinksFromPinToPinAndRefusesIncompatibleOnes GainSliderDragThenUndoAndRedo
+      ViewportShowsTheRenderedVolume QuittingWithUnsavedChangesAsks
+      CrashLeavesRecoveryThatTheNextStartOffers ErrorsShowOnTheirNodesWhileTheRestRenders
+      BoxSelectDeleteMoveAndDropToAdd ScriptMistakesNameTheLine WithoutADisplayItSaysHowToGetOne)
+    add_test(NAME editor.${t}
+      COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_editor>
+        --gtest_filter=Editor.${t})
+    set_tests_properties(editor.${t} PROPERTIES RESOURCE_LOCK xvfb)
+  endforeach()
+endif()

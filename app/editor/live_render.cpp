@@ -97,6 +97,12 @@ void LiveRender::setGraph(const Graph& g, int revision, const std::string& viewN
       failing.insert(item.node);
     }
     if (failing.empty()) break;  // graph-level problem: nothing can be set aside to fix it
+    // What feeds a set-aside node still runs, so its own problems show up too.
+    for (const auto& id : failing)
+      if (const NodeSpec* n = work.find(id))
+        for (const auto& in : n->inputs)
+          for (const auto& c : in.links)
+            if (!failing.count(c.from.node)) opts.roots.push_back(c.from.node);
     removeWithDownstream(work, failing, waiting);
   }
   for (const auto& [id, src] : waiting) status_[id].waitingOn = src;

@@ -261,6 +261,8 @@ void ScriptPlayer::feed(ImGuiIO& io, const UiMarks& marks, ScriptHost& host) {
           glideTo_ = to;
           glideFrame_ = 0;
         }
+        // Follow a target that moves while the mouse travels (a popup centring itself).
+        if (ImVec2 now; resolve(m.target, marks, now)) glideTo_ = now;
         ++glideFrame_;
         const float t = float(glideFrame_) / float(std::max(1, m.frames));
         mouse_ = ImVec2(glideFrom_.x + (glideTo_.x - glideFrom_.x) * t,

@@ -71,7 +71,12 @@ void writeText(const std::string& path, const std::string& text) {
 }
 
 int runStrata(const std::string& args, std::string* output) {
-  const std::string cmd = std::string(STRATA_BINARY) + " " + args + " 2>&1";
+  return runStrataWith("", args, output);
+}
+
+int runStrataWith(const std::string& env, const std::string& args, std::string* output) {
+  const std::string cmd =
+      (env.empty() ? "" : env + " ") + std::string(STRATA_BINARY) + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return -1;
   std::string text;

@@ -43,5 +43,7 @@ void writeText(const std::string& path, const std::string& text);
 
 // Runs the strata binary; returns its exit status and captures stdout+stderr.
 int runStrata(const std::string& args, std::string* output = nullptr);
+// The same with an environment prefix ("env -u DISPLAY", "env STRATA_SHADER_DIR=x").
+int runStrataWith(const std::string& env, const std::string& args, std::string* output = nullptr);
 
 }  // namespace strata::test

@@ -1,0 +1,333 @@
+// strata edit in a real window (Xvfb in CI): scripts play mouse and keyboard input through
+// ImGui — drags from pin to pin, slider drags, key chords — and the tests read what a user
+// would get: the saved YAML, the screenshot, the exit status, the log.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "graph/graph_yaml.h"
+#include "graph/param_view.h"
+#include "io/image_io.h"
+#include "nodes.h"
+#include "support/test_support.h"
+
+using namespace strata;
+
+namespace {
+
+// The sphere scene, small and cheap: the viewport settles in a few frames on llvmpipe.
+const char* kGraph =
+    "strata: 1\n"
+    "name: ed\n"
+    "nodes:\n"
+    "  ball: {type: Volume, procedural: sphere, dims: [32, 32, 32]}\n"
+    "  sky: {type: Environment, kind: gradient}\n"
+    "  cam: {type: Camera, width: 96, height: 96, azimuth: 30, elevation: 20, distance: 1.6}\n"
+    "  surf: {type: Surfaces, iso: [0.5], kd: 0.8, ks: 0.4, shininess: 60, color: [[0.9, 0.5, "
+    "0.3]]}\n"
+    "  hit: {type: FirstHit, volume: ball, camera: cam, surfaces: surf}\n"
+    "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 4, "
+    "specular_samples: 4}\n"
+    "  comp:\n"
+    "    type: Composite\n"
+    "    background: environment\n"
+    "    environment: sky\n"
+    "    camera: cam\n"
+    "    layers:\n"
+    "      - {input: beauty.diffuse, gain: 0.5}\n"
+    "      - beauty.specular\n"
+    "  out: {type: Output, image: comp, path: ed.exr}\n";
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Graph loadSaved(const std::string& path) {
+  Diagnostics d;
+  Graph g = loadGraphFile(path, builtinRegistry(), d);
+  EXPECT_TRUE(d.ok()) << d.str() << "\n" << read(path);
+  return g;
+}
+
+// Gain of link `i` of comp.layers as saved (1 when not written).
+double gain(const Graph& g, int i) {
+  const NodeSpec* comp = g.find("comp");
+  if (!comp || !comp->input("layers") || int(comp->input("layers")->links.size()) <= i) return -1;
+  for (const auto& a : comp->input("layers")->links[i].attrs)
+    if (a.name == "gain") {
+      if (auto d = std::get_if<double>(&a.value)) return *d;
+      if (auto n = std::get_if<int64_t>(&a.value)) return double(*n);
+    }
+  return 1;
+}
+
+struct Session {
+  test::TempDir dir;
+  std::string graph;
+  Session(const char* text = kGraph) : graph(dir.file("ed.yaml")) { test::writeText(graph, text); }
+
+  // Runs `strata edit` on the graph with `script`; returns the exit status, fills `log`.
+  int edit(const std::string& script, std::string* log = nullptr, const std::string& extra = "",
+           const std::string& env = "") {
+    EXPECT_NE(std::getenv("DISPLAY"), nullptr)
+        << "the editor tests need an X display: ctest runs them under xvfb-run";
+    const std::string s = dir.file("script.txt");
+    test::writeText(s, script);
+    std::string out;
+    const int status = test::runStrataWith(
+        env,
+        "edit " + graph + " --script " + s + " --window 1600x1000 --preview-divisor 1 " + extra,
+        &out);
+    if (log) *log = out;
+    return status;
+  }
+};
+
+// The viewport crop against the batch render of the same graph (`strata render`, PNG): the
+// editor must show what batch would write. The crop is the image scaled up; sample it at each
+// batch pixel's centre. Both estimates are noisy (different frame counts), so compare means.
+void expectViewportShowsTheRender(const std::string& crop, const std::string& graph,
+                                  const test::TempDir& dir) {
+  std::string out;
+  ASSERT_EQ(test::runStrata(
+                "render " + graph + " -o " + dir.file("batch") + " --set out.png=batch.png", &out),
+            0)
+      << out;
+  const io::Image view = io::readImage(crop), ref = io::readImage(dir.file("batch/batch.png"));
+  ASSERT_GT(view.width, ref.width);
+  double diff = 0, spread = 0, mean = 0;
+  const int n = ref.width * ref.height;
+  for (int y = 0; y < ref.height; ++y)
+    for (int x = 0; x < ref.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const int vx = int((x + 0.5) * view.width / ref.width);
+        const int vy = int((y + 0.5) * view.height / ref.height);
+        const double v = view.at(vx, vy, c), r = ref.at(x, y, c);
+        diff += std::abs(v - r);
+        mean += r;
+      }
+  mean /= 3.0 * n;
+  for (int y = 0; y < ref.height; ++y)
+    for (int x = 0; x < ref.width; ++x) spread += std::abs(ref.at(x, y, 0) - mean);
+  EXPECT_LT(diff / (3.0 * n), 0.04) << "the viewport differs from the batch render";
+  // And the render is a picture (the sphere against the sky), not a flat fill.
+  EXPECT_GT(spread / n, 0.03);
+}
+
+// Opens the layer's gain widget in the inspector: select the composite first.
+const char* kSelectComp = "settle\nclick node:comp\nwait 3\n";
+
+}  // namespace
+
+TEST(Editor, DragsLinksFromPinToPinAndRefusesIncompatibleOnes) {
+  Session s;
+  std::string log;
+  ASSERT_EQ(s.edit("settle\n"
+                   "click canvas@0.45,0.85 right\n"
+                   "click menu:add.AmbientOcclusion\n"
+                   "drag out:hit.hit in:ambientocclusion.hit\n"
+                   "drag out:ambientocclusion.ao body:comp\n"
+                   "drag out:cam.camera in:ambientocclusion.hit\n"
+                   "settle\n"
+                   "key ctrl+s\n",
+                   &log),
+            0)
+      << log;
+  const Graph g = loadSaved(s.graph);
+  const NodeSpec* ao = g.find("ambientocclusion");
+  ASSERT_NE(ao, nullptr) << read(s.graph);
+  EXPECT_EQ(ao->type, "AmbientOcclusion");
+  ASSERT_NE(ao->input("hit"), nullptr);
+  EXPECT_EQ(ao->input("hit")->links.front().from.node, "hit");
+  const auto& layers = g.find("comp")->input("layers")->links;
+  ASSERT_EQ(layers.size(), 3u) << read(s.graph);
+  EXPECT_EQ(layers[2].from.text(), "ambientocclusion.ao");
+  // The camera → hit drag was refused, with the reason, and changed nothing.
+  EXPECT_NE(log.find("cannot link cam.camera -> ambientocclusion.hit: 'hit' takes Hit, not Camera"),
+            std::string::npos)
+      << log;
+  // The new node's place on the canvas is saved in the editor block, which batch ignores.
+  EXPECT_TRUE(std::any_of(g.editor.begin(), g.editor.end(),
+                          [](const EditorPosition& p) { return p.node == "ambientocclusion"; }));
+  std::string out;
+  EXPECT_EQ(test::runStrata("validate " + s.graph, &out), 0) << out;
+}
+
+TEST(Editor, GainSliderDragThenUndoAndRedo) {
+  Session s;
+  std::string log;
+  const std::string drag = std::string(kSelectComp) +
+                           "drag comp.layers.0.gain@0.2,0.5 comp.layers.0.gain@0.75,0.5\n"
+                           "settle\n";
+  // Drag, save: the gain moved to about 3 (0.75 of the slider's 0..4).
+  ASSERT_EQ(s.edit(drag + "key ctrl+s\n", &log), 0) << log;
+  const double moved = gain(loadSaved(s.graph), 0);
+  EXPECT_GT(moved, 2.5);
+  EXPECT_LT(moved, 3.5);
+  // Drag again, undo it: the file holds the gain from before this drag.
+  test::writeText(s.graph, kGraph);
+  ASSERT_EQ(s.edit(drag + "key ctrl+z\nsettle\nkey ctrl+s\n", &log), 0) << log;
+  EXPECT_DOUBLE_EQ(gain(loadSaved(s.graph), 0), 0.5) << read(s.graph);
+  // Undo then redo: the dragged value is back.
+  test::writeText(s.graph, kGraph);
+  ASSERT_EQ(s.edit(drag + "key ctrl+z\nkey ctrl+shift+z\nsettle\nkey ctrl+s\n", &log), 0) << log;
+  EXPECT_NEAR(gain(loadSaved(s.graph), 0), moved, 0.2);
+}
+
+TEST(Editor, ViewportShowsTheRenderedVolume) {
+  Session s;
+  const std::string shot = s.dir.file("view.png"), window = s.dir.file("window.png");
+  std::string log;
+  ASSERT_EQ(
+      s.edit("settle\nwait 4\nscreenshot " + shot + " viewport.image\nscreenshot " + window + "\n",
+             &log),
+      0)
+      << log;
+  expectViewportShowsTheRender(shot, s.graph, s.dir);
+  EXPECT_TRUE(std::filesystem::exists(window));
+}
+
+TEST(Editor, QuittingWithUnsavedChangesAsks) {
+  const std::string edit = std::string(kSelectComp) +
+                           "drag comp.layers.0.gain@0.2,0.5 comp.layers.0.gain@0.75,0.5\n"
+                           "key ctrl+q\n";
+  {
+    Session s;
+    std::string log;
+    // Discard: the editor quits (the rest of the script never runs) and the file is as it was.
+    ASSERT_EQ(s.edit(edit + "click button:unsaved.discard\nwait 30\nkey ctrl+s\n", &log), 0) << log;
+    EXPECT_EQ(read(s.graph), kGraph);
+    EXPECT_EQ(log.find("saved"), std::string::npos) << log;
+  }
+  {
+    Session s;
+    std::string log;
+    ASSERT_EQ(s.edit(edit + "click button:unsaved.save\n", &log), 0) << log;
+    EXPECT_GT(gain(loadSaved(s.graph), 0), 2.5);
+  }
+  {
+    Session s;
+    std::string log;
+    // Cancel: still running, so the later Ctrl+S saves.
+    ASSERT_EQ(s.edit(edit + "click button:unsaved.cancel\nkey ctrl+s\n", &log), 0) << log;
+    EXPECT_GT(gain(loadSaved(s.graph), 0), 2.5);
+  }
+}
+
+TEST(Editor, CrashLeavesRecoveryThatTheNextStartOffers) {
+  Session s;
+  std::string log;
+  const std::string recovery = s.dir.file(".ed.yaml.recovery");
+  // Edits, a recovery write (every frame with --recovery-seconds 0), then a crash.
+  EXPECT_EQ(s.edit(std::string(kSelectComp) +
+                       "drag comp.layers.0.gain@0.2,0.5 comp.layers.0.gain@0.75,0.5\n"
+                       "wait 5\ncrash\n",
+                   &log, "--recovery-seconds 0"),
+            3)
+      << log;
+  EXPECT_EQ(read(s.graph), kGraph);
+  ASSERT_TRUE(std::filesystem::exists(recovery)) << log;
+  // The next start offers the edits back; restoring and saving keeps them.
+  ASSERT_EQ(s.edit("click button:recovery.restore\nsettle\nkey ctrl+s\n", &log), 0) << log;
+  EXPECT_GT(gain(loadSaved(s.graph), 0), 2.5) << log;
+  EXPECT_FALSE(std::filesystem::exists(recovery));
+  // A clean exit removes it: nothing is offered next time.
+  EXPECT_EQ(s.edit("click button:recovery.restore\n", &log), 1);
+  EXPECT_NE(log.find("nothing called 'button:recovery.restore'"), std::string::npos) << log;
+}
+
+TEST(Editor, ErrorsShowOnTheirNodesWhileTheRestRenders) {
+  // A missing volume file, a link the compiler rejects and a shader that does not compile;
+  // the sphere branch still renders into the viewport.
+  Session s((std::string(kGraph) +
+             "  head: {type: Volume, path: missing/head.nii.gz}\n"
+             "  hit2: {type: FirstHit, volume: head, camera: cam, surfaces: surf}\n"
+             "  comp2: {type: Composite, layers: [hit2.mask]}\n"
+             "  ao2: {type: AmbientOcclusion, hit: cam}\n"
+             "  ao: {type: AmbientOcclusion, hit: hit, rays: 4, steps: 2}\n"
+             "  out2: {type: Output, image: comp2, path: bad.exr, layers: [ao]}\n"
+             "  out3: {type: Output, image: comp, path: bad3.exr, layers: [ao2]}\n")
+                .c_str());
+  const std::string shaders = s.dir.file("shaders");
+  std::filesystem::copy(STRATA_SOURCE_DIR "/shaders", shaders,
+                        std::filesystem::copy_options::recursive);
+  test::writeText(shaders + "/ambient_occlusion.comp", "void main() { this is not glsl; }\n");
+  const std::string shot = s.dir.file("view.png");
+  std::string log;
+  ASSERT_EQ(s.edit("settle\nwait 3\nscreenshot " + shot +
+                       " viewport.image\nclick node:ao\n"
+                       "settle\nwait 2\n",
+                   &log, "", "env STRATA_SHADER_DIR=" + shaders),
+            0)
+      << log;
+  EXPECT_NE(log.find("head: "), std::string::npos) << log;
+  EXPECT_NE(log.find("missing/head.nii.gz"), std::string::npos) << log;
+  EXPECT_NE(log.find("ao2: "), std::string::npos) << log;
+  EXPECT_NE(log.find("expects Hit, but 'cam' is Camera"), std::string::npos) << log;
+  EXPECT_NE(log.find("ambient_occlusion.comp"), std::string::npos) << log;
+  // The sphere branch still renders: the viewport shows the first Output's composite.
+  const io::Image img = io::readImage(shot);
+  double lo = 1, hi = 0;
+  for (float v : img.pixels) lo = std::min<double>(lo, v), hi = std::max<double>(hi, v);
+  EXPECT_GT(hi - lo, 0.3) << "the sphere branch should still render";
+}
+
+TEST(Editor, BoxSelectDeleteMoveAndDropToAdd) {
+  Session s;
+  std::string log;
+  ASSERT_EQ(s.edit("settle\n"
+                   // Drop a link from hit on empty canvas: the menu offers what takes a Hit.
+                   "drag out:hit.hit canvas@0.5,0.85\n"
+                   "click menu:fit.AmbientOcclusion.hit\n"
+                   // Move the camera node by its title bar.
+                   "drag node:cam node:cam+0,60\n"
+                   // Box-select around the Output node and delete it.
+                   "drag body:out+-130,-60 body:out+130,60\n"
+                   "key delete\n"
+                   "settle\n"
+                   "key ctrl+s\n",
+                   &log),
+            0)
+      << log;
+  const Graph g = loadSaved(s.graph);
+  EXPECT_EQ(g.find("out"), nullptr) << read(s.graph);
+  const NodeSpec* ao = g.find("ambientocclusion");
+  ASSERT_NE(ao, nullptr) << read(s.graph);
+  EXPECT_EQ(ao->input("hit")->links.front().from.text(), "hit.hit");
+  const Graph before = [] {
+    Diagnostics d;
+    return parseGraph(kGraph, "ed.yaml", builtinRegistry(), d);
+  }();
+  double camY = 0;
+  for (const auto& p : g.editor)
+    if (p.node == "cam") camY = p.xy[1];
+  // The file had no positions; the layout put cam in the first column, third row (y 240).
+  EXPECT_GT(camY, 250) << read(s.graph);
+}
+
+TEST(Editor, ScriptMistakesNameTheLine) {
+  Session s;
+  std::string log;
+  EXPECT_EQ(s.edit("settle\nclik node:comp\n", &log), 1);
+  EXPECT_NE(log.find("script.txt:2: unknown command 'clik' — did you mean 'click'?"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(s.edit("settle\nclick node:nope\n", &log), 1);
+  EXPECT_NE(log.find("script.txt:2: nothing called 'node:nope' is on screen"), std::string::npos)
+      << log;
+  EXPECT_NE(log.find("node:comp"), std::string::npos) << log;  // what is there instead
+  EXPECT_EQ(read(s.graph), kGraph);
+}
+
+TEST(Editor, WithoutADisplayItSaysHowToGetOne) {
+  Session s;
+  std::string out;
+  EXPECT_EQ(test::runStrataWith("env -u DISPLAY -u WAYLAND_DISPLAY", "edit " + s.graph, &out), 2);
+  EXPECT_NE(out.find("xvfb-run"), std::string::npos) << out;
+}
