@@ -64,7 +64,7 @@ if(STRATA_WITH_EDITOR)
   add_executable(test_editor editor_test.cpp)
   target_link_libraries(test_editor PRIVATE strata_test_support GTest::gtest_main)
   foreach(t DragsLinksFromPinToPinAndRefusesIncompatibleOnes GainSliderDragThenUndoAndRedo
-      ViewportShowsTheRenderedVolume QuittingWithUnsavedChangesAsks
+      ViewportShowsTheRenderedVolume MovingAGainRerunsOnlyTheComposite QuittingWithUnsavedChangesAsks
       CrashLeavesRecoveryThatTheNextStartOffers ErrorsShowOnTheirNodesWhileTheRestRenders
       BoxSelectDeleteMoveAndDropToAdd ScriptMistakesNameTheLine WithoutADisplayItSaysHowToGetOne)
     add_test(NAME editor.${t}

@@ -180,6 +180,26 @@ TEST(Editor, GainSliderDragThenUndoAndRedo) {
   EXPECT_NEAR(gain(loadSaved(s.graph), 0), moved, 0.2);
 }
 
+TEST(Editor, MovingAGainRerunsOnlyTheComposite) {
+  Session s;
+  std::string log;
+  // No refinement (--max-frames 1), so the only work after the drag is the edit's.
+  EXPECT_EQ(s.edit(std::string(kSelectComp) +
+                       "settle\ndrag comp.layers.0.gain@0.2,0.5 comp.layers.0.gain@0.75,0.5\n"
+                       "settle\nexpect-ran comp\n",
+                   &log, "--max-frames 1"),
+            0)
+      << log;
+  // And the check can fail: orbiting the camera re-runs everything downstream of it.
+  EXPECT_EQ(s.edit("settle\ndrag viewport.image@0.5,0.5 viewport.image@0.6,0.5\nsettle\n"
+                   "expect-ran comp\n",
+                   &log, "--max-frames 1"),
+            1);
+  EXPECT_NE(log.find("expected the last update to run comp, it ran cam hit beauty comp"),
+            std::string::npos)
+      << log;
+}
+
 TEST(Editor, ViewportShowsTheRenderedVolume) {
   Session s;
   const std::string shot = s.dir.file("view.png"), window = s.dir.file("window.png");

@@ -51,6 +51,7 @@ class EditorApp : public ScriptHost {
 
   // ScriptHost
   bool settled() const override { return live_.revision() == edit_.revision() && live_.upToDate(); }
+  std::vector<std::string> lastExecuted() const override { return live_.lastExecuted(); }
   void requestScreenshot(const std::string& path, const MarkedRect* crop) override {
     shotPath_ = path;
     shotCrop_ = crop ? std::optional<MarkedRect>(*crop) : std::nullopt;

@@ -154,6 +154,11 @@ void LiveRender::render(bool refine) {
     return;
   }
   executedLast_ = r.executed;
+  if (r.executed > 0) {
+    lastExecuted_.clear();
+    for (const auto& t : r.nodes)
+      if (t.executed) lastExecuted_.push_back(t.id);
+  }
   rendered_ = true;
   for (const auto& t : r.nodes)
     if (t.executed) status_[t.id].gpuMs = t.gpuMs;

@@ -37,6 +37,8 @@ class LiveRender {
   int64_t frames(const std::string& id) const { return executor_.frames(id); }
   const std::map<std::string, int64_t>& samplesPerFrame() const { return samples_; }
   int executedLastRun() const { return executedLast_; }
+  // The nodes the most recent render that ran anything executed, in order.
+  const std::vector<std::string>& lastExecuted() const { return lastExecuted_; }
   int executions(const std::string& id) const { return executor_.executions(id); }
   // True when the last render ran the current graph and had nothing left to refine.
   bool settled() const { return settled_; }
@@ -60,7 +62,7 @@ class LiveRender {
   Log& log_;
   Executor executor_;
   std::map<std::string, NodeStatus> status_;
-  std::vector<std::string> graphErrors_, loggedGraphErrors_;
+  std::vector<std::string> graphErrors_, loggedGraphErrors_, lastExecuted_;
   std::map<std::string, int64_t> samples_;
   std::string graphDir_, graphName_;
   int revision_ = -1, divisor_ = 1;

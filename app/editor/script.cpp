@@ -80,9 +80,10 @@ ScriptPlayer ScriptPlayer::load(const std::string& path) {
   std::string line;
   int number = 0;
   static const std::map<std::string, std::pair<int, int>> arity = {
-      {"move", {1, 1}},   {"click", {1, 2}},      {"double-click", {1, 1}}, {"drag", {2, 3}},
-      {"scroll", {2, 2}}, {"key", {1, 1}},        {"type", {0, 99}},        {"wait", {1, 1}},
-      {"settle", {0, 1}}, {"screenshot", {1, 2}}, {"crash", {0, 0}}};
+      {"move", {1, 1}},       {"click", {1, 2}},  {"double-click", {1, 1}},
+      {"drag", {2, 3}},       {"scroll", {2, 2}}, {"key", {1, 1}},
+      {"type", {0, 99}},      {"wait", {1, 1}},   {"settle", {0, 1}},
+      {"screenshot", {1, 2}}, {"crash", {0, 0}},  {"expect-ran", {1, 99}}};
   while (std::getline(in, line)) {
     ++number;
     const auto first = line.find_first_not_of(" \t");
@@ -224,6 +225,10 @@ void ScriptPlayer::expand(const Step& s) {
     m.target = s.args.size() > 1 ? s.args[1] : "";
     micro_.push_back(m);
     micro_.push_back(micro(Micro::Wait, 0, 1));
+  } else if (s.verb == "expect-ran") {
+    Micro m = micro(Micro::Expect);
+    m.ids = s.args;
+    micro_.push_back(m);
   } else if (s.verb == "crash") {
     micro_.push_back(micro(Micro::Crash));
   }
@@ -314,6 +319,16 @@ void ScriptPlayer::feed(ImGuiIO& io, const UiMarks& marks, ScriptHost& host) {
       }
       case Micro::Wheel:
         wheel_ = m.amount;
+        break;
+      case Micro::Expect:
+        if (host.lastExecuted() != m.ids) {
+          std::string ran, want;
+          for (const auto& id : host.lastExecuted()) ran += " " + id;
+          for (const auto& id : m.ids) want += " " + id;
+          fail("expected the last update to run" + want + ", it ran" +
+               (ran.empty() ? std::string(" nothing") : ran));
+          return;
+        }
         break;
       case Micro::Crash:
         host.crash();

@@ -15,6 +15,8 @@
 //   wait FRAMES
 //   settle [FRAMES]          until the viewport shows the current graph (default limit 600)
 //   screenshot PATH [TARGET] the window, or one marked rectangle of it, as PNG
+//   expect-ran ID...         the last update that ran anything ran exactly these nodes
+//                            (fails the script otherwise)
 //   crash                    exit at once without cleanup (tests crash recovery)
 // Lines starting with # are comments.
 #include <imgui.h>
@@ -31,6 +33,7 @@ class ScriptHost {
  public:
   virtual ~ScriptHost() = default;
   virtual bool settled() const = 0;
+  virtual std::vector<std::string> lastExecuted() const = 0;
   // Captures the window after this frame is drawn; a rectangle crops it.
   virtual void requestScreenshot(const std::string& path, const MarkedRect* crop) = 0;
   [[noreturn]] virtual void crash() = 0;
@@ -53,13 +56,27 @@ class ScriptPlayer {
     std::vector<std::string> args;
   };
   struct Micro {
-    enum Kind { Glide, Down, Up, KeysDown, KeysUp, Chars, Wait, Settle, Shot, Wheel, Crash };
+    enum Kind {
+      Glide,
+      Down,
+      Up,
+      KeysDown,
+      KeysUp,
+      Chars,
+      Wait,
+      Settle,
+      Shot,
+      Wheel,
+      Expect,
+      Crash
+    };
     Kind kind = Wait;
     std::string target;  // Glide, Shot
     int button = 0;
     int frames = 0;
     std::vector<int> keys;  // GLFW key codes
     std::string text;
+    std::vector<std::string> ids;  // Expect
     float amount = 0;
   };
   static Micro micro(Micro::Kind k, int button = 0, int frames = 0);
