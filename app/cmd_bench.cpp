@@ -1,22 +1,93 @@
 // strata bench GRAPH : per-node GPU time, median of several runs after a warm-up. Every run
 // re-executes every node (a fresh executor), so caching never hides work.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <string>
 
 #include "commands.h"
+#include "graph/param_view.h"
 #include "nodes.h"
 #include "session.h"
 
 namespace strata::app {
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+// One executor along a camera path, as an interactive viewer would run: resources stay cached,
+// everything the camera reaches re-runs each frame. A frame ends when the GPU is done
+// (glFinish), like VTK's Render + WaitForCompletion.
+int benchCameraPath(Graph g, GpuSession& session, const std::string& file, double stepDeg,
+                    int frames) {
+  const Registry& reg = builtinRegistry();
+  Executor ex(session.gpu(), reg);
+  std::vector<double> wall, gpuTotal;
+  std::map<std::string, std::vector<double>> perNode;
+  std::vector<std::string> order;
+  try {
+    for (int f = 0; f <= frames; ++f) {  // frame 0 warms up: loading, shader compiles
+      if (f > 0)
+        for (auto& n : g.nodes)
+          if (n.type == "Camera") {
+            const ParamView p(reg.find("Camera")->params, n.params);
+            n.setParam("azimuth", p.number("azimuth") + stepDeg);
+          }
+      ex.setGraph(g);
+      RunSettings rs = runSettingsFor(g, 1, "");
+      rs.writeOutputs = false;
+      glFinish();
+      const auto t0 = std::chrono::steady_clock::now();
+      const RunReport r = ex.run(rs);
+      glFinish();
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr, "\r%s %d/%d", f == 0 ? "warm-up" : "frame", f, frames);
+      if (f == 0) continue;
+      wall.push_back(ms);
+      double sum = 0;
+      for (const auto& n : r.nodes) {
+        if (!n.executed) continue;
+        if (!perNode.count(n.id)) order.push_back(n.id);
+        perNode[n.id].push_back(n.gpuMs);
+        sum += n.gpuMs;
+      }
+      gpuTotal.push_back(sum);
+    }
+    std::fprintf(stderr, "\n");
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  }
+  std::printf("%s on %s (%s): camera path of %d frames, %g° apart\n\n", file.c_str(),
+              session.info().renderer.c_str(), session.info().platform.c_str(), frames, stepDeg);
+  std::printf("| node | median GPU ms |\n| --- | ---: |\n");
+  for (const auto& id : order) std::printf("| %s | %.1f |\n", id.c_str(), median(perNode[id]));
+  std::printf("\nframe: median %.1f ms wall (min %.1f, max %.1f), %.1f ms GPU\n", median(wall),
+              *std::min_element(wall.begin(), wall.end()),
+              *std::max_element(wall.begin(), wall.end()), median(gpuTotal));
+  std::printf(
+      "RESULT {\"graph\": \"%s\", \"frames\": %d, \"median_ms\": %.2f, "
+      "\"gpu_ms\": %.2f}\n",
+      file.c_str(), frames, median(wall), median(gpuTotal));
+  return 0;
+}
+
+}  // namespace
 
 void addBenchCommand(CLI::App& cli, int& exitCode) {
   struct Opts {
     std::string graph, size;
     std::vector<std::string> sets;
     int runs = 5, warmup = 1;
+    double orbit = 0;
+    int frames = 10;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = cli.add_subcommand("bench", "Per-node GPU time (timer queries), median of runs");
@@ -26,6 +97,11 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
       ->check(CLI::Range(0, 100));
   cmd->add_option("--size", o->size, "image size WxH for every Camera");
   cmd->add_option("--set", o->sets, "override a parameter: node.param=value");
+  cmd->add_option("--orbit", o->orbit,
+                  "camera path: turn every Camera by DEG degrees before each timed frame and "
+                  "time whole frames (what an interactive user waits for)");
+  cmd->add_option("--frames", o->frames, "timed frames of the camera path (default 10)")
+      ->check(CLI::Range(1, 100000));
   cmd->callback([o, &exitCode] {
     auto g = loadForRun(o->graph, {o->sets, o->size});
     if (!g) {
@@ -35,6 +111,10 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
     auto session = GpuSession::open();
     if (!session) {
       exitCode = 2;
+      return;
+    }
+    if (o->orbit != 0) {
+      exitCode = benchCameraPath(*g, *session, o->graph, o->orbit, o->frames);
       return;
     }
     std::map<std::string, std::vector<double>> gpu;

@@ -5,7 +5,7 @@ namespace strata {
 void registerBuiltinNodes(Registry& reg) {
   using namespace nodes;
   for (auto make : {volumeDecl, transferFunctionDecl, environmentDecl, cameraDecl, surfacesDecl,
-                    firstHitDecl, isoBeautyDecl, ambientOcclusionDecl, scatterDecl, fastScatterDecl,
+                    firstHitDecl, isoBeautyDecl, shadeDecl, ambientOcclusionDecl, scatterDecl, fastScatterDecl,
                     transmissionDecl, compositeDecl, outputDecl})
     reg.add(make());
 }

@@ -13,6 +13,7 @@ NodeDecl cameraDecl();
 NodeDecl surfacesDecl();
 NodeDecl firstHitDecl();
 NodeDecl isoBeautyDecl();
+NodeDecl shadeDecl();
 NodeDecl ambientOcclusionDecl();
 NodeDecl scatterDecl();
 NodeDecl fastScatterDecl();

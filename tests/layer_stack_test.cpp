@@ -210,3 +210,26 @@ TEST(Accumulation, PrecisionHoldsAtAHundredThousandFrames) {
   const auto px = test::readTexture(*mean);
   for (float x : px.rgba) EXPECT_NEAR(x, 0.1f, 1e-7f);
 }
+
+TEST(Shade, HeadlightPhongOnTheSphereMatchesItsFormula) {
+  // Facing the camera the normal is the view direction: n·l = 1 and r·v = 1, so the centre is
+  // albedo · (ambient + diffuse) + specular; towards the rim n·l falls and so does the shade.
+  Scene s(
+      "  surf: {type: Surfaces, iso: [0.5], color: [[0.5, 0.25, 1]]}\n"
+      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+      "  shade: {type: Shade, hit: hit, ambient: 0.1, diffuse: 0.6, specular: 0.25, "
+      "shininess: 20}\n"
+      "  out: {type: Output, image: shade, path: o.exr}\n");
+  const auto img = s.image("shade", "image");
+  const float* c = img.at(16, 16);
+  EXPECT_NEAR(c[0], 0.5f * 0.7f + 0.25f, 2e-3f);
+  EXPECT_NEAR(c[1], 0.25f * 0.7f + 0.25f, 2e-3f);
+  EXPECT_NEAR(c[2], 1.0f * 0.7f + 0.25f, 2e-3f);
+  EXPECT_EQ(c[3], 1.0f);
+  // Half way to the rim (the sphere's radius is about 10 px here) it is darker, and a miss is
+  // transparent black.
+  EXPECT_LT(img.at(21, 16)[2], c[2] - 0.05f);
+  const float* miss = img.at(0, 0);
+  EXPECT_EQ(miss[0] + miss[1] + miss[2] + miss[3], 0.0f);
+  for (float v : img.rgba) ASSERT_TRUE(std::isfinite(v));
+}
