@@ -11,6 +11,7 @@
 #include "graph/param_view.h"
 #include "nodes.h"
 #include "session.h"
+#include "tradeoff.h"
 
 namespace strata::app {
 
@@ -88,6 +89,8 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
     int runs = 5, warmup = 1;
     double orbit = 0;
     int frames = 10;
+    bool tradeoff = false;
+    TradeoffOptions t;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = cli.add_subcommand("bench", "Per-node GPU time (timer queries), median of runs");
@@ -102,6 +105,20 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
                   "time whole frames (what an interactive user waits for)");
   cmd->add_option("--frames", o->frames, "timed frames of the camera path (default 10)")
       ->check(CLI::Range(1, 100000));
+  cmd->add_flag("--tradeoff", o->tradeoff,
+                "sweep each stochastic pass's sample counts (1, 2, 4, ...) and the composite's: "
+                "GPU time against error from a converged reference (CSV, table, plot)");
+  cmd->add_option("--reference", o->t.reference,
+                  "tradeoff: an EXR of the graph to measure against (default: rendered by the "
+                  "bench at 4x the largest count, 8 frames)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--max-count", o->t.maxCount, "tradeoff: largest sample count (default 64)")
+      ->check(CLI::Range(1, 1 << 16));
+  cmd->add_option("--seeds", o->t.seeds, "tradeoff: estimates per count (default 4)")
+      ->check(CLI::Range(2, 256));
+  cmd->add_option("-o,--output", o->t.outDir,
+                  "tradeoff: folder for the CSV, table and plot "
+                  "(default out/tradeoff/GRAPH_NAME)");
   cmd->callback([o, &exitCode] {
     auto g = loadForRun(o->graph, {o->sets, o->size});
     if (!g) {
@@ -111,6 +128,11 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
     auto session = GpuSession::open();
     if (!session) {
       exitCode = 2;
+      return;
+    }
+    if (o->tradeoff) {
+      if (o->t.outDir.empty()) o->t.outDir = "out/tradeoff/" + g->name;
+      exitCode = runTradeoff(*g, *session, o->t);
       return;
     }
     if (o->orbit != 0) {

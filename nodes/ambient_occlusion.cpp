@@ -49,6 +49,7 @@ NodeDecl ambientOcclusionDecl() {
   d.type = "AmbientOcclusion";
   d.category = NodeCategory::Pass;
   d.stochastic = true;
+  d.sampleParams = {"rays"};
   d.doc =
       "Fraction of hemisphere rays from each hit that never meet a surface of the set again "
       "within steps × step_length (paper, section 6). Composite multiplies it in.";

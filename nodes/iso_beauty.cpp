@@ -76,6 +76,7 @@ NodeDecl isoBeautyDecl() {
   d.type = "IsoBeauty";
   d.category = NodeCategory::Pass;
   d.stochastic = true;
+  d.sampleParams = {"diffuse_samples", "specular_samples"};
   d.doc =
       "Beauty pass of the first surface: diffuse and specular Phong lobes lit by the "
       "environment, each with its own sample count (paper, section 6).";

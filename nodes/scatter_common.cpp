@@ -133,6 +133,7 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
   NodeDecl d;
   d.category = NodeCategory::Pass;
   d.stochastic = true;
+  d.sampleParams = {"primary"};
   d.params = {
       intParam("primary", 4, "transmitted rays per pixel (lobe samples)", 1, 1 << 16),
       intParam("from", 0,
@@ -149,6 +150,7 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
     d.params.insert(
         d.params.begin() + 1,
         intParam("secondary", 4, "rays per primary from the second surface", 1, 1 << 16));
+  if (mode == ScatterMode::Full) d.sampleParams.push_back("secondary");
   d.inputs = {
       inputPort("hit", {PortType::Hit}, "FirstHit's G-buffer"),
       inputPort("environment", {PortType::Environment}, "the light"),

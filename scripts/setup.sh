@@ -9,6 +9,7 @@ PACKAGES=(
   libopenimageio-dev libcli11-dev
   libinsighttoolkit5-dev libgdcm-tools
   libglfw3-dev libimgui-dev xvfb xauth libgl1 libglx-mesa0 fonts-dejavu-core
+  gnuplot-nox
   libgtest-dev libbenchmark-dev
   mricron-data blender-data
 )

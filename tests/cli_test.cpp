@@ -1,8 +1,11 @@
 // The strata command as a user meets it.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 
 #include "io/image_io.h"
 #include "support/scenes.h"
@@ -153,4 +156,62 @@ TEST(Cli, StatisticalGoldenPassesANewSeedAndCatchesABias) {
   EXPECT_EQ(test::runStrata("compare " + dir.file("ok/sphere.exr") + " " + ref, &out), 0) << out;
   EXPECT_EQ(test::runStrata("compare " + dir.file("bad/sphere.exr") + " " + ref, &out), 1) << out;
   EXPECT_NE(out.find("diffuse"), std::string::npos);
+}
+
+TEST(Cli, TradeoffSweepsEveryStochasticPassAndConvergesAtTheMonteCarloRate) {
+  test::TempDir dir;
+  const std::string graph = dir.file("t.yaml");
+  // Inside a sphere (field 1 − 2|x|, iso 0.3: radius 0.35), looking at its wall: AO rays of
+  // 6 × 2 voxels reach the wall when they leave it at a grazing angle, not when they head for
+  // the far side, so AO is a fraction with real variance (outside a convex sphere it is 1).
+  test::writeText(graph,
+                  "strata: 1\nname: t\nnodes:\n"
+                  "  vol: {type: Volume, procedural: sphere, dims: [64, 64, 64]}\n"
+                  "  sky: {type: Environment, kind: gradient}\n"
+                  "  cam: {type: Camera, width: 32, height: 32, distance: 0.15, fov: 60}\n"
+                  "  surf: {type: Surfaces, iso: [0.3], ks: 0.3, shininess: 20}\n"
+                  "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+                  "  beauty: {type: IsoBeauty, hit: hit, environment: sky}\n"
+                  "  ao: {type: AmbientOcclusion, hit: hit, steps: 6, step_length: 2}\n"
+                  "  comp: {type: Composite, layers: [beauty.diffuse, beauty.specular, {input: ao, "
+                  "mode: multiply}]}\n"
+                  "  out: {type: Output, image: comp, path: o.exr}\n");
+  std::string out;
+  ASSERT_EQ(
+      test::runStrata("bench " + graph + " --tradeoff --max-count 32 --seeds 4 -o " + dir.file("t"),
+                      &out),
+      0)
+      << out;
+  for (const char* f : {"tradeoff.csv", "tradeoff.md", "tradeoff.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("t/") + f))) << f << "\n" << out;
+  // Per subject: log RMSE against log samples has slope −1/2 (independent samples), and the
+  // error separates into a small bias and the variance that carries it.
+  std::ifstream csv(dir.file("t/tradeoff.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "subject,samples,gpu_ms,rmse,rel_mse,bias,stddev");
+  std::map<std::string, std::vector<std::pair<double, double>>> points;
+  std::map<std::string, double> lastBias, lastStd;
+  while (std::getline(csv, line)) {
+    std::stringstream ss(line);
+    std::string subject, v;
+    std::getline(ss, subject, ',');
+    std::vector<double> x;
+    while (std::getline(ss, v, ',')) x.push_back(std::stod(v));
+    ASSERT_EQ(x.size(), 6u) << line;
+    for (double e : x) ASSERT_TRUE(std::isfinite(e)) << line;
+    points[subject].push_back({std::log(x[0]), std::log(x[2])});
+    lastBias[subject] = x[4];
+    lastStd[subject] = x[5];
+  }
+  EXPECT_EQ(points.size(), 3u) << out;  // beauty, ao, and the composite of all passes
+  for (const auto& [subject, p] : points) {
+    ASSERT_EQ(p.size(), 6u) << subject;  // 1, 2, 4, 8, 16, 32
+    double mx = 0, my = 0;
+    for (auto [x, y] : p) mx += x / p.size(), my += y / p.size();
+    double sxy = 0, sxx = 0;
+    for (auto [x, y] : p) sxy += (x - mx) * (y - my), sxx += (x - mx) * (x - mx);
+    EXPECT_NEAR(sxy / sxx, -0.5, 0.12) << subject;
+    EXPECT_LT(lastBias[subject], lastStd[subject]) << subject;
+  }
 }

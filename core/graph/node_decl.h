@@ -84,6 +84,9 @@ struct NodeDecl {
   std::function<std::unique_ptr<NodeImpl>()> create;
   // Uses random numbers: its cache key includes the seed and the frame.
   bool stochastic = false;
+  // The integer parameters that set how many random samples it takes per pixel and frame:
+  // what `strata bench --tradeoff` sweeps.
+  std::vector<std::string> sampleParams;
 
   const ParamDecl* param(const std::string& name) const;
   const InputDecl* input(const std::string& name) const;

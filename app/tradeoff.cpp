@@ -1,0 +1,310 @@
+#include "tradeoff.h"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include <unistd.h>
+
+#include "exec/executor.h"
+#include "graph/atomic_file.h"
+#include "graph/compiler.h"
+#include "io/image_io.h"
+#include "nodes.h"
+
+namespace strata::app {
+
+namespace {
+
+// What one row measures: a pass's output (its sample counts swept alone) or a Composite's
+// image (every pass swept together).
+struct Subject {
+  std::string node, port;
+  std::vector<std::string> passes;  // whose sample parameters the sweep sets
+  bool composite = false;
+};
+
+struct Row {
+  std::string subject;
+  int count = 0;
+  double gpuMs = 0, rmse = 0, relMse = 0, bias = 0, stddev = 0;
+};
+
+std::vector<float> readTexture(const gl::Texture& t) {
+  std::vector<float> px(size_t(t.width()) * t.height() * 4);
+  glGetTextureImage(t.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)), px.data());
+  return px;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+// The graph without Output nodes, so only what a subject needs runs.
+Graph withoutOutputs(const Graph& g, const Registry& reg) {
+  Graph c = g;
+  std::erase_if(c.nodes, [&](const NodeSpec& n) {
+    const NodeDecl* d = reg.find(n.type);
+    return d && d->category == NodeCategory::Output;
+  });
+  return c;
+}
+
+void setCounts(Graph& g, const Registry& reg, const std::vector<std::string>& passes, int count) {
+  for (const auto& id : passes) {
+    NodeSpec* n = g.find(id);
+    for (const auto& p : reg.find(n->type)->sampleParams) n->setParam(p, int64_t(count));
+  }
+}
+
+// Runs the subject `frames` times (progressive accumulation) with `seed`; returns its image
+// and the GPU time of the passes it swept plus the composite, summed over frames.
+std::vector<float> render(Executor& ex, const Graph& g, const Subject& s, uint32_t seed, int frames,
+                          double& gpuMs) {
+  CompileOptions opts;
+  opts.roots = {s.node};
+  opts.requireOutput = false;
+  ex.setGraph(g, opts);
+  gpuMs = 0;
+  RunSettings rs;
+  rs.seed = seed;
+  rs.graphDir = g.directory();
+  rs.writeOutputs = false;
+  for (int f = 0; f < frames; ++f) {
+    rs.frame = f;
+    const RunReport r = ex.run(rs);
+    for (const auto& t : r.nodes)
+      if (t.executed &&
+          (std::find(s.passes.begin(), s.passes.end(), t.id) != s.passes.end() || t.id == s.node))
+        gpuMs += t.gpuMs;
+  }
+  auto img = std::dynamic_pointer_cast<const ImageResource>(ex.output(s.node, s.port));
+  if (!img) throw Error("'" + s.node + "." + s.port + "' gave no image");
+  glFinish();
+  return readTexture(*img->texture);
+}
+
+// The reference layer for a subject from an EXR strata wrote: the main RGBA for the
+// composite the Output shows, else a layer named after the port, the node or node_port.
+std::vector<float> referenceFromFile(const io::Image& exr, const Subject& s, bool mainImage, int w,
+                                     int h) {
+  if (exr.width != w || exr.height != h)
+    throw Error("--reference is " + std::to_string(exr.width) + "x" + std::to_string(exr.height) +
+                ", the graph renders " + std::to_string(w) + "x" + std::to_string(h));
+  std::vector<std::string> names = {s.port, s.node, s.node + "_" + s.port};
+  if (mainImage) names.insert(names.begin(), "");
+  for (const auto& n : names) {
+    const std::string p = n.empty() ? "" : n + ".";
+    int c[4] = {exr.channelIndex(p + "R"), exr.channelIndex(p + "G"), exr.channelIndex(p + "B"),
+                exr.channelIndex(p + "A")};
+    if (c[0] < 0) c[0] = c[1] = c[2] = exr.channelIndex(p + "Y");
+    if (c[0] < 0 || c[1] < 0 || c[2] < 0) continue;
+    std::vector<float> out(size_t(w) * h * 4);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        for (int k = 0; k < 4; ++k)
+          out[(size_t(y) * w + x) * 4 + k] = k == 3 && c[3] < 0 ? 1.0f : exr.at(x, y, c[k]);
+    return out;
+  }
+  throw Error("--reference has no layer for '" + s.node + "." + s.port + "' (looked for " +
+              names.back() + ", " + s.port + ", " + s.node + ")");
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  writeFileAtomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out.flush()) throw Error("cannot write " + tmp);
+  });
+}
+
+}  // namespace
+
+int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& o) {
+  const Registry& reg = builtinRegistry();
+  Diagnostics diags;
+  const CompiledGraph compiled = compileGraph(graph, reg, diags);
+  const Graph g = withoutOutputs(graph, reg);
+
+  std::vector<Subject> subjects;
+  std::vector<std::string> stochastic;
+  std::string shownComposite;
+  for (const auto& cn : compiled.order) {
+    const NodeSpec& n = graph.nodes[cn.node];
+    if (cn.decl->stochastic && !cn.decl->sampleParams.empty()) {
+      stochastic.push_back(n.id);
+      subjects.push_back({n.id, cn.decl->outputs.front().name, {n.id}, false});
+    }
+    if (cn.decl->category == NodeCategory::Output && shownComposite.empty())
+      for (const auto& in : n.inputs)
+        if (in.name == "image" && !in.links.empty()) shownComposite = in.links.front().from.node;
+  }
+  if (subjects.empty()) {
+    std::cerr << "bench --tradeoff: " << graph.file
+              << " has no stochastic pass with sample counts: nothing to trade\n";
+    return 1;
+  }
+  if (const NodeSpec* c = graph.find(shownComposite); c && c->type == "Composite")
+    subjects.push_back({c->id, "image", stochastic, true});
+
+  io::Image refFile;
+  if (!o.reference.empty()) refFile = io::readImage(o.reference);
+
+  std::vector<int> counts;
+  for (int c = 1; c <= o.maxCount; c *= 2) counts.push_back(c);
+  const int refCount = o.referenceCount > 0 ? o.referenceCount : 4 * o.maxCount;
+  const int total = int(subjects.size() * counts.size()) * o.seeds;
+  int done = 0;
+  const bool tty = isatty(fileno(stderr));
+  std::vector<Row> rows;
+  Executor ex(session.gpu(), reg);
+  try {
+    for (const auto& s : subjects) {
+      const std::string name = s.composite ? s.node + " (all passes)" : s.node + "." + s.port;
+      std::vector<float> ref;
+      if (!o.reference.empty()) {
+        Graph probe = g;
+        double ms = 0;
+        const auto img = render(ex, probe, s, 1, 1, ms);  // for the size
+        (void)img;
+        auto tex = std::dynamic_pointer_cast<const ImageResource>(ex.output(s.node, s.port));
+        ref = referenceFromFile(refFile, s, s.composite, tex->width(), tex->height());
+      } else {
+        Graph refGraph = g;
+        setCounts(refGraph, reg, s.passes, refCount);
+        std::fprintf(stderr, "%s%-32s reference: %d samples x %d frames%s", tty ? "\r" : "",
+                     name.c_str(), refCount, o.referenceFrames, tty ? " ..." : "\n");
+        double ms = 0;
+        ref = render(ex, refGraph, s, 9973, o.referenceFrames, ms);
+      }
+      {  // untimed: shader compiles, each seed's random vectors, first-use allocations
+        Graph warm = g;
+        setCounts(warm, reg, s.passes, 1);
+        double ms = 0;
+        for (int k = 0; k < o.seeds; ++k) render(ex, warm, s, uint32_t(1 + k), 1, ms);
+      }
+      std::vector<char> hit(ref.size() / 4);
+      size_t hits = 0;
+      for (size_t i = 0; i < hit.size(); ++i) hits += (hit[i] = ref[i * 4 + 3] > 0);
+      if (hits == 0) throw Error("'" + name + "' covers no pixel in the reference");
+
+      for (int c : counts) {
+        Graph gc = g;
+        setCounts(gc, reg, s.passes, c);
+        std::vector<double> sum(ref.size(), 0), sumSq(ref.size(), 0), mse, rel, times;
+        for (int k = 0; k < o.seeds; ++k) {
+          ++done;
+          if (tty || k + 1 == o.seeds)
+            std::fprintf(stderr, "%s%-32s count %5d, seed %d/%d  [%d/%d]%s", tty ? "\r" : "",
+                         name.c_str(), c, k + 1, o.seeds, done, total, tty ? "   " : "\n");
+          double ms = 0;
+          const auto img = render(ex, gc, s, uint32_t(1 + k), 1, ms);
+          times.push_back(ms);
+          double e = 0, r = 0;
+          for (size_t i = 0; i < hit.size(); ++i) {
+            if (!hit[i]) continue;
+            for (int ch = 0; ch < 3; ++ch) {
+              const double x = img[i * 4 + ch], y = ref[i * 4 + ch];
+              e += (x - y) * (x - y);
+              r += (x - y) * (x - y) / (y * y + 1e-2);
+              sum[i * 4 + ch] += x;
+              sumSq[i * 4 + ch] += x * x;
+            }
+          }
+          mse.push_back(e / (3.0 * hits));
+          rel.push_back(r / (3.0 * hits));
+        }
+        // Per pixel: the mean over seeds against the reference (bias) and the spread of the
+        // seeds around their mean (variance); bias² is corrected for the mean's own variance.
+        double bias2 = 0, var = 0;
+        const int n = o.seeds;
+        for (size_t i = 0; i < hit.size(); ++i) {
+          if (!hit[i]) continue;
+          for (int ch = 0; ch < 3; ++ch) {
+            const double m = sum[i * 4 + ch] / n;
+            const double v = n > 1 ? (sumSq[i * 4 + ch] - n * m * m) / (n - 1) : 0;
+            const double d = m - ref[i * 4 + ch];
+            bias2 += d * d - (n > 1 ? v / n : 0);
+            var += std::max(v, 0.0);
+          }
+        }
+        bias2 /= 3.0 * hits;
+        var /= 3.0 * hits;
+        double meanMse = 0, meanRel = 0;
+        for (size_t k = 0; k < mse.size(); ++k) meanMse += mse[k] / n, meanRel += rel[k] / n;
+        rows.push_back({name, c, median(times), std::sqrt(meanMse), meanRel,
+                        std::sqrt(std::max(bias2, 0.0)), std::sqrt(var)});
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\n");
+    std::cerr << "bench --tradeoff: " << e.what() << "\n";
+    return 1;
+  }
+  if (tty) std::fprintf(stderr, "\n");
+
+  std::error_code ec;
+  std::filesystem::create_directories(o.outDir, ec);
+  std::string csv = "subject,samples,gpu_ms,rmse,rel_mse,bias,stddev\n";
+  std::string md =
+      "| subject | samples | GPU ms | RMSE | rel. MSE | bias | std. dev. |\n"
+      "| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  char buf[256];
+  for (const auto& r : rows) {
+    std::snprintf(buf, sizeof buf, "%s,%d,%.4f,%.6g,%.6g,%.6g,%.6g\n", r.subject.c_str(), r.count,
+                  r.gpuMs, r.rmse, r.relMse, r.bias, r.stddev);
+    csv += buf;
+    std::snprintf(buf, sizeof buf, "| %s | %d | %.2f | %.4g | %.3g | %.3g | %.3g |\n",
+                  r.subject.c_str(), r.count, r.gpuMs, r.rmse, r.relMse, r.bias, r.stddev);
+    md += buf;
+  }
+  const std::string header =
+      graph.file + " on " + session.gpu().info().renderer + ": " + std::to_string(o.seeds) +
+      " seeds per count; error over the " + "reference's covered pixels; " +
+      (o.reference.empty() ? "reference rendered at " + std::to_string(refCount) + " samples x " +
+                                 std::to_string(o.referenceFrames) + " frames"
+                           : "reference " + o.reference) +
+      "\n\n";
+  const std::string dir = o.outDir;
+  writeText(dir + "/tradeoff.csv", csv);
+  writeText(dir + "/tradeoff.md", header + md);
+  std::printf("%s%s", header.c_str(), md.c_str());
+
+  // The plot: gnuplot (Debian's gnuplot-nox), error against time, log–log, a curve per subject.
+  std::string gp = "set terminal pngcairo size 900,600\nset output '" + dir +
+                   "/tradeoff.png.tmp'\nset datafile separator ','\nset logscale xy\n"
+                   "set xlabel 'GPU time per frame (ms)'\nset ylabel 'RMSE against the reference'\n"
+                   "set key outside right\nset grid\nset title '" +
+                   graph.name + ": error against time'\nplot ";
+  std::vector<std::string> names;
+  for (const auto& r : rows)
+    if (std::find(names.begin(), names.end(), r.subject) == names.end()) names.push_back(r.subject);
+  for (size_t i = 0; i < names.size(); ++i)
+    gp += std::string(i ? ", " : "") + "'" + dir + "/tradeoff.csv' using (strcol(1) eq '" +
+          names[i] + "' ? $3 : 1/0):4 with linespoints title '" + names[i] + "'";
+  gp += "\n";
+  writeText(dir + "/tradeoff.gp", gp);
+  const std::string cmd = "gnuplot '" + dir + "/tradeoff.gp' 2>&1";
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    std::cerr << "bench --tradeoff: gnuplot is not installed (apt-get install gnuplot-nox; "
+                 "scripts/setup.sh does): "
+              << dir << "/tradeoff.png not drawn\n";
+    return 1;
+  }
+  if (std::system(cmd.c_str()) != 0) {
+    std::cerr << "bench --tradeoff: gnuplot failed on " << dir << "/tradeoff.gp\n";
+    return 1;
+  }
+  std::filesystem::rename(dir + "/tradeoff.png.tmp", dir + "/tradeoff.png", ec);
+  std::printf("\nwrote %s/tradeoff.csv, tradeoff.md, tradeoff.png\n", dir.c_str());
+  return 0;
+}
+
+}  // namespace strata::app
