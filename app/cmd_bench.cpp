@@ -112,6 +112,10 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
                   "tradeoff: an EXR of the graph to measure against (default: rendered by the "
                   "bench at 4x the largest count, 8 frames)")
       ->check(CLI::ExistingFile);
+  cmd->add_flag("--samplers", o->t.samplers,
+                "tradeoff: a curve per estimator x random source (IsoBeauty), all against the "
+                "unbiased importance/independent reference");
+  cmd->add_option("--only", o->t.only, "tradeoff: sweep only this pass (node id)");
   cmd->add_option("--max-count", o->t.maxCount, "tradeoff: largest sample count (default 64)")
       ->check(CLI::Range(1, 1 << 16));
   cmd->add_option("--seeds", o->t.seeds, "tradeoff: estimates per count (default 4)")

@@ -28,7 +28,13 @@ struct Subject {
   std::string node, port;
   std::vector<std::string> passes;  // whose sample parameters the sweep sets
   bool composite = false;
+  std::vector<std::pair<std::string, std::string>> sets;  // param → value on `node` (samplers)
+  std::string variant;                                    // "importance/r2", for the name
 };
+
+void applySets(Graph& g, const Subject& s) {
+  for (const auto& [param, value] : s.sets) g.find(s.node)->setParam(param, value);
+}
 
 struct Row {
   std::string subject;
@@ -140,7 +146,25 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
     const NodeSpec& n = graph.nodes[cn.node];
     if (cn.decl->stochastic && !cn.decl->sampleParams.empty()) {
       stochastic.push_back(n.id);
-      subjects.push_back({n.id, cn.decl->outputs.front().name, {n.id}, false});
+      if (!o.only.empty() && o.only != n.id) continue;
+      // Every image layer of the pass; with --samplers, every estimator × random source of a
+      // pass that offers them.
+      const bool variants = o.samplers && cn.decl->param("sampler") && cn.decl->param("random");
+      for (const auto& out : cn.decl->outputs) {
+        if (out.type != PortType::Color && out.type != PortType::Scalar) continue;
+        if (!variants) {
+          subjects.push_back({n.id, out.name, {n.id}, false, {}, ""});
+          continue;
+        }
+        for (const auto& est : cn.decl->param("sampler")->choices)
+          for (const auto& rnd : cn.decl->param("random")->choices)
+            subjects.push_back({n.id,
+                                out.name,
+                                {n.id},
+                                false,
+                                {{"sampler", est}, {"random", rnd}},
+                                est + "/" + rnd});
+      }
     }
     if (cn.decl->category == NodeCategory::Output && shownComposite.empty())
       for (const auto& in : n.inputs)
@@ -151,8 +175,13 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
               << " has no stochastic pass with sample counts: nothing to trade\n";
     return 1;
   }
-  if (const NodeSpec* c = graph.find(shownComposite); c && c->type == "Composite")
-    subjects.push_back({c->id, "image", stochastic, true});
+  if (!o.only.empty() && subjects.empty()) {
+    std::cerr << "bench --tradeoff: --only " << o.only
+              << " is not a stochastic pass the graph's outputs use\n";
+    return 1;
+  }
+  if (const NodeSpec* c = graph.find(shownComposite); c && c->type == "Composite" && o.only.empty())
+    subjects.push_back({c->id, "image", stochastic, true, {}, ""});
 
   io::Image refFile;
   if (!o.reference.empty()) refFile = io::readImage(o.reference);
@@ -167,7 +196,9 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
   Executor ex(session.gpu(), reg);
   try {
     for (const auto& s : subjects) {
-      const std::string name = s.composite ? s.node + " (all passes)" : s.node + "." + s.port;
+      const std::string name =
+          s.composite ? s.node + " (all passes)"
+                      : s.node + "." + s.port + (s.variant.empty() ? "" : " [" + s.variant + "]");
       std::vector<float> ref;
       if (!o.reference.empty()) {
         Graph probe = g;
@@ -179,6 +210,14 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
       } else {
         Graph refGraph = g;
         setCounts(refGraph, reg, s.passes, refCount);
+        // Samplers are all measured against the unbiased one, so the paper's bias shows.
+        if (!s.sets.empty())
+          applySets(refGraph, {s.node,
+                               s.port,
+                               {},
+                               false,
+                               {{"sampler", "importance"}, {"random", "independent"}},
+                               ""});
         std::fprintf(stderr, "%s%-32s reference: %d samples x %d frames%s", tty ? "\r" : "",
                      name.c_str(), refCount, o.referenceFrames, tty ? " ..." : "\n");
         double ms = 0;
@@ -186,6 +225,7 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
       }
       {  // untimed: shader compiles, each seed's random vectors, first-use allocations
         Graph warm = g;
+        applySets(warm, s);
         setCounts(warm, reg, s.passes, 1);
         double ms = 0;
         for (int k = 0; k < o.seeds; ++k) render(ex, warm, s, uint32_t(1 + k), 1, ms);
@@ -197,6 +237,7 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
 
       for (int c : counts) {
         Graph gc = g;
+        applySets(gc, s);
         setCounts(gc, reg, s.passes, c);
         std::vector<double> sum(ref.size(), 0), sumSq(ref.size(), 0), mse, rel, times;
         for (int k = 0; k < o.seeds; ++k) {

@@ -16,6 +16,8 @@ struct TradeoffOptions {
   int seeds = 4;            // independent estimates per count (bias and variance)
   int referenceCount = 0;   // samples per frame of the rendered reference (0: 4 × maxCount)
   int referenceFrames = 8;  // frames accumulated for it
+  std::string only;         // one pass's node id: sweep only it
+  bool samplers = false;    // every estimator × random source of passes that offer them
 };
 
 int runTradeoff(const Graph& g, GpuSession& session, const TradeoffOptions& o);

@@ -5,8 +5,8 @@ namespace strata {
 void registerBuiltinNodes(Registry& reg) {
   using namespace nodes;
   for (auto make : {volumeDecl, transferFunctionDecl, environmentDecl, cameraDecl, surfacesDecl,
-                    firstHitDecl, isoBeautyDecl, shadeDecl, ambientOcclusionDecl, scatterDecl, fastScatterDecl,
-                    transmissionDecl, compositeDecl, outputDecl})
+                    firstHitDecl, isoBeautyDecl, shadeDecl, ambientOcclusionDecl, scatterDecl,
+                    fastScatterDecl, transmissionDecl, compositeDecl, outputDecl})
     reg.add(make());
 }
 

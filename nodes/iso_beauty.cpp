@@ -22,7 +22,12 @@ class IsoBeautyNode : public NodeImpl {
     const int ns = int(p.integer("specular_samples"));
     const int w = hit->camera->width, h = hit->camera->height;
 
-    gl::Defines defines{{"NUM_SURFACES", std::to_string(s.count())}};
+    const std::string& random = p.text("random");
+    gl::Defines defines{{"NUM_SURFACES", std::to_string(s.count())},
+                        {"ESTIMATOR", p.text("sampler") == "importance" ? "1" : "0"},
+                        {"RANDOM_MODE", random == "independent" ? "1"
+                                        : random == "r2"        ? "2"
+                                                                : "0"}};
     for (auto& d : environmentDefines(*env)) defines.push_back(d);
     for (auto& d : randomDefines()) defines.push_back(d);
     auto program = ctx.gpu().shaders().compute("iso_beauty.comp", defines, ctx.id());
@@ -45,6 +50,10 @@ class IsoBeautyNode : public NodeImpl {
     bindHit(prog, *hit);
     bindEnvironment(prog, *env);
     bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.accumulatedFrames()));
+    glProgramUniform1ui(prog, glGetUniformLocation(prog, "uSampleSeed"),
+                        ctx.run().seed * 0x9E3779B9u);
+    glProgramUniform1i(prog, glGetUniformLocation(prog, "uSampleFrame"),
+                       int(ctx.accumulatedFrames()));
 
     frameDiffuse_ = ctx.gpu().image(w, h, std::move(frameDiffuse_));
     frameSpecular_ = ctx.gpu().image(w, h, std::move(frameSpecular_));
@@ -83,8 +92,13 @@ NodeDecl isoBeautyDecl() {
   d.params = {
       intParam("diffuse_samples", 8, "environment samples for the diffuse lobe", 1, 1 << 16),
       intParam("specular_samples", 16, "environment samples for the specular lobe", 1, 1 << 16),
-      enumParam("sampler", "paper", {"paper"},
-                "paper: pre-computed random vectors, sign fold (eq. 6), lobe focusing (eqs. 7–10)"),
+      enumParam("sampler", "paper", {"paper", "importance"},
+                "paper: uniform directions, sign fold (eq. 6), lobe focusing and weighting "
+                "(eqs. 7–10); importance: cosine-weighted diffuse and exact Phong-lobe specular "
+                "directions with their densities (unbiased, no threshold)"),
+      enumParam("random", "paper", {"paper", "independent", "r2"},
+                "paper: the pre-computed vector texture; independent: a hashed generator per "
+                "pixel and sample; r2: the R2 low-discrepancy sequence, rotated per pixel"),
   };
   d.inputs = {
       inputPort("hit", {PortType::Hit}, "FirstHit's G-buffer"),

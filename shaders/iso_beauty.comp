@@ -7,7 +7,7 @@
 //              mirror direction r by eqs. 7–10: a lobe-weighted mean of the radiance.
 //              White furnace: = ks wherever the lobe lies above the surface.
 #include "common/environment.glsl"
-#include "common/random.glsl"
+#include "common/sample_source.glsl"
 #include "common/sampling.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -42,24 +42,50 @@ void main() {
   vec3 n = texelFetch(uNormal, px, 0).xyz;
   vec3 v = normalize(uEye - P.xyz);
 
-  vec3 diffuse = vec3(0.0);
+  vec3 r = 2.0 * n * dot(n, v) - v;  // eq. 4
+  vec3 diffuse = vec3(0.0), specular = vec3(0.0);
+#if ESTIMATOR == 0
+  // The paper: uniform sphere directions folded to the hemisphere (eq. 6), focused on the lobe
+  // (eqs. 7–10) and weighted by it.
   for (int i = 0; i < uDiffuseSamples; ++i) {
-    vec3 d = foldToHemisphere(randomVector(px, i, kSaltDiffuse).xyz, n);
+#if RANDOM_MODE == 0
+    vec3 s = randomVector(px, i, kSaltDiffuse).xyz;
+#else
+    vec3 s = uniformSphere(uniform2D(px, i, uDiffuseSamples, kSaltDiffuse));
+#endif
+    vec3 d = foldToHemisphere(s, n);
     diffuse += environment(d) * max(dot(n, d), 0.0);
   }
   diffuse *= uKd[k] * uAlbedo[k] * (2.0 / float(uDiffuseSamples));
 
-  vec3 r = 2.0 * n * dot(n, v) - v;  // eq. 4
   vec3 weighted = vec3(0.0);
   float weightSum = 0.0;
   for (int i = 0; i < uSpecularSamples; ++i) {
-    vec3 rH = foldToHemisphere(randomVector(px, i, kSaltSpecular).xyz, r);
+#if RANDOM_MODE == 0
+    vec3 s = randomVector(px, i, kSaltSpecular).xyz;
+#else
+    vec3 s = uniformSphere(uniform2D(px, i, uSpecularSamples, kSaltSpecular));
+#endif
+    vec3 rH = foldToHemisphere(s, r);
     vec3 w = focusDirection(rH, r, uAlpha[k]);
     float lobe = lobeWeight(dot(r, w), uShininess[k]);
     if (dot(n, w) > 0.0) weighted += environment(w) * lobe;
     weightSum += lobe;
   }
-  vec3 specular = weightSum > 0.0 ? uKs[k] * weighted / weightSum : vec3(0.0);
+  specular = weightSum > 0.0 ? uKs[k] * weighted / weightSum : vec3(0.0);
+#else
+  // Importance sampling, unbiased for the same targets: diffuse (kd/π)∫L cos = kd · E[L] with
+  // cosine-weighted directions; specular ks · ∫ L p [n·ω > 0] with p the normalized Phong lobe,
+  // sampled exactly, = ks · E[L [n·ω > 0]].
+  for (int i = 0; i < uDiffuseSamples; ++i)
+    diffuse += environment(cosineHemisphere(uniform2D(px, i, uDiffuseSamples, kSaltDiffuse), n));
+  diffuse *= uKd[k] * uAlbedo[k] / float(uDiffuseSamples);
+  for (int i = 0; i < uSpecularSamples; ++i) {
+    vec3 w = phongLobe(uniform2D(px, i, uSpecularSamples, kSaltSpecular), r, uShininess[k]);
+    if (dot(n, w) > 0.0) specular += environment(w);
+  }
+  specular *= uKs[k] / float(uSpecularSamples);
+#endif
 
   imageStore(uDiffuse, px, vec4(diffuse, 1.0));
   imageStore(uSpecular, px, vec4(specular, 1.0));

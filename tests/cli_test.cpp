@@ -204,7 +204,7 @@ TEST(Cli, TradeoffSweepsEveryStochasticPassAndConvergesAtTheMonteCarloRate) {
     lastBias[subject] = x[4];
     lastStd[subject] = x[5];
   }
-  EXPECT_EQ(points.size(), 3u) << out;  // beauty, ao, and the composite of all passes
+  EXPECT_EQ(points.size(), 4u) << out;  // diffuse, specular, ao, and the composite of all
   for (const auto& [subject, p] : points) {
     ASSERT_EQ(p.size(), 6u) << subject;  // 1, 2, 4, 8, 16, 32
     double mx = 0, my = 0;

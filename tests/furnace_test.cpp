@@ -107,3 +107,47 @@ TEST(Furnace, NeverAboveOneBeyondItsNoise) {
   for (double v : d.values) EXPECT_LE(v, 1.0 + 4.6 * sigma(N));
   for (double v : s.values) EXPECT_LE(v, 1.0 + 1e-5);
 }
+
+// Every random source under both estimators keeps the furnace: diffuse = kd on average (the
+// paper's estimator within its derived noise; importance sampling exactly, since cos θ / pdf is
+// constant), and the specular layer at most ks with a lobe facing the viewer.
+class FurnaceSamplers : public ::testing::TestWithParam<std::tuple<const char*, const char*>> {};
+
+TEST_P(FurnaceSamplers, DiffuseIsKdAndSpecularAtMostKs) {
+  const auto [sampler, random] = GetParam();
+  const int N = 32;
+  const std::string extra = std::string(", sampler: ") + sampler + ", random: " + random;
+  test::TempDir dir;
+  Executor exec(test::gpu(), builtinRegistry());
+  std::string yaml =
+      test::sphereScene("iso: [0.5], kd: 1, ks: 0.5, shininess: 30", "kind: uniform, color: 1", 48,
+                        test::kTwoLayerComposite, "", N, N);
+  yaml.replace(yaml.find("specular_samples: 32"), 20, "specular_samples: 32" + extra);
+  exec.setGraph(test::graphFromText(yaml, dir.path().string()));
+  RunSettings rs;
+  rs.outputDir = dir.path().string();
+  exec.run(rs);
+  const test::Pixels d = test::readBack(*exec.output("beauty", "diffuse"));
+  const test::Pixels s = test::readBack(*exec.output("beauty", "specular"));
+  Layer ld;
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 48; ++x)
+      if (d.at(x, y)[3] > 0) {
+        ld.values.push_back(d.at(x, y)[0]);
+        ASSERT_TRUE(std::isfinite(s.at(x, y)[0]));
+        EXPECT_LE(s.at(x, y)[0], 0.5f + 1e-5f);
+        EXPECT_GE(s.at(x, y)[0], 0.0f);
+      }
+  ASSERT_GT(ld.values.size(), 300u);
+  if (std::string(sampler) == "importance") {
+    for (double v : ld.values) ASSERT_NEAR(v, 1.0, 1e-4);
+  } else {
+    EXPECT_NEAR(ld.mean(), 1.0, 4 * sigma(N) / std::sqrt(double(ld.values.size())));
+    // Stratified (r2) samples are no noisier than independent ones.
+    EXPECT_LT(ld.stddev(), 1.1 * sigma(N));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllSources, FurnaceSamplers,
+                         ::testing::Combine(::testing::Values("paper", "importance"),
+                                            ::testing::Values("paper", "independent", "r2")));
