@@ -307,8 +307,11 @@ TEST(Editor, BoxSelectDeleteMoveAndDropToAdd) {
                    "click menu:fit.AmbientOcclusion.hit\n"
                    // Move the camera node by its title bar.
                    "drag node:cam node:cam+0,60\n"
-                   // Box-select around the Output node and delete it.
-                   "drag body:out+-130,-60 body:out+130,60\n"
+                   // Box-select the Output node (from empty canvas above it) and delete it.
+                   "drag node:out+0,-50 body:out@0.6,0.9\n"
+                   "key delete\n"
+                   // Click a link (the specular layer's) and delete it.
+                   "click link:comp.layers.1\n"
                    "key delete\n"
                    "settle\n"
                    "key ctrl+s\n",
@@ -317,6 +320,11 @@ TEST(Editor, BoxSelectDeleteMoveAndDropToAdd) {
       << log;
   const Graph g = loadSaved(s.graph);
   EXPECT_EQ(g.find("out"), nullptr) << read(s.graph);
+  // One node went by the box, one link by its click: the box caught only the Output.
+  EXPECT_NE(log.find("deleted 1 node(s), 0 link(s)"), std::string::npos) << log;
+  EXPECT_NE(log.find("deleted 0 node(s), 1 link(s)"), std::string::npos) << log;
+  ASSERT_EQ(g.find("comp")->input("layers")->links.size(), 1u) << read(s.graph);
+  EXPECT_EQ(g.find("comp")->input("layers")->links[0].from.text(), "beauty.diffuse");
   const NodeSpec* ao = g.find("ambientocclusion");
   ASSERT_NE(ao, nullptr) << read(s.graph);
   EXPECT_EQ(ao->input("hit")->links.front().from.text(), "hit.hit");

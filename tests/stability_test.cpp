@@ -106,6 +106,21 @@ TEST(Stability, LobeExponentsAndThresholds) {
     }
 }
 
+TEST(Stability, LobeExponentsUnderEverySamplerAndRandomSource) {
+  // 5 exponents × 3 thresholds × 2 estimators × 3 random sources, the whole stack each time.
+  test::TempDir dir;
+  for (const char* sampler : {"paper", "importance"})
+    for (const char* random : {"paper", "independent", "r2"})
+      for (double s : {0.0, 1e-6, 1.0, 1e3, 1e6})
+        for (double T : {0.0, 0.5, 1.0}) {
+          const std::string surf =
+              "iso: [0.3, 0.6], shininess: " + num(s) + ", q: " + num(s) + ", threshold: " + num(T);
+          const std::string beauty = std::string(", sampler: ") + sampler + ", random: " + random;
+          EXPECT_EQ(nonFinite(kSphere, surf, kSky, kTf, passes(beauty), 8, dir), 0)
+              << sampler << "/" << random << " s " << s << " T " << T;
+        }
+}
+
 TEST(Stability, RefractionAndTotalInternalReflection) {
   test::TempDir dir;
   for (double ior : {1.0, 1.0001, 1.5, 3.0, 0.5, 0.01})
