@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "decl_helpers.h"
+#include "environment_sampling.h"
 #include "exec/node_impl.h"
 #include "graph/diagnostics.h"
 #include "io/image_io.h"
@@ -48,6 +49,7 @@ class EnvironmentNode : public NodeImpl {
       glTextureParameteri(e->map->id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
       glTextureSubImage2D(e->map->id(), 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT,
                           rgba.data());
+      buildEnvironmentSampling(*e, rgba, img.width, img.height, ctx.gpu());
     }
     ctx.setOutput("environment", e);
   }

@@ -24,7 +24,9 @@ class IsoBeautyNode : public NodeImpl {
 
     const std::string& random = p.text("random");
     gl::Defines defines{{"NUM_SURFACES", std::to_string(s.count())},
-                        {"ESTIMATOR", p.text("sampler") == "importance" ? "1" : "0"},
+                        {"ESTIMATOR", p.text("sampler") == "mis"          ? "2"
+                                      : p.text("sampler") == "importance" ? "1"
+                                                                          : "0"},
                         {"RANDOM_MODE", random == "independent" ? "1"
                                         : random == "r2"        ? "2"
                                                                 : "0"}};
@@ -49,6 +51,7 @@ class IsoBeautyNode : public NodeImpl {
     gl::setUniform(prog, "uEye", eye.x, eye.y, eye.z);
     bindHit(prog, *hit);
     bindEnvironment(prog, *env);
+    if (p.text("sampler") == "mis") bindEnvironmentSampling(prog, *env);
     bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.accumulatedFrames()));
     glProgramUniform1ui(prog, glGetUniformLocation(prog, "uSampleSeed"),
                         ctx.run().seed * 0x9E3779B9u);
@@ -92,10 +95,11 @@ NodeDecl isoBeautyDecl() {
   d.params = {
       intParam("diffuse_samples", 8, "environment samples for the diffuse lobe", 1, 1 << 16),
       intParam("specular_samples", 16, "environment samples for the specular lobe", 1, 1 << 16),
-      enumParam("sampler", "paper", {"paper", "importance"},
+      enumParam("sampler", "paper", {"paper", "importance", "mis"},
                 "paper: uniform directions, sign fold (eq. 6), lobe focusing and weighting "
                 "(eqs. 7–10); importance: cosine-weighted diffuse and exact Phong-lobe specular "
-                "directions with their densities (unbiased, no threshold)"),
+                "directions with their densities (unbiased, no threshold); mis: those combined "
+                "with sampling the environment by its luminance (balance heuristic)"),
       enumParam("random", "paper", {"paper", "independent", "r2"},
                 "paper: the pre-computed vector texture; independent: a hashed generator per "
                 "pixel and sample; r2: the R2 low-discrepancy sequence, rotated per pixel"),

@@ -49,6 +49,17 @@ void bindEnvironment(GLuint p, const EnvironmentResource& e) {
   }
 }
 
+void bindEnvironmentSampling(GLuint p, const EnvironmentResource& e) {
+  if (e.kind != EnvironmentResource::Kind::Map) return;
+  glBindTextureUnit(kUnitEnvDensity, e.sampleDensity->id());
+  glBindTextureUnit(kUnitEnvMarginal, e.sampleMarginal->id());
+  glBindTextureUnit(kUnitEnvConditional, e.sampleConditional->id());
+  setUniform(p, "uEnvDensity", kUnitEnvDensity);
+  setUniform(p, "uEnvMarginal", kUnitEnvMarginal);
+  setUniform(p, "uEnvConditional", kUnitEnvConditional);
+  glProgramUniform2i(p, glGetUniformLocation(p, "uEnvGrid"), e.sampleCols, e.sampleRows);
+}
+
 gl::Defines randomDefines() {
   return {{"RANDOM_SIZE", std::to_string(GpuServices::kRandomSize)}};
 }

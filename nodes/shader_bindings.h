@@ -12,11 +12,14 @@ constexpr int kUnitEnvironment = 9;
 constexpr int kUnitRandom = 10;
 constexpr int kUnitTransfer = 11;
 constexpr int kUnitBricks = 12;
+constexpr int kUnitEnvDensity = 13, kUnitEnvMarginal = 14, kUnitEnvConditional = 15;
 
 void bindCamera(GLuint program, const CameraResource& cam);
 void bindVolume(GLuint program, const VolumeResource& vol);
 gl::Defines environmentDefines(const EnvironmentResource& env);
 void bindEnvironment(GLuint program, const EnvironmentResource& env);
+// common/environment_sampling.glsl's distribution (a map's; procedural skies need nothing).
+void bindEnvironmentSampling(GLuint program, const EnvironmentResource& env);
 gl::Defines randomDefines();
 void bindRandom(GLuint program, GpuServices& gpu, uint32_t seed, int frame);
 // FirstHit's G-buffer for passes that continue from the hit: uPosition (unit 1), uNormal

@@ -9,6 +9,9 @@
 #include "common/environment.glsl"
 #include "common/sample_source.glsl"
 #include "common/sampling.glsl"
+#if ESTIMATOR == 2
+#include "common/environment_sampling.glsl"
+#endif
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 1) uniform sampler2D uPosition;
@@ -73,6 +76,50 @@ void main() {
     weightSum += lobe;
   }
   specular = weightSum > 0.0 ? uKs[k] * weighted / weightSum : vec3(0.0);
+#elif ESTIMATOR == 2
+  // Multiple importance sampling: the first half of the samples from the lobe (cosine /
+  // Phong), the rest from the environment's own distribution, combined by the balance
+  // heuristic. With n_b and n_e samples per technique each sample adds f / (n_b p_b + n_e p_e),
+  // whichever technique drew it; with one sample it is plain importance sampling.
+  {
+    int nb = (uDiffuseSamples + 1) / 2, ne = uDiffuseSamples / 2;
+    for (int i = 0; i < uDiffuseSamples; ++i) {
+      vec2 u = uniform2D(px, i, uDiffuseSamples, kSaltDiffuse);
+      float pe;
+      vec3 w;
+      if (i < nb) {
+        w = cosineHemisphere(u, n);
+        pe = environmentPdf(w);
+      } else {
+        w = sampleEnvironment(u, pe);
+      }
+      float c = dot(n, w);
+      if (c <= 0.0) continue;
+      float pb = c / kPi;
+      diffuse += environment(w) * (pb / (float(nb) * pb + float(ne) * pe));
+    }
+    diffuse *= uKd[k] * uAlbedo[k];
+  }
+  {
+    float s = uShininess[k];
+    int nb = (uSpecularSamples + 1) / 2, ne = uSpecularSamples / 2;
+    for (int i = 0; i < uSpecularSamples; ++i) {
+      vec2 u = uniform2D(px, i, uSpecularSamples, kSaltSpecular);
+      float pe;
+      vec3 w;
+      if (i < nb) {
+        w = phongLobe(u, r, s);
+        pe = environmentPdf(w);
+      } else {
+        w = sampleEnvironment(u, pe);
+      }
+      float rc = dot(r, w);
+      if (dot(n, w) <= 0.0 || rc <= 0.0) continue;
+      float pl = (s + 1.0) / (2.0 * kPi) * lobeWeight(rc, s);  // the normalized lobe
+      specular += environment(w) * (pl / (float(nb) * pl + float(ne) * pe));
+    }
+    specular *= uKs[k];
+  }
 #else
   // Importance sampling, unbiased for the same targets: diffuse (kd/π)∫L cos = kd · E[L] with
   // cosine-weighted directions; specular ks · ∫ L p [n·ω > 0] with p the normalized Phong lobe,

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <iostream>
 
+#include "environment_sampling.h"
 #include "exec/executor.h"
+#include "io/image_io.h"
 #include "nodes.h"
 #include "support/scenes.h"
 #include "support/test_support.h"
@@ -129,17 +131,23 @@ TEST_P(FurnaceSamplers, DiffuseIsKdAndSpecularAtMostKs) {
   exec.run(rs);
   const test::Pixels d = test::readBack(*exec.output("beauty", "diffuse"));
   const test::Pixels s = test::readBack(*exec.output("beauty", "specular"));
-  Layer ld;
+  Layer ld, ls;
   for (int y = 0; y < 48; ++y)
     for (int x = 0; x < 48; ++x)
       if (d.at(x, y)[3] > 0) {
         ld.values.push_back(d.at(x, y)[0]);
         ASSERT_TRUE(std::isfinite(s.at(x, y)[0]));
-        EXPECT_LE(s.at(x, y)[0], 0.5f + 1e-5f);
+        // The paper's and importance sampling's specular are lobe means, at most ks; MIS's is
+        // a plain sum of weighted samples, at most ks on average.
+        if (std::string(sampler) != "mis") {
+          EXPECT_LE(s.at(x, y)[0], 0.5f + 1e-5f);
+        }
         EXPECT_GE(s.at(x, y)[0], 0.0f);
+        ls.values.push_back(s.at(x, y)[0]);
       }
   ASSERT_GT(ld.values.size(), 300u);
-  if (std::string(sampler) == "importance") {
+  EXPECT_LE(ls.mean(), 0.5 + 4 * ls.stddev() / std::sqrt(double(ls.values.size())));
+  if (std::string(sampler) == "importance") {  // cos θ / pdf is constant: no noise at all
     for (double v : ld.values) ASSERT_NEAR(v, 1.0, 1e-4);
   } else {
     EXPECT_NEAR(ld.mean(), 1.0, 4 * sigma(N) / std::sqrt(double(ld.values.size())));
@@ -149,5 +157,119 @@ TEST_P(FurnaceSamplers, DiffuseIsKdAndSpecularAtMostKs) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSources, FurnaceSamplers,
-                         ::testing::Combine(::testing::Values("paper", "importance"),
+                         ::testing::Combine(::testing::Values("paper", "importance", "mis"),
                                             ::testing::Values("paper", "independent", "r2")));
+
+namespace {
+
+// A lat-long map: a dim blue sky and a 3×3-texel sun 20000 times brighter, the case where
+// sampling the light beats sampling the lobe. The sun carries about 97% of the power.
+std::string writeSunMap(const test::TempDir& dir) {
+  io::Image img;
+  img.width = 128;
+  img.height = 64;
+  img.channels = {"R", "G", "B"};
+  img.floatChannel = {true, true, true};
+  img.pixels.resize(size_t(img.width) * img.height * 3);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const bool sun = std::abs(x - 40) <= 1 && std::abs(y - 20) <= 1;
+      float* p = &img.pixels[(size_t(y) * img.width + x) * 3];
+      p[0] = sun ? 4000.0f : 0.1f;
+      p[1] = sun ? 3800.0f : 0.15f;
+      p[2] = sun ? 3500.0f : 0.3f;
+    }
+  const std::string path = dir.file("sun.exr");
+  io::writeImage(path, img);
+  return path;
+}
+
+Layer diffuseUnder(const std::string& map, const std::string& sampler, int samples, uint32_t seed,
+                   const test::TempDir& dir) {
+  Executor exec(test::gpu(), builtinRegistry());
+  std::string yaml = test::sphereScene("iso: [0.5], kd: 1, ks: 0", "path: " + map, 32,
+                                       test::kTwoLayerComposite, "", samples, 1);
+  yaml.replace(yaml.find("specular_samples: 1"), 19,
+               "specular_samples: 1, random: independent, sampler: " + sampler);
+  exec.setGraph(test::graphFromText(yaml, dir.path().string()));
+  RunSettings rs;
+  rs.seed = seed;
+  rs.outputDir = dir.path().string();
+  exec.run(rs);
+  const test::Pixels d = test::readBack(*exec.output("beauty", "diffuse"));
+  Layer l;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x)
+      if (d.at(x, y)[3] > 0) l.values.push_back(d.at(x, y)[0]);
+  return l;
+}
+
+}  // namespace
+
+TEST(EnvironmentSampling, DistributionIsNormalizedAndFollowsTheLight) {
+  test::TempDir dir;
+  const io::Image img = io::readImage(writeSunMap(dir));
+  std::vector<float> rgba(size_t(img.width) * img.height * 4, 1.0f);
+  for (size_t i = 0; i < size_t(img.width) * img.height; ++i)
+    for (int c = 0; c < 3; ++c) rgba[i * 4 + c] = img.pixels[i * 3 + c];
+  const auto d = nodes::environmentDistribution(rgba, img.width, img.height);
+  // ∫ density dω = 1 over the sphere, cell by cell.
+  double integral = 0, sunMass = 0;
+  const double pi = 3.14159265358979323846;
+  for (int j = 0; j < d.rows; ++j) {
+    const double omega =
+        (2 * pi / d.cols) * (std::cos(pi * j / d.rows) - std::cos(pi * (j + 1) / d.rows));
+    for (int i = 0; i < d.cols; ++i) {
+      integral += d.density[size_t(j) * d.cols + i] * omega;
+      if (std::abs(i - 40) <= 1 && std::abs(j - 20) <= 1)
+        sunMass += d.density[size_t(j) * d.cols + i] * omega;
+    }
+  }
+  EXPECT_NEAR(integral, 1.0, 1e-4);
+  EXPECT_GT(sunMass, 0.95);  // the sun carries nearly all the light, so nearly all samples
+  for (int j = 0; j < d.rows; ++j)
+    for (int i = 0; i < d.cols; ++i)
+      ASSERT_LE(d.conditional[size_t(j) * (d.cols + 1) + i],
+                d.conditional[size_t(j) * (d.cols + 1) + i + 1]);
+  EXPECT_EQ(d.marginal.front(), 0.0f);
+  EXPECT_EQ(d.marginal.back(), 1.0f);
+  // A black map falls back to the uniform sphere: density 1/4π everywhere.
+  const auto black = nodes::environmentDistribution(std::vector<float>(16 * 8 * 4, 0.0f), 16, 8);
+  for (float v : black.density) EXPECT_NEAR(v, 1.0 / (4 * pi), 1e-6);
+}
+
+TEST(EnvironmentSampling, MisAgreesWithImportanceSamplingAndIsQuieterUnderASun) {
+  test::TempDir dir;
+  const std::string map = writeSunMap(dir);
+  // Unbiased both: the means over many estimates (several seeds) agree within their errors.
+  const int N = 16;
+  Layer imp, mis;
+  for (uint32_t seed = 1; seed <= 8; ++seed) {
+    for (double v : diffuseUnder(map, "importance", N, seed, dir).values) imp.values.push_back(v);
+    for (double v : diffuseUnder(map, "mis", N, seed, dir).values) mis.values.push_back(v);
+  }
+  ASSERT_GT(imp.values.size(), 1000u);
+  const double se = std::sqrt(imp.stddev() * imp.stddev() / imp.values.size() +
+                              mis.stddev() * mis.stddev() / mis.values.size());
+  // The pixels differ (the sphere's shading), so this compares image means: z < 4.
+  EXPECT_NEAR(mis.mean(), imp.mean(), 4 * se + 0.02 * imp.mean())
+      << "importance " << imp.mean() << " mis " << mis.mean();
+  // Per pixel, across seeds: sampling the sun cuts the noise several times.
+  auto perPixelSpread = [&](const std::string& sampler) {
+    std::vector<Layer> seeds;
+    for (uint32_t seed = 1; seed <= 6; ++seed)
+      seeds.push_back(diffuseUnder(map, sampler, N, seed, dir));
+    double var = 0;
+    for (size_t p = 0; p < seeds[0].values.size(); ++p) {
+      double m = 0, q = 0;
+      for (const auto& s : seeds) m += s.values[p] / seeds.size();
+      for (const auto& s : seeds) q += (s.values[p] - m) * (s.values[p] - m) / (seeds.size() - 1);
+      var += q / seeds[0].values.size();
+    }
+    return std::sqrt(var);
+  };
+  const double spreadImp = perPixelSpread("importance"), spreadMis = perPixelSpread("mis");
+  std::cout << "sun map, diffuse, " << N << " samples: per-pixel sigma importance " << spreadImp
+            << ", mis " << spreadMis << "\n";
+  EXPECT_LT(spreadMis, 0.5 * spreadImp);
+}

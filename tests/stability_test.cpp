@@ -107,18 +107,29 @@ TEST(Stability, LobeExponentsAndThresholds) {
 }
 
 TEST(Stability, LobeExponentsUnderEverySamplerAndRandomSource) {
-  // 5 exponents × 3 thresholds × 2 estimators × 3 random sources, the whole stack each time.
+  // 5 exponents × 3 thresholds × 3 estimators × 3 random sources, the whole stack each time,
+  // under a procedural sky and under a map whose one bright texel is all its light.
   test::TempDir dir;
-  for (const char* sampler : {"paper", "importance"})
-    for (const char* random : {"paper", "independent", "r2"})
-      for (double s : {0.0, 1e-6, 1.0, 1e3, 1e6})
-        for (double T : {0.0, 0.5, 1.0}) {
-          const std::string surf =
-              "iso: [0.3, 0.6], shininess: " + num(s) + ", q: " + num(s) + ", threshold: " + num(T);
-          const std::string beauty = std::string(", sampler: ") + sampler + ", random: " + random;
-          EXPECT_EQ(nonFinite(kSphere, surf, kSky, kTf, passes(beauty), 8, dir), 0)
-              << sampler << "/" << random << " s " << s << " T " << T;
-        }
+  io::Image spike;
+  spike.width = 16;
+  spike.height = 8;
+  spike.channels = {"R", "G", "B"};
+  spike.floatChannel = {true, true, true};
+  spike.pixels.assign(16 * 8 * 3, 0.0f);
+  for (int c = 0; c < 3; ++c) spike.pixels[(3 * 16 + 5) * 3 + c] = 1e6f;
+  io::writeImage(dir.file("spike.exr"), spike);
+  const std::string spikeSky = "path: " + dir.file("spike.exr");
+  for (const std::string& sky : {std::string(kSky), spikeSky})
+    for (const char* sampler : {"paper", "importance", "mis"})
+      for (const char* random : {"paper", "independent", "r2"})
+        for (double s : {0.0, 1e-6, 1.0, 1e3, 1e6})
+          for (double T : {0.0, 0.5, 1.0}) {
+            const std::string surf = "iso: [0.3, 0.6], shininess: " + num(s) + ", q: " + num(s) +
+                                     ", threshold: " + num(T);
+            const std::string beauty = std::string(", sampler: ") + sampler + ", random: " + random;
+            EXPECT_EQ(nonFinite(kSphere, surf, sky, kTf, passes(beauty), 8, dir), 0)
+                << sampler << "/" << random << " s " << s << " T " << T << " " << sky;
+          }
 }
 
 TEST(Stability, RefractionAndTotalInternalReflection) {

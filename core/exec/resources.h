@@ -56,6 +56,9 @@ struct EnvironmentResource : Resource {
   float intensity = 1;
   float rotationDeg = 0;  // about world Z
   std::string source;
+  // Map only: the importance-sampling distribution (nodes/environment_sampling.h), R32F.
+  std::shared_ptr<gl::Texture> sampleDensity, sampleMarginal, sampleConditional;
+  int sampleCols = 0, sampleRows = 0;
 };
 
 struct CameraResource : Resource {
