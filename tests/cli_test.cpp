@@ -215,3 +215,53 @@ TEST(Cli, TradeoffSweepsEveryStochasticPassAndConvergesAtTheMonteCarloRate) {
     EXPECT_LT(lastBias[subject], lastStd[subject]) << subject;
   }
 }
+
+TEST(Cli, TradeoffOfTheScatteringPassesConvergesAtTheMonteCarloRate) {
+  // Nested spheres (iso 0.3 outside, 0.6 inside) with a faint medium between: Scatter,
+  // FastScatter and Transmission, every layer of each, and their composite.
+  test::TempDir dir;
+  const std::string graph = dir.file("s.yaml");
+  test::writeText(
+      graph,
+      "strata: 1\nname: s\nnodes:\n"
+      "  vol: {type: Volume, procedural: sphere, dims: [48, 48, 48]}\n"
+      "  sky: {type: Environment, kind: gradient}\n"
+      "  tf: {type: TransferFunction, opacity: [[0, 0], [0.5, 0.02], [1, 0.05]]}\n"
+      "  cam: {type: Camera, width: 24, height: 24, azimuth: 20, elevation: 10, distance: 1.4}\n"
+      "  surf: {type: Surfaces, iso: [0.3, 0.6], kt: 0.8, q: 4}\n"
+      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+      "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf}\n"
+      "  fast: {type: FastScatter, hit: hit, environment: sky, transfer: tf}\n"
+      "  glow: {type: Transmission, hit: hit, environment: sky, transfer: tf}\n"
+      "  comp: {type: Composite, layers: [sc, fast, glow]}\n"
+      "  out: {type: Output, image: comp, path: o.exr}\n");
+  std::string out;
+  ASSERT_EQ(
+      test::runStrata("bench " + graph + " --tradeoff --max-count 16 --seeds 4 -o " + dir.file("s"),
+                      &out),
+      0)
+      << out;
+  std::ifstream csv(dir.file("s/tradeoff.csv"));
+  std::string line;
+  std::getline(csv, line);
+  std::map<std::string, std::vector<std::pair<double, double>>> points;
+  while (std::getline(csv, line)) {
+    std::stringstream ss(line);
+    std::string subject, v;
+    std::getline(ss, subject, ',');
+    std::vector<double> x;
+    while (std::getline(ss, v, ',')) x.push_back(std::stod(v));
+    ASSERT_EQ(x.size(), 6u) << line;
+    for (double e : x) ASSERT_TRUE(std::isfinite(e)) << line;
+    ASSERT_GT(x[2], 0) << line;
+    points[subject].push_back({std::log(x[0]), std::log(x[2])});
+  }
+  EXPECT_EQ(points.size(), 7u) << out;  // 3 passes × (layer, attenuation) + the composite
+  for (const auto& [subject, p] : points) {
+    double mx = 0, my = 0;
+    for (auto [x, y] : p) mx += x / p.size(), my += y / p.size();
+    double sxy = 0, sxx = 0;
+    for (auto [x, y] : p) sxy += (x - mx) * (y - my), sxx += (x - mx) * (x - mx);
+    EXPECT_NEAR(sxy / sxx, -0.5, 0.15) << subject << "\n" << out;
+  }
+}
