@@ -1,5 +1,5 @@
 add_library(strata_nodes STATIC
-  builtin.cpp shader_bindings.cpp
+  builtin.cpp shader_bindings.cpp sample_counter.cpp
   volume.cpp transfer_function.cpp environment.cpp environment_sampling.cpp camera.cpp surfaces.cpp
   first_hit.cpp iso_beauty.cpp shade.cpp ambient_occlusion.cpp scatter_common.cpp scatter.cpp
   fast_scatter.cpp transmission.cpp composite.cpp output.cpp)

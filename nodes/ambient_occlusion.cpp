@@ -3,6 +3,7 @@
 #include "exec/accumulator.h"
 #include "exec/node_impl.h"
 #include "nodes.h"
+#include "sample_counter.h"
 #include "shader_bindings.h"
 
 namespace strata::nodes {
@@ -12,13 +13,17 @@ namespace {
 class AmbientOcclusionNode : public NodeImpl {
   std::shared_ptr<gl::Texture> frame_;
   Accumulator acc_;
+  SampleCounter counter_;
 
  public:
   void execute(ExecContext& ctx) override {
     auto hit = ctx.required<HitResource>("hit");
     const ParamView& p = ctx.params();
     const int w = hit->camera->width, h = hit->camera->height;
-    gl::Defines defines{{"NUM_SURFACES", std::to_string(hit->surfaces->count())}};
+    const bool skip = p.flag("skip_empty");
+    gl::Defines defines{{"NUM_SURFACES", std::to_string(hit->surfaces->count())},
+                        {"SKIP_EMPTY", skip ? "1" : "0"},
+                        {"BRICK_SIZE", std::to_string(VolumeResource::kBrickSize)}};
     for (auto& d : randomDefines()) defines.push_back(d);
     auto program = ctx.gpu().shaders().compute("ambient_occlusion.comp", defines, ctx.id());
     const GLuint prog = program->id();
@@ -30,9 +35,18 @@ class AmbientOcclusionNode : public NodeImpl {
     gl::setUniform(prog, "uStepLength", float(p.number("step_length")) * voxel);
     gl::setUniform(prog, "uOffset", float(p.number("offset")) * voxel);
     bindHit(prog, *hit);
+    if (skip) {
+      glBindTextureUnit(kUnitBricks, hit->volume->bricks->id());
+      gl::setUniform(prog, "uBricks", kUnitBricks);
+      const glm::ivec3 b = hit->volume->brickDims;
+      glProgramUniform3i(prog, glGetUniformLocation(prog, "uBrickDims"), b.x, b.y, b.z);
+    }
     frame_ = ctx.gpu().image(w, h, std::move(frame_));
     bindStorage(0, *frame_);
+    counter_.reset();
     ctx.gpu().dispatch2D(prog, w, h);
+    const int64_t rays = std::max<int64_t>(1, counter_.read(1));  // from hit pixels only
+    ctx.reportSamples("volume_samples_per_ray", (int64_t(counter_.read(0)) + rays / 2) / rays);
     auto out = std::make_shared<ImageResource>();
     out->type = PortType::Scalar;
     out->texture = acc_.add(ctx.gpu(), *frame_, ctx.accumulatedFrames() == 0, ctx.id());
@@ -59,6 +73,10 @@ NodeDecl ambientOcclusionDecl() {
       floatParam("step_length", 4.0, "length of one step, in voxels (long steps: the paper's)",
                  1e-3, 1e4),
       floatParam("offset", 1.0, "start this many voxels off the surface, along the normal", 0, 100),
+      boolParam("skip_empty", false,
+                "jump over bricks of 8³ voxels that hold no isovalue: same result, fewer samples, "
+                "but AO's rays point every way, and on a SIMD CPU rasterizer the divergence "
+                "costs more than the samples saved (measured 2x slower on llvmpipe)"),
   };
   d.inputs = {inputPort("hit", {PortType::Hit}, "FirstHit's G-buffer")};
   d.outputs = {{"ao", PortType::Scalar, "unoccluded fraction, 0..1"}};

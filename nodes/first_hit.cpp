@@ -2,6 +2,7 @@
 #include "decl_helpers.h"
 #include "exec/node_impl.h"
 #include "nodes.h"
+#include "sample_counter.h"
 #include "shader_bindings.h"
 
 namespace strata::nodes {
@@ -58,20 +59,10 @@ class FirstHitNode : public NodeImpl {
     bindStorage(1, *hit->normal);
     bindStorage(2, *hit->depth);
     bindStorage(3, *hit->mask);
-    if (!counter_) {
-      GLuint id = 0;
-      glCreateBuffers(1, &id);
-      counter_ = gl::Buffer(id);
-      glNamedBufferStorage(id, sizeof(GLuint), nullptr, GL_DYNAMIC_STORAGE_BIT);
-    }
-    const GLuint zero = 0;
-    glNamedBufferSubData(counter_.id(), 0, sizeof zero, &zero);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counter_.id());
+    counter_.reset();
     ctx.gpu().dispatch2D(prog, w, h);
     // What empty-space skipping saves, per ray: reported with the sample counts.
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    GLuint samples = 0;
-    glGetNamedBufferSubData(counter_.id(), 0, sizeof samples, &samples);
+    const uint32_t samples = counter_.read();
     ctx.reportSamples("volume_samples_per_ray", (int64_t(samples) + w * h / 2) / (int64_t(w) * h));
 
     auto image = [&](const std::shared_ptr<gl::Texture>& t, PortType type) {
@@ -93,7 +84,7 @@ class FirstHitNode : public NodeImpl {
 
  private:
   std::shared_ptr<gl::Texture> position_, normal_, depth_, mask_;
-  gl::Buffer counter_;
+  SampleCounter counter_;
 };
 
 }  // namespace

@@ -17,8 +17,14 @@ uniform int uRays;
 uniform int uSteps;
 uniform float uStepLength;  // world units
 uniform float uOffset;      // world units: start just off the surface
+// Volume samples taken, for the samples-per-ray report (what empty-space skipping saves).
+layout(std430, binding = 0) buffer SampleCount { uint uSamples; uint uRaysCast; };
 
 const uint kSaltAo = 3u;
+
+#if SKIP_EMPTY
+#include "common/empty_space.glsl"
+#endif
 
 void main() {
   ivec2 px = ivec2(gl_GlobalInvocationID.xy);
@@ -32,6 +38,7 @@ void main() {
   vec3 origin = P.xyz + n * uOffset;
   float start = sampleVolume(origin);
   int open = 0;
+  uint marched = 0u;
   for (int i = 0; i < uRays; ++i) {
     vec3 d = foldToHemisphere(randomVector(px, i, kSaltAo).xyz, n);
     bool blocked = false;
@@ -40,12 +47,25 @@ void main() {
       vec3 p = origin + d * (float(j) * uStepLength);
       vec3 u = toTexture(p);
       if (any(lessThan(u, vec3(0.0))) || any(greaterThan(u, vec3(1.0)))) break;  // left the volume
+#if SKIP_EMPTY
+      int last = min(lastStepInEmptyBrick(origin, d, 0.0, uStepLength, j, prev), uSteps);
+      if (last > j) {
+        // Land on the brick's last sample; nothing before it can cross a surface.
+        j = last;
+        prev = sampleVolume(origin + d * (float(j) * uStepLength));
+        ++marched;
+        continue;
+      }
+#endif
       float s = sampleVolume(p);
+      ++marched;
       for (int k = 0; k < NUM_SURFACES; ++k) blocked = blocked || crosses(prev, s, uIso[k]);
       prev = s;
     }
     if (!blocked) ++open;
   }
+  atomicAdd(uSamples, marched);
+  atomicAdd(uRaysCast, uint(uRays));
   float ao = float(open) / float(uRays);
   imageStore(uOut, px, vec4(vec3(ao), 1.0));
 }

@@ -15,34 +15,9 @@ uniform float uStep;  // world units
 uniform int uRefine;
 
 #if SKIP_EMPTY
-// Empty-space skipping. A brick whose value range holds no isovalue, entered from a sample on
-// the same side of every isovalue, cannot contain a crossing: the march jumps to its last
-// sample inside it. The samples taken are the same ones the plain march takes (same grid of
-// steps), so results are identical; only the samples in between are not fetched.
-uniform sampler3D uBricks;  // RG: min, max
-uniform ivec3 uBrickDims;
-const float kBrickMargin = 1.0 / 1024.0;  // texture filtering is not exactly convex
-
-// The last step index whose sample stays in the brick at step i, or i when it may hold a
-// surface.
+#include "common/empty_space.glsl"
 int skipEmpty(Ray ray, float t0, int i, float prev) {
-  vec3 p = ray.o + ray.d * (t0 + float(i) * uStep);
-  vec3 cell = toTexture(p) * vec3(uDims) / float(BRICK_SIZE);
-  ivec3 b = clamp(ivec3(floor(cell)), ivec3(0), uBrickDims - 1);
-  vec2 mm = texelFetch(uBricks, b, 0).rg;
-  for (int k = 0; k < NUM_SURFACES; ++k) {
-    float iso = uIso[k];
-    bool below = iso < mm.x - kBrickMargin && prev > iso;
-    bool above = iso > mm.y + kBrickMargin && prev < iso;
-    if (!below && !above) return i;
-  }
-  vec3 voxel = (uBoxMax - uBoxMin) / vec3(uDims);
-  vec3 lo = uBoxMin + vec3(b * BRICK_SIZE) * voxel;
-  vec3 hi = min(uBoxMin + vec3((b + 1) * BRICK_SIZE) * voxel, uBoxMax);
-  vec3 inv = 1.0 / ray.d;
-  vec3 tb = max((lo - ray.o) * inv, (hi - ray.o) * inv);
-  float tExit = min(min(tb.x, tb.y), tb.z);
-  return max(i, int(floor((tExit - t0) / uStep)));
+  return lastStepInEmptyBrick(ray.o, ray.d, t0, uStep, i, prev);
 }
 #endif
 

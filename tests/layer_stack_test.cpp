@@ -17,6 +17,7 @@ struct Scene {
   test::TempDir dir;
   Executor exec{test::gpu(), builtinRegistry()};
   RunSettings rs;
+  RunReport report;
   explicit Scene(const std::string& nodes,
                  const std::string& camera = "azimuth: 0, elevation: 0, distance: 1.6",
                  int size = 33) {
@@ -27,7 +28,7 @@ struct Scene {
         std::to_string(size) + ", height: " + std::to_string(size) + ", " + camera + "}\n" + nodes;
     exec.setGraph(test::graphFromText(yaml, dir.path().string()));
     rs.outputDir = dir.path().string();
-    exec.run(rs);
+    report = exec.run(rs);
   }
   test::Pixels image(const std::string& node, const std::string& port) {
     return test::readBack(*exec.output(node, port));
@@ -232,4 +233,26 @@ TEST(Shade, HeadlightPhongOnTheSphereMatchesItsFormula) {
   const float* miss = img.at(0, 0);
   EXPECT_EQ(miss[0] + miss[1] + miss[2] + miss[3], 0.0f);
   for (float v : img.rgba) ASSERT_TRUE(std::isfinite(v));
+}
+
+TEST(AmbientOcclusion, EmptySpaceSkippingChangesNothingButTheSampleCount) {
+  // Two nested spheres with fine steps, so whole bricks lie between the surfaces and outside.
+  const std::string nodes =
+      "  surf: {type: Surfaces, iso: [0.3, 0.7]}\n"
+      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+      "  ao: {type: AmbientOcclusion, hit: hit, rays: 16, steps: 120, step_length: 0.5, "
+      "skip_empty: SKIP}\n"
+      "  out: {type: Output, image: comp, path: o.exr}\n  comp: {type: Composite, layers: [ao]}\n";
+  auto with = [&](const char* skip) {
+    std::string n = nodes;
+    n.replace(n.find("SKIP"), 4, skip);
+    return n;
+  };
+  Scene on(with("true")), off(with("false"));
+  const auto a = on.image("ao", "ao"), b = off.image("ao", "ao");
+  ASSERT_EQ(a.rgba.size(), b.rgba.size());
+  for (size_t i = 0; i < a.rgba.size(); ++i) ASSERT_EQ(a.rgba[i], b.rgba[i]) << i;
+  const int64_t skipped = on.report.samples.at("ao.volume_samples_per_ray");
+  const int64_t plain = off.report.samples.at("ao.volume_samples_per_ray");
+  EXPECT_LT(skipped, plain * 3 / 4) << skipped << " vs " << plain;
 }
