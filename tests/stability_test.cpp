@@ -19,8 +19,8 @@ namespace {
 
 // Renders a stack with every pass; returns how many non-finite values any layer holds.
 int nonFinite(const std::string& volume, const std::string& surfaces, const std::string& env,
-              const std::string& tf, const std::string& passes, int size,
-              const test::TempDir& dir) {
+              const std::string& tf, const std::string& passes, int size, const test::TempDir& dir,
+              int height = 0) {
   Executor exec(test::gpu(), builtinRegistry());
   const std::string yaml =
       "strata: 1\nname: grid\nnodes:\n"
@@ -28,7 +28,7 @@ int nonFinite(const std::string& volume, const std::string& surfaces, const std:
       volume +
       "}\n"
       "  cam: {type: Camera, width: " +
-      std::to_string(size) + ", height: " + std::to_string(size) +
+      std::to_string(size) + ", height: " + std::to_string(height > 0 ? height : size) +
       ", azimuth: 25, elevation: 15, distance: 1.3}\n"
       "  sky: {type: Environment, " +
       env +
@@ -203,4 +203,46 @@ TEST(Stability, NanAndInfInTheVolumeAndTheEnvironment) {
   EXPECT_EQ(nonFinite("path: nan.raw, dims: [16, 16, 16], voxel: float32", "iso: [4, 7]",
                       "path: nan.exr", kTf, passes(), 8, dir),
             0);
+}
+
+TEST(Stability, FourThousandPixelWideImages) {
+  test::TempDir dir;
+  // The whole stack on a 4096 × 2 image: dispatch sizes, texture widths and index math.
+  EXPECT_EQ(nonFinite(kSphere, "iso: [0.3, 0.6]", kSky, kTf, passes(), 4096, dir, 2), 0);
+}
+
+TEST(Stability, AMillionSamplesPerPixelStayFiniteAndOnTheFurnace) {
+  // One pixel looking at the sphere's centre, 65536 diffuse samples × 16 progressive frames
+  // = 1,048,576; a uniform sky of radiance 1 and kd 1, so the estimate must be 1 within its
+  // noise (σ = sqrt(1/(3N)) ≈ 0.0006 for the paper's estimator) — for every random source.
+  for (const char* random : {"paper", "independent", "r2"}) {
+    test::TempDir dir;
+    Executor exec(test::gpu(), builtinRegistry());
+    exec.setGraph(test::graphFromText(
+        std::string("strata: 1\nname: m\nnodes:\n"
+                    "  vol: {type: Volume, procedural: sphere, dims: [32, 32, 32]}\n"
+                    "  cam: {type: Camera, width: 1, height: 1, distance: 1.5}\n"
+                    "  sky: {type: Environment, kind: uniform, color: 1}\n"
+                    "  surf: {type: Surfaces, iso: [0.5], kd: 1, ks: 0}\n"
+                    "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+                    "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: "
+                    "65536, specular_samples: 1, random: ") +
+            random +
+            "}\n"
+            "  comp: {type: Composite, layers: [beauty.diffuse]}\n"
+            "  out: {type: Output, image: comp, path: o.exr}\n",
+        dir.path().string()));
+    RunSettings rs;
+    rs.outputDir = dir.path().string();
+    rs.writeOutputs = false;
+    for (int f = 0; f < 16; ++f) {
+      rs.frame = f;
+      exec.run(rs);
+    }
+    EXPECT_EQ(exec.frames("beauty"), 16);
+    const auto px = test::readBack(*exec.output("beauty", "diffuse"));
+    ASSERT_TRUE(std::isfinite(px.rgba[0]));
+    // The paper's 64³ vectors repeat long before 10⁶ samples, so its floor is looser.
+    EXPECT_NEAR(px.rgba[0], 1.0, std::string(random) == "paper" ? 0.01 : 5 * 0.0006) << random;
+  }
 }
