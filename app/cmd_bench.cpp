@@ -8,6 +8,7 @@
 #include <string>
 
 #include "commands.h"
+#include "graph/compiler.h"
 #include "graph/param_view.h"
 #include "nodes.h"
 #include "session.h"
@@ -78,6 +79,53 @@ int benchCameraPath(Graph g, GpuSession& session, const std::string& file, doubl
       "\"gpu_ms\": %.2f}\n",
       file.c_str(), frames, median(wall), median(gpuTotal));
   return 0;
+}
+
+// Each node with a skip_empty switch, alone with what feeds it, on against off: the samples
+// per ray and the GPU time empty-space skipping saves.
+void benchSkipping(const Graph& g, GpuSession& session, const std::vector<std::string>& order,
+                   const std::map<std::string, std::string>& types, int runs, int warmup) {
+  const Registry& reg = builtinRegistry();
+  bool header = false;
+  for (const auto& id : order) {
+    const ParamDecl* skip = reg.find(types.at(id))->param("skip_empty");
+    if (!skip || skip->type != ParamType::Bool) continue;
+    double ms[2] = {0, 0};
+    int64_t perRay[2] = {0, 0};
+    for (int on = 0; on < 2; ++on) {
+      Graph c = withoutOutputs(g);
+      c.find(id)->setParam("skip_empty", on == 1);
+      CompileOptions opts;
+      opts.roots = {id};
+      opts.requireOutput = false;
+      std::vector<double> t;
+      for (int i = 0; i < warmup + runs; ++i) {
+        Executor fresh(session.gpu(), reg);
+        fresh.setGraph(c, opts);
+        RunSettings rs = runSettingsFor(c, 1000 + i, "");
+        rs.writeOutputs = false;
+        const RunReport r = fresh.run(rs);
+        if (i < warmup) continue;
+        for (const auto& n : r.nodes)
+          if (n.id == id) t.push_back(n.gpuMs);
+        if (const auto it = r.samples.find(id + ".volume_samples_per_ray"); it != r.samples.end())
+          perRay[on] = it->second;
+      }
+      ms[on] = median(t);
+    }
+    if (!header) {
+      std::printf(
+          "\nEmpty-space skipping, each node alone with what feeds it, median GPU ms of %d "
+          "runs:\n\n"
+          "| node | samples per ray, skipping | without | ms, skipping | without | saved |\n"
+          "| --- | ---: | ---: | ---: | ---: | ---: |\n",
+          runs);
+      header = true;
+    }
+    std::printf("| %s | %lld | %lld | %.1f | %.1f | %.1f ms (%.0f%%) |\n", id.c_str(),
+                (long long)perRay[1], (long long)perRay[0], ms[1], ms[0], ms[0] - ms[1],
+                ms[0] > 0 ? 100.0 * (ms[0] - ms[1]) / ms[0] : 0.0);
+  }
 }
 
 }  // namespace
@@ -197,6 +245,12 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
     }
     std::printf("| **passes** | FirstHit … Composite | | **%.1f** | | |\n", passes);
     std::printf("| all | with loading the resources | | %.1f | | |\n", all);
+    try {
+      benchSkipping(*g, *session, order, types, o->runs, o->warmup);
+    } catch (const std::exception& e) {
+      std::cerr << e.what() << "\n";
+      exitCode = 1;
+    }
   });
 }
 

@@ -72,6 +72,16 @@ std::unique_ptr<GpuSession> GpuSession::open() {
   return s;
 }
 
+Graph withoutOutputs(const Graph& g) {
+  const Registry& reg = builtinRegistry();
+  Graph c = g;
+  std::erase_if(c.nodes, [&](const NodeSpec& n) {
+    const NodeDecl* d = reg.find(n.type);
+    return d && d->category == NodeCategory::Output;
+  });
+  return c;
+}
+
 RunSettings runSettingsFor(const Graph& g, uint32_t seed, const std::string& outputDir) {
   RunSettings rs;
   rs.seed = seed;

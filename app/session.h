@@ -36,6 +36,9 @@ class GpuSession {
 // Run settings for a loaded graph: its folder for inputs, `outputDir` for outputs.
 RunSettings runSettingsFor(const Graph& g, uint32_t seed, const std::string& outputDir);
 
+// The graph without its Output nodes: benchmarks measure passes, not file writing.
+Graph withoutOutputs(const Graph& g);
+
 std::string shaderDirectory();
 void printTimings(const RunReport& r);
 

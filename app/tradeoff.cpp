@@ -53,16 +53,6 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
-// The graph without Output nodes, so only what a subject needs runs.
-Graph withoutOutputs(const Graph& g, const Registry& reg) {
-  Graph c = g;
-  std::erase_if(c.nodes, [&](const NodeSpec& n) {
-    const NodeDecl* d = reg.find(n.type);
-    return d && d->category == NodeCategory::Output;
-  });
-  return c;
-}
-
 void setCounts(Graph& g, const Registry& reg, const std::vector<std::string>& passes, int count) {
   for (const auto& id : passes) {
     NodeSpec* n = g.find(id);
@@ -137,7 +127,7 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
   const Registry& reg = builtinRegistry();
   Diagnostics diags;
   const CompiledGraph compiled = compileGraph(graph, reg, diags);
-  const Graph g = withoutOutputs(graph, reg);
+  const Graph g = withoutOutputs(graph);
 
   std::vector<Subject> subjects;
   std::vector<std::string> stochastic;
