@@ -309,10 +309,10 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
   std::printf("%s%s", header.c_str(), md.c_str());
 
   // The plot: gnuplot (Debian's gnuplot-nox), error against time, log–log, a curve per subject.
-  std::string gp = "set terminal pngcairo size 900,600\nset output '" + dir +
+  std::string gp = "set terminal pngcairo size 1400,800 font ',10'\nset output '" + dir +
                    "/tradeoff.png.tmp'\nset datafile separator ','\nset logscale xy\n"
                    "set xlabel 'GPU time per frame (ms)'\nset ylabel 'RMSE against the reference'\n"
-                   "set key outside right\nset grid\nset title '" +
+                   "set key outside right Left reverse font ',9'\nset grid\nset title '" +
                    graph.name + ": error against time'\nplot ";
   std::vector<std::string> names;
   for (const auto& r : rows)
