@@ -161,8 +161,8 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
                   "bench at 4x the largest count, 8 frames)")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--samplers", o->t.samplers,
-                "tradeoff: a curve per estimator x random source (IsoBeauty), all against the "
-                "unbiased importance/independent reference");
+                "tradeoff: a curve per estimator x random source of each pass, all against an "
+                "unbiased reference (importance sampling, independent random numbers)");
   cmd->add_option("--only", o->t.only, "tradeoff: sweep only this pass (node id)");
   cmd->add_option("--max-count", o->t.maxCount, "tradeoff: largest sample count (default 64)")
       ->check(CLI::Range(1, 1 << 16));

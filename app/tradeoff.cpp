@@ -139,21 +139,27 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
       if (!o.only.empty() && o.only != n.id) continue;
       // Every image layer of the pass; with --samplers, every estimator × random source of a
       // pass that offers them.
-      const bool variants = o.samplers && cn.decl->param("sampler") && cn.decl->param("random");
+      // With --samplers: every estimator × random source a pass offers.
+      std::vector<std::vector<std::pair<std::string, std::string>>> variants{{}};
+      if (o.samplers)
+        for (const char* knob : {"sampler", "random"})
+          if (const ParamDecl* pd = cn.decl->param(knob)) {
+            std::vector<std::vector<std::pair<std::string, std::string>>> next;
+            for (const auto& v : variants)
+              for (const auto& choice : pd->choices) {
+                auto w = v;
+                w.push_back({knob, choice});
+                next.push_back(w);
+              }
+            variants = next;
+          }
       for (const auto& out : cn.decl->outputs) {
         if (out.type != PortType::Color && out.type != PortType::Scalar) continue;
-        if (!variants) {
-          subjects.push_back({n.id, out.name, {n.id}, false, {}, ""});
-          continue;
+        for (const auto& v : variants) {
+          std::string label;
+          for (const auto& [k, c] : v) label += (label.empty() ? "" : "/") + c;
+          subjects.push_back({n.id, out.name, {n.id}, false, v, label});
         }
-        for (const auto& est : cn.decl->param("sampler")->choices)
-          for (const auto& rnd : cn.decl->param("random")->choices)
-            subjects.push_back({n.id,
-                                out.name,
-                                {n.id},
-                                false,
-                                {{"sampler", est}, {"random", rnd}},
-                                est + "/" + rnd});
       }
     }
     if (cn.decl->category == NodeCategory::Output && shownComposite.empty())

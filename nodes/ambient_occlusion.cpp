@@ -24,7 +24,7 @@ class AmbientOcclusionNode : public NodeImpl {
     gl::Defines defines{{"NUM_SURFACES", std::to_string(hit->surfaces->count())},
                         {"SKIP_EMPTY", skip ? "1" : "0"},
                         {"BRICK_SIZE", std::to_string(VolumeResource::kBrickSize)}};
-    for (auto& d : randomDefines()) defines.push_back(d);
+    for (auto& d : randomDefines(p.text("random"))) defines.push_back(d);
     auto program = ctx.gpu().shaders().compute("ambient_occlusion.comp", defines, ctx.id());
     const GLuint prog = program->id();
     const float voxel = hit->volume->minVoxelWorld();
@@ -73,6 +73,7 @@ NodeDecl ambientOcclusionDecl() {
       floatParam("step_length", 4.0, "length of one step, in voxels (long steps: the paper's)",
                  1e-3, 1e4),
       floatParam("offset", 1.0, "start this many voxels off the surface, along the normal", 0, 100),
+      randomParam(),
       boolParam("skip_empty", false,
                 "jump over bricks of 8³ voxels that hold no isovalue: same result, fewer samples, "
                 "but AO's rays point every way, and on a SIMD CPU rasterizer the divergence "

@@ -78,6 +78,13 @@ inline ParamDecl tuplesParam(std::string name, Value def, int size, std::string 
           size,
           false};
 }
+// Where a stochastic pass's random numbers come from (common/sample_source.glsl).
+inline ParamDecl randomParam() {
+  return enumParam("random", "paper", {"paper", "independent", "r2"},
+                   "paper: the pre-computed vector texture; independent: a hashed generator per "
+                   "pixel and sample; r2: the R2 low-discrepancy sequence, rotated per pixel");
+}
+
 // A slider range narrower than the valid one (see ParamDecl::uiMin).
 inline ParamDecl sliderRange(ParamDecl p, double lo, double hi) {
   p.uiMin = lo;

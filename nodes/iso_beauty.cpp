@@ -22,16 +22,12 @@ class IsoBeautyNode : public NodeImpl {
     const int ns = int(p.integer("specular_samples"));
     const int w = hit->camera->width, h = hit->camera->height;
 
-    const std::string& random = p.text("random");
     gl::Defines defines{{"NUM_SURFACES", std::to_string(s.count())},
                         {"ESTIMATOR", p.text("sampler") == "mis"          ? "2"
                                       : p.text("sampler") == "importance" ? "1"
-                                                                          : "0"},
-                        {"RANDOM_MODE", random == "independent" ? "1"
-                                        : random == "r2"        ? "2"
-                                                                : "0"}};
+                                                                          : "0"}};
     for (auto& d : environmentDefines(*env)) defines.push_back(d);
-    for (auto& d : randomDefines()) defines.push_back(d);
+    for (auto& d : randomDefines(p.text("random"))) defines.push_back(d);
     auto program = ctx.gpu().shaders().compute("iso_beauty.comp", defines, ctx.id());
     const GLuint prog = program->id();
 
@@ -53,10 +49,6 @@ class IsoBeautyNode : public NodeImpl {
     bindEnvironment(prog, *env);
     if (p.text("sampler") == "mis") bindEnvironmentSampling(prog, *env);
     bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.accumulatedFrames()));
-    glProgramUniform1ui(prog, glGetUniformLocation(prog, "uSampleSeed"),
-                        ctx.run().seed * 0x9E3779B9u);
-    glProgramUniform1i(prog, glGetUniformLocation(prog, "uSampleFrame"),
-                       int(ctx.accumulatedFrames()));
 
     frameDiffuse_ = ctx.gpu().image(w, h, std::move(frameDiffuse_));
     frameSpecular_ = ctx.gpu().image(w, h, std::move(frameSpecular_));
@@ -100,9 +92,7 @@ NodeDecl isoBeautyDecl() {
                 "(eqs. 7–10); importance: cosine-weighted diffuse and exact Phong-lobe specular "
                 "directions with their densities (unbiased, no threshold); mis: those combined "
                 "with sampling the environment by its luminance (balance heuristic)"),
-      enumParam("random", "paper", {"paper", "independent", "r2"},
-                "paper: the pre-computed vector texture; independent: a hashed generator per "
-                "pixel and sample; r2: the R2 low-discrepancy sequence, rotated per pixel"),
+      randomParam(),
   };
   d.inputs = {
       inputPort("hit", {PortType::Hit}, "FirstHit's G-buffer"),

@@ -36,7 +36,7 @@ class ScatterNode : public NodeImpl {
                         {"MODE", std::to_string(int(mode_))},
                         {"REFRACTION", refraction ? "1" : "0"}};
     for (auto& d : environmentDefines(*env)) defines.push_back(d);
-    for (auto& d : randomDefines()) defines.push_back(d);
+    for (auto& d : randomDefines(p.text("random"))) defines.push_back(d);
     auto program = ctx.gpu().shaders().compute("scatter.comp", defines, ctx.id());
     const GLuint prog = program->id();
 
@@ -139,6 +139,7 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
       intParam("from", 0,
                "the surface the layer starts on (pixels whose first hit is another show 0)", 0, 7),
       floatParam("step", 1.0, "march step, in voxels", 1e-3, 64),
+      randomParam(),
   };
   if (mode != ScatterMode::Transmission) {
     d.params.push_back(intParam("to", 1, "the surface the transmitted ray scatters on", 0, 7));

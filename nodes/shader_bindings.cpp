@@ -60,8 +60,11 @@ void bindEnvironmentSampling(GLuint p, const EnvironmentResource& e) {
   glProgramUniform2i(p, glGetUniformLocation(p, "uEnvGrid"), e.sampleCols, e.sampleRows);
 }
 
-gl::Defines randomDefines() {
-  return {{"RANDOM_SIZE", std::to_string(GpuServices::kRandomSize)}};
+gl::Defines randomDefines(const std::string& random) {
+  return {{"RANDOM_SIZE", std::to_string(GpuServices::kRandomSize)},
+          {"RANDOM_MODE", random == "independent" ? "1"
+                          : random == "r2"        ? "2"
+                                                  : "0"}};
 }
 
 void bindRandom(GLuint p, GpuServices& gpu, uint32_t seed, int frame) {
@@ -70,6 +73,9 @@ void bindRandom(GLuint p, GpuServices& gpu, uint32_t seed, int frame) {
   // Each frame reads the texture through fresh offsets: new samples, same texture.
   const GLuint mixed = seed * 0x9E3779B9u ^ static_cast<GLuint>(frame) * 0x85EBCA6Bu;
   glProgramUniform1ui(p, glGetUniformLocation(p, "uRandomSeed"), mixed);
+  // The hashed and low-discrepancy sources take seed and frame apart (sample_source.glsl).
+  glProgramUniform1ui(p, glGetUniformLocation(p, "uSampleSeed"), seed * 0x9E3779B9u);
+  glProgramUniform1i(p, glGetUniformLocation(p, "uSampleFrame"), frame);
 }
 
 void bindHit(GLuint p, const HitResource& hit) {

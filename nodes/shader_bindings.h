@@ -20,7 +20,8 @@ gl::Defines environmentDefines(const EnvironmentResource& env);
 void bindEnvironment(GLuint program, const EnvironmentResource& env);
 // common/environment_sampling.glsl's distribution (a map's; procedural skies need nothing).
 void bindEnvironmentSampling(GLuint program, const EnvironmentResource& env);
-gl::Defines randomDefines();
+// RANDOM_SIZE and RANDOM_MODE for common/sample_source.glsl; `random` is the node's `random`.
+gl::Defines randomDefines(const std::string& random);
 void bindRandom(GLuint program, GpuServices& gpu, uint32_t seed, int frame);
 // FirstHit's G-buffer for passes that continue from the hit: uPosition (unit 1), uNormal
 // (unit 2), uImageSize, and uIso (the surfaces' normalized isovalues, when the shader has it).

@@ -3,8 +3,7 @@
 // layer is the fraction of rays that are never blocked.
 #include "common/volume.glsl"
 #include "common/surfaces.glsl"
-#include "common/random.glsl"
-#include "common/sampling.glsl"
+#include "common/sample_source.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 1) uniform sampler2D uPosition;
@@ -40,7 +39,7 @@ void main() {
   int open = 0;
   uint marched = 0u;
   for (int i = 0; i < uRays; ++i) {
-    vec3 d = foldToHemisphere(randomVector(px, i, kSaltAo).xyz, n);
+    vec3 d = foldToHemisphere(sphereSample(px, i, uRays, kSaltAo), n);
     bool blocked = false;
     float prev = start;
     for (int j = 1; j <= uSteps && !blocked; ++j) {

@@ -12,7 +12,7 @@
 // k_d · 2/N Σ L(ωⱼ)(n·ωⱼ) as in IsoBeauty. White furnace without attenuation: k_t·k_d (modes 0, 1).
 #include "common/volume.glsl"
 #include "common/surfaces.glsl"
-#include "common/random.glsl"
+#include "common/sample_source.glsl"
 #include "common/sampling.glsl"
 #include "common/environment.glsl"
 #include "common/transfer.glsl"
@@ -115,7 +115,7 @@ void main() {
   float attenuation = 0.0;
   float weightSum = 0.0;
   for (int i = 0; i < uPrimary; ++i) {
-    vec3 d1 = focusDirection(foldToHemisphere(randomVector(px, i, kSaltPrimary).xyz, axis), axis, uAlphaT[uFrom]);
+    vec3 d1 = focusDirection(foldToHemisphere(sphereSample(px, i, uPrimary, kSaltPrimary), axis), axis, uAlphaT[uFrom]);
     float w = lobeWeight(dot(axis, d1), uQ[uFrom]);
     weightSum += w;
     if (dot(d1, n1) >= 0.0 || w == 0.0) continue;  // points back out of the surface
@@ -144,7 +144,7 @@ void main() {
 #else
       vec3 Lout = vec3(0.0);
       for (int j = 0; j < uSecondary; ++j) {
-        vec3 d2 = foldToHemisphere(randomVector(px, i * uSecondary + j, kSaltSecondary).xyz, n2);
+        vec3 d2 = foldToHemisphere(sphereSample(px, i * uSecondary + j, uPrimary * uSecondary, kSaltSecondary), n2);
         float tau2 = depthToExit(p2, d2);
         Lout += environment(d2) * exp(-tau2) * max(dot(n2, d2), 0.0);
       }

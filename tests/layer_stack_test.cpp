@@ -256,3 +256,22 @@ TEST(AmbientOcclusion, EmptySpaceSkippingChangesNothingButTheSampleCount) {
   const int64_t plain = off.report.samples.at("ao.volume_samples_per_ray");
   EXPECT_LT(skipped, plain * 3 / 4) << skipped << " vs " << plain;
 }
+
+TEST(AmbientOcclusion, EveryRandomSourceKeepsTheClosedForms) {
+  // Outside a convex sphere nothing blocks (AO = 1); the random source cannot change that, and
+  // its estimate of a partly open hemisphere stays in [0, 1].
+  for (const char* random : {"paper", "independent", "r2"}) {
+    Scene s(std::string(kHitOneSurface) +
+            "  ao: {type: AmbientOcclusion, hit: hit, rays: 16, steps: 20, step_length: 2, "
+            "random: " +
+            random +
+            "}\n"
+            "  out: {type: Output, image: comp, path: o.exr}\n  comp: {type: Composite, layers: "
+            "[ao]}\n");
+    const auto ao = s.image("ao", "ao");
+    for (size_t i = 0; i < ao.rgba.size(); i += 4)
+      if (ao.rgba[i + 3] > 0) {
+        ASSERT_EQ(ao.rgba[i], 1.0f) << random;
+      }
+  }
+}

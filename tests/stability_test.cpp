@@ -127,7 +127,8 @@ TEST(Stability, LobeExponentsUnderEverySamplerAndRandomSource) {
             const std::string surf = "iso: [0.3, 0.6], shininess: " + num(s) + ", q: " + num(s) +
                                      ", threshold: " + num(T);
             const std::string beauty = std::string(", sampler: ") + sampler + ", random: " + random;
-            EXPECT_EQ(nonFinite(kSphere, surf, sky, kTf, passes(beauty), 8, dir), 0)
+            const std::string others = std::string(", random: ") + random;
+            EXPECT_EQ(nonFinite(kSphere, surf, sky, kTf, passes(beauty, others, others), 8, dir), 0)
                 << sampler << "/" << random << " s " << s << " T " << T << " " << sky;
           }
 }

@@ -6,6 +6,7 @@
 // All give two uniforms in [0, 1); paper's vectors are turned into them through the sphere's
 // area-preserving map (z and azimuth of a uniform direction are uniform).
 #include "common/random.glsl"
+#include "common/sampling.glsl"
 
 uniform uint uSampleSeed;  // the run's seed, not mixed with the frame
 uniform int uSampleFrame;  // frames already in the estimate
@@ -31,5 +32,14 @@ vec2 uniform2D(ivec2 px, int i, int perFrame, uint salt) {
   uvec2 x = shift + k * uvec2(3242174889u, 2447445414u);
   return vec2(x >> 8u) * kInv2Pow24;
 #endif
+#endif
+}
+
+// A direction uniform on the sphere: the paper's vector itself, or one made from two uniforms.
+vec3 sphereSample(ivec2 px, int i, int perFrame, uint salt) {
+#if RANDOM_MODE == 0
+  return randomVector(px, i, salt).xyz;
+#else
+  return uniformSphere(uniform2D(px, i, perFrame, salt));
 #endif
 }
