@@ -18,11 +18,6 @@ namespace strata::app {
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
-
 // One executor along a camera path, as an interactive viewer would run: resources stay cached,
 // everything the camera reaches re-runs each frame. A frame ends when the GPU is done
 // (glFinish), like VTK's Render + WaitForCompletion.

@@ -1,5 +1,6 @@
 #include "session.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -70,6 +71,11 @@ std::unique_ptr<GpuSession> GpuSession::open() {
   }
   s->gpu_ = std::make_unique<GpuServices>(shaderDirectory(), s->ctx_->info());
   return s;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
 }
 
 Graph withoutOutputs(const Graph& g) {

@@ -36,6 +36,9 @@ class GpuSession {
 // Run settings for a loaded graph: its folder for inputs, `outputDir` for outputs.
 RunSettings runSettingsFor(const Graph& g, uint32_t seed, const std::string& outputDir);
 
+// The middle value (upper middle for an even count); 0 for none. Benchmarks report it.
+double median(std::vector<double> v);
+
 // The graph without its Output nodes: benchmarks measure passes, not file writing.
 Graph withoutOutputs(const Graph& g);
 

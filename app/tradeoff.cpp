@@ -1,12 +1,9 @@
 #include "tradeoff.h"
 
-#include <epoxy/gl.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 
@@ -42,17 +39,6 @@ struct Row {
   double gpuMs = 0, rmse = 0, relMse = 0, bias = 0, stddev = 0;
 };
 
-std::vector<float> readTexture(const gl::Texture& t) {
-  std::vector<float> px(size_t(t.width()) * t.height() * 4);
-  glGetTextureImage(t.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(px.size() * sizeof(float)), px.data());
-  return px;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
-
 void setCounts(Graph& g, const Registry& reg, const std::vector<std::string>& passes, int count) {
   for (const auto& id : passes) {
     NodeSpec* n = g.find(id);
@@ -83,8 +69,7 @@ std::vector<float> render(Executor& ex, const Graph& g, const Subject& s, uint32
   }
   auto img = std::dynamic_pointer_cast<const ImageResource>(ex.output(s.node, s.port));
   if (!img) throw Error("'" + s.node + "." + s.port + "' gave no image");
-  glFinish();
-  return readTexture(*img->texture);
+  return img->texture->readRgba();
 }
 
 // The reference layer for a subject from an EXR strata wrote: the main RGBA for the
@@ -111,14 +96,6 @@ std::vector<float> referenceFromFile(const io::Image& exr, const Subject& s, boo
   }
   throw Error("--reference has no layer for '" + s.node + "." + s.port + "' (looked for " +
               names.back() + ", " + s.port + ", " + s.node + ")");
-}
-
-void writeText(const std::string& path, const std::string& text) {
-  writeFileAtomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw Error("cannot write " + tmp);
-  });
 }
 
 }  // namespace
@@ -195,36 +172,33 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
       const std::string name =
           s.composite ? s.node + " (all passes)"
                       : s.node + "." + s.port + (s.variant.empty() ? "" : " [" + s.variant + "]");
-      std::vector<float> ref;
-      if (!o.reference.empty()) {
-        Graph probe = g;
-        double ms = 0;
-        const auto img = render(ex, probe, s, 1, 1, ms);  // for the size
-        (void)img;
-        auto tex = std::dynamic_pointer_cast<const ImageResource>(ex.output(s.node, s.port));
-        ref = referenceFromFile(refFile, s, s.composite, tex->width(), tex->height());
-      } else {
-        Graph refGraph = g;
-        setCounts(refGraph, reg, s.passes, refCount);
-        // Samplers are all measured against the unbiased one, so the paper's bias shows.
-        if (!s.sets.empty())
-          applySets(refGraph, {s.node,
-                               s.port,
-                               {},
-                               false,
-                               {{"sampler", "importance"}, {"random", "independent"}},
-                               ""});
-        std::fprintf(stderr, "%s%-32s reference: %d samples x %d frames%s", tty ? "\r" : "",
-                     name.c_str(), refCount, o.referenceFrames, tty ? " ..." : "\n");
-        double ms = 0;
-        ref = render(ex, refGraph, s, 9973, o.referenceFrames, ms);
-      }
       {  // untimed: shader compiles, each seed's random vectors, first-use allocations
         Graph warm = g;
         applySets(warm, s);
         setCounts(warm, reg, s.passes, 1);
         double ms = 0;
         for (int k = 0; k < o.seeds; ++k) render(ex, warm, s, uint32_t(1 + k), 1, ms);
+      }
+      std::vector<float> ref;
+      if (!o.reference.empty()) {
+        // The warm-up just rendered the subject: its output gives the size.
+        auto tex = std::dynamic_pointer_cast<const ImageResource>(ex.output(s.node, s.port));
+        ref = referenceFromFile(refFile, s, s.composite, tex->width(), tex->height());
+      } else {
+        Graph refGraph = g;
+        setCounts(refGraph, reg, s.passes, refCount);
+        // Samplers are all measured against an unbiased one, so the paper's bias shows:
+        // importance sampling where the pass offers it, independent random numbers always.
+        if (!s.sets.empty()) {
+          Subject unbiased = s;
+          for (auto& [knob, value] : unbiased.sets)
+            value = knob == "sampler" ? "importance" : "independent";
+          applySets(refGraph, unbiased);
+        }
+        std::fprintf(stderr, "%s%-32s reference: %d samples x %d frames%s", tty ? "\r" : "",
+                     name.c_str(), refCount, o.referenceFrames, tty ? " ..." : "\n");
+        double ms = 0;
+        ref = render(ex, refGraph, s, 9973, o.referenceFrames, ms);
       }
       std::vector<char> hit(ref.size() / 4);
       size_t hits = 0;
@@ -310,8 +284,8 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
                            : "reference " + o.reference) +
       "\n\n";
   const std::string dir = o.outDir;
-  writeText(dir + "/tradeoff.csv", csv);
-  writeText(dir + "/tradeoff.md", header + md);
+  writeTextAtomically(dir + "/tradeoff.csv", csv);
+  writeTextAtomically(dir + "/tradeoff.md", header + md);
   std::printf("%s%s", header.c_str(), md.c_str());
 
   // The plot: gnuplot (Debian's gnuplot-nox), error against time, log–log, a curve per subject.
@@ -327,7 +301,7 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
     gp += std::string(i ? ", " : "") + "'" + dir + "/tradeoff.csv' using (strcol(1) eq '" +
           names[i] + "' ? $3 : 1/0):4 with linespoints title '" + names[i] + "'";
   gp += "\n";
-  writeText(dir + "/tradeoff.gp", gp);
+  writeTextAtomically(dir + "/tradeoff.gp", gp);
   const std::string cmd = "gnuplot '" + dir + "/tradeoff.gp' 2>&1";
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
     std::cerr << "bench --tradeoff: gnuplot is not installed (apt-get install gnuplot-nox; "

@@ -17,13 +17,6 @@ namespace strata::nodes {
 
 namespace {
 
-std::vector<float> readBack(const gl::Texture& t) {
-  std::vector<float> px(size_t(t.width()) * t.height() * 4);
-  glGetTextureImage(t.id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(px.size() * sizeof(float)),
-                    px.data());
-  return px;
-}
-
 std::string sanitize(std::string s) {
   for (char& c : s)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
@@ -103,7 +96,7 @@ class OutputNode : public NodeImpl {
     const ParamView& p = ctx.params();
     auto image = ctx.required<ImageResource>("image");
     const int w = image->width(), h = image->height();
-    const std::vector<float> beauty = readBack(*image->texture);
+    const std::vector<float> beauty = image->texture->readRgba();
 
     io::Image exr;
     exr.width = w;
@@ -145,7 +138,7 @@ class OutputNode : public NodeImpl {
         exr.channels.push_back(name + "." + s);
         exr.floatChannel.push_back(wantFloat);
       }
-      layers.push_back({readBack(*img->texture), suffixes.size(), name, l.type});
+      layers.push_back({img->texture->readRgba(), suffixes.size(), name, l.type});
     }
     const size_t nc = exr.channels.size();
     exr.pixels.resize(size_t(w) * h * nc);

@@ -57,11 +57,7 @@ std::string writeRecovery(const std::string& path, const std::string& graphFile,
     const std::string text = "# strata: unsaved edits of " +
                              (graphFile.empty() ? std::string("a new graph") : graphFile) + "\n" +
                              yaml;
-    writeFileAtomically(path, [&](const std::string& tmp) {
-      std::ofstream out(tmp, std::ios::binary);
-      out << text;
-      if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
-    });
+    writeTextAtomically(path, text);
     return "";
   } catch (const std::exception& e) {
     return e.what();

@@ -1,6 +1,15 @@
 #include "gl/objects.h"
 
+#include <algorithm>
+
 namespace strata::gl {
+
+std::vector<float> Texture::readRgba() const {
+  std::vector<float> px(size_t(w_) * std::max(h_, 1) * std::max(d_, 1) * 4);
+  glGetTextureImage(id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(px.size() * sizeof(float)),
+                    px.data());
+  return px;
+}
 
 static GLuint newTexture(GLenum target) {
   GLuint id = 0;

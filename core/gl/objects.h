@@ -3,6 +3,7 @@
 #include <epoxy/gl.h>
 
 #include <utility>
+#include <vector>
 
 namespace strata::gl {
 
@@ -59,6 +60,8 @@ class Texture {
   int height() const { return h_; }
   int depth() const { return d_; }
   void setFilter(GLenum minMag, GLenum wrap) const;
+  // Level 0 as RGBA floats, row 0 first (waits for the GPU).
+  std::vector<float> readRgba() const;
 
  private:
   Name<TextureDeleter> name_;

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <system_error>
 
 #include "graph/diagnostics.h"
@@ -37,6 +38,15 @@ void writeFileAtomically(const std::string& path,
     fs::remove(tmp, ignored);
     throw;
   }
+}
+
+void writeTextAtomically(const std::string& path, const std::string& text) {
+  writeFileAtomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw Error(path + ": cannot write");
+  });
 }
 
 void requireWritableDirectory(const std::string& dir) {

@@ -11,6 +11,9 @@ namespace strata {
 void writeFileAtomically(const std::string& path,
                          const std::function<void(const std::string&)>& write);
 
+// A whole text file, atomically (graphs, recovery files, reports). Throws Error.
+void writeTextAtomically(const std::string& path, const std::string& text);
+
 // A clear error when `dir` cannot take new files (missing, not a folder, read-only).
 void requireWritableDirectory(const std::string& dir);
 

@@ -484,13 +484,7 @@ std::string saveGraph(const Graph& g, const Registry& reg) {
 }
 
 void saveGraphFile(const Graph& g, const Registry& reg, const std::string& path) {
-  const std::string text = saveGraph(g, reg);
-  writeFileAtomically(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw Error(path + ": cannot write graph file");
-  });
+  writeTextAtomically(path, saveGraph(g, reg));
 }
 
 std::string parseValueText(const std::string& text, const ParamDecl& decl, Value& out) {

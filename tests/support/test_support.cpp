@@ -32,9 +32,7 @@ Pixels readTexture(const gl::Texture& t) {
   Pixels p;
   p.width = t.width();
   p.height = t.height();
-  p.rgba.resize(size_t(p.width) * p.height * 4);
-  glGetTextureImage(t.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(p.rgba.size() * sizeof(float)),
-                    p.rgba.data());
+  p.rgba = t.readRgba();
   return p;
 }
 
