@@ -51,11 +51,7 @@ void main() {
   // The paper: uniform sphere directions folded to the hemisphere (eq. 6), focused on the lobe
   // (eqs. 7–10) and weighted by it.
   for (int i = 0; i < uDiffuseSamples; ++i) {
-#if RANDOM_MODE == 0
-    vec3 s = randomVector(px, i, kSaltDiffuse).xyz;
-#else
-    vec3 s = uniformSphere(uniform2D(px, i, uDiffuseSamples, kSaltDiffuse));
-#endif
+    vec3 s = sphereSample(px, i, uDiffuseSamples, kSaltDiffuse);
     vec3 d = foldToHemisphere(s, n);
     diffuse += environment(d) * max(dot(n, d), 0.0);
   }
@@ -64,11 +60,7 @@ void main() {
   vec3 weighted = vec3(0.0);
   float weightSum = 0.0;
   for (int i = 0; i < uSpecularSamples; ++i) {
-#if RANDOM_MODE == 0
-    vec3 s = randomVector(px, i, kSaltSpecular).xyz;
-#else
-    vec3 s = uniformSphere(uniform2D(px, i, uSpecularSamples, kSaltSpecular));
-#endif
+    vec3 s = sphereSample(px, i, uSpecularSamples, kSaltSpecular);
     vec3 rH = foldToHemisphere(s, r);
     vec3 w = focusDirection(rH, r, uAlpha[k]);
     float lobe = lobeWeight(dot(r, w), uShininess[k]);

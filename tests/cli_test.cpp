@@ -1,6 +1,7 @@
 // The strata command as a user meets it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +21,49 @@ std::string sphereGraph(const std::string& name) {
                                     "hit.depth", 4, 4);
   y.replace(y.find("path: o.exr"), 11, "path: " + name + ".exr, png: " + name + ".png");
   return y;
+}
+
+struct TradeoffRow {
+  double samples = 0, gpuMs = 0, rmse = 0, relMse = 0, bias = 0, stddev = 0;
+};
+
+// bench --tradeoff's CSV by subject, in file order; a malformed, non-finite or zero-error row
+// fails the test. The header line goes to `header`.
+std::map<std::string, std::vector<TradeoffRow>> readTradeoff(const std::string& path,
+                                                             std::string& header) {
+  std::map<std::string, std::vector<TradeoffRow>> rows;
+  std::ifstream csv(path);
+  std::getline(csv, header);
+  std::string line;
+  while (std::getline(csv, line)) {
+    std::stringstream ss(line);
+    std::string subject, v;
+    std::getline(ss, subject, ',');
+    std::vector<double> x;
+    while (std::getline(ss, v, ',')) x.push_back(std::stod(v));
+    if (x.size() != 6 ||
+        !std::all_of(x.begin(), x.end(), [](double e) { return std::isfinite(e); }) ||
+        !(x[2] > 0)) {
+      ADD_FAILURE() << "bad row: " << line;
+      continue;
+    }
+    rows[subject].push_back({x[0], x[1], x[2], x[3], x[4], x[5]});
+  }
+  return rows;
+}
+
+// The least-squares slope of log RMSE against log samples.
+double logLogSlope(const std::vector<TradeoffRow>& rows) {
+  double mx = 0, my = 0;
+  for (const auto& r : rows)
+    mx += std::log(r.samples) / rows.size(), my += std::log(r.rmse) / rows.size();
+  double sxy = 0, sxx = 0;
+  for (const auto& r : rows) {
+    const double x = std::log(r.samples) - mx, y = std::log(r.rmse) - my;
+    sxy += x * y;
+    sxx += x * x;
+  }
+  return sxy / sxx;
 }
 
 }  // namespace
@@ -186,33 +230,14 @@ TEST(Cli, TradeoffSweepsEveryStochasticPassAndConvergesAtTheMonteCarloRate) {
     EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("t/") + f))) << f << "\n" << out;
   // Per subject: log RMSE against log samples has slope −1/2 (independent samples), and the
   // error separates into a small bias and the variance that carries it.
-  std::ifstream csv(dir.file("t/tradeoff.csv"));
-  std::string line;
-  std::getline(csv, line);
-  EXPECT_EQ(line, "subject,samples,gpu_ms,rmse,rel_mse,bias,stddev");
-  std::map<std::string, std::vector<std::pair<double, double>>> points;
-  std::map<std::string, double> lastBias, lastStd;
-  while (std::getline(csv, line)) {
-    std::stringstream ss(line);
-    std::string subject, v;
-    std::getline(ss, subject, ',');
-    std::vector<double> x;
-    while (std::getline(ss, v, ',')) x.push_back(std::stod(v));
-    ASSERT_EQ(x.size(), 6u) << line;
-    for (double e : x) ASSERT_TRUE(std::isfinite(e)) << line;
-    points[subject].push_back({std::log(x[0]), std::log(x[2])});
-    lastBias[subject] = x[4];
-    lastStd[subject] = x[5];
-  }
-  EXPECT_EQ(points.size(), 4u) << out;  // diffuse, specular, ao, and the composite of all
-  for (const auto& [subject, p] : points) {
-    ASSERT_EQ(p.size(), 6u) << subject;  // 1, 2, 4, 8, 16, 32
-    double mx = 0, my = 0;
-    for (auto [x, y] : p) mx += x / p.size(), my += y / p.size();
-    double sxy = 0, sxx = 0;
-    for (auto [x, y] : p) sxy += (x - mx) * (y - my), sxx += (x - mx) * (x - mx);
-    EXPECT_NEAR(sxy / sxx, -0.5, 0.12) << subject;
-    EXPECT_LT(lastBias[subject], lastStd[subject]) << subject;
+  std::string header;
+  const auto rows = readTradeoff(dir.file("t/tradeoff.csv"), header);
+  EXPECT_EQ(header, "subject,samples,gpu_ms,rmse,rel_mse,bias,stddev");
+  EXPECT_EQ(rows.size(), 4u) << out;  // diffuse, specular, ao, and the composite of all
+  for (const auto& [subject, r] : rows) {
+    ASSERT_EQ(r.size(), 6u) << subject;  // 1, 2, 4, 8, 16, 32
+    EXPECT_NEAR(logLogSlope(r), -0.5, 0.12) << subject;
+    EXPECT_LT(r.back().bias, r.back().stddev) << subject;
   }
 }
 
@@ -241,27 +266,9 @@ TEST(Cli, TradeoffOfTheScatteringPassesConvergesAtTheMonteCarloRate) {
                       &out),
       0)
       << out;
-  std::ifstream csv(dir.file("s/tradeoff.csv"));
-  std::string line;
-  std::getline(csv, line);
-  std::map<std::string, std::vector<std::pair<double, double>>> points;
-  while (std::getline(csv, line)) {
-    std::stringstream ss(line);
-    std::string subject, v;
-    std::getline(ss, subject, ',');
-    std::vector<double> x;
-    while (std::getline(ss, v, ',')) x.push_back(std::stod(v));
-    ASSERT_EQ(x.size(), 6u) << line;
-    for (double e : x) ASSERT_TRUE(std::isfinite(e)) << line;
-    ASSERT_GT(x[2], 0) << line;
-    points[subject].push_back({std::log(x[0]), std::log(x[2])});
-  }
-  EXPECT_EQ(points.size(), 7u) << out;  // 3 passes × (layer, attenuation) + the composite
-  for (const auto& [subject, p] : points) {
-    double mx = 0, my = 0;
-    for (auto [x, y] : p) mx += x / p.size(), my += y / p.size();
-    double sxy = 0, sxx = 0;
-    for (auto [x, y] : p) sxy += (x - mx) * (y - my), sxx += (x - mx) * (x - mx);
-    EXPECT_NEAR(sxy / sxx, -0.5, 0.15) << subject << "\n" << out;
-  }
+  std::string header;
+  const auto rows = readTradeoff(dir.file("s/tradeoff.csv"), header);
+  EXPECT_EQ(rows.size(), 7u) << out;  // 3 passes × (layer, attenuation) + the composite
+  for (const auto& [subject, r] : rows)
+    EXPECT_NEAR(logLogSlope(r), -0.5, 0.15) << subject << "\n" << out;
 }

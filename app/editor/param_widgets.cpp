@@ -106,6 +106,7 @@ std::string toYaml(const Value& v) {
 ParamEdit paramWidget(const ParamDecl& d, const Value& current, bool isWritten,
                       const std::string& mark) {
   ParamEdit edit;
+  bool ownMarks = false;  // the widget marked itself and gave its own tooltip
   ImGui::PushID(mark.c_str());
   const char* label = d.name.c_str();
   switch (d.type) {
@@ -159,6 +160,7 @@ ParamEdit paramWidget(const ParamDecl& d, const Value& current, bool isWritten,
         ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
         ImGui::TextUnformatted(label);
       }
+      ownMarks = true;
       break;
     }
     case ParamType::Vec3: {
@@ -187,15 +189,7 @@ ParamEdit paramWidget(const ParamDecl& d, const Value& current, bool isWritten,
         if (ImGui::SmallButton("rgb")) edit = {ParamEdit::Set, list({x, x, x}), true};
         ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
         ImGui::TextUnformatted(label);
-        ImGui::PopID();
-        if (isWritten) {
-          ImGui::SameLine();
-          ImGui::PushID((mark + ".reset").c_str());
-          if (ImGui::SmallButton("x")) edit = {ParamEdit::Reset, "", true};
-          if (ImGui::IsItemHovered()) ImGui::SetTooltip("back to the default");
-          ImGui::PopID();
-        }
-        return edit;
+        ownMarks = true;
       }
       break;
     }
@@ -236,14 +230,8 @@ ParamEdit paramWidget(const ParamDecl& d, const Value& current, bool isWritten,
       if (changed)
         edit = {ParamEdit::Set, v.size() == 1 && wasScalar ? yamlNumber(v[0]) : list(v),
                 edit.released};
-      ImGui::PopID();
-      if (isWritten) {
-        ImGui::SameLine();
-        ImGui::PushID((mark + ".reset").c_str());
-        if (ImGui::SmallButton("x")) edit = {ParamEdit::Reset, "", true};
-        ImGui::PopID();
-      }
-      return edit;
+      ownMarks = true;
+      break;
     }
     case ParamType::TupleList: {
       // Points like [[x, a], ...] are edited as text: the checks say what is wrong.
@@ -253,7 +241,7 @@ ParamEdit paramWidget(const ParamDecl& d, const Value& current, bool isWritten,
       break;
     }
   }
-  if (d.type != ParamType::String && d.type != ParamType::Path) {
+  if (!ownMarks) {
     tooltip(d);
     marks().markLastItem(mark);
     if (ImGui::IsItemDeactivatedAfterEdit()) edit.released = true;

@@ -54,16 +54,20 @@ std::string Viewport::cameraFor(EditorContext& ctx, const std::string& node) con
 }
 
 void Viewport::refresh(EditorContext& ctx) {
-  hasImage_ = false;
-  description_.clear();
   std::string node, port;
   PortType type{};
-  if (!resolveView(ctx, node, port, type)) {
+  const bool resolved = resolveView(ctx, node, port, type);
+  auto r = resolved ? ctx.live.output(node, port) : nullptr;
+  if (r && hasImage_ && shown_.lock() == r && shownType_ == type && shownExposure_ == exposure)
+    return;
+  hasImage_ = false;
+  description_.clear();
+  shown_.reset();
+  if (!resolved) {
     description_ = ctx.viewNode.empty() ? "select a node to see its output"
                                         : "'" + ctx.viewNode + "' has nothing to show";
     return;
   }
-  auto r = ctx.live.output(node, port);
   if (!r) {
     const NodeStatus* st = ctx.live.status(node);
     description_ = st && !st->error.empty()       ? node + " failed: " + st->error
@@ -73,6 +77,9 @@ void Viewport::refresh(EditorContext& ctx) {
   }
   try {
     hasImage_ = display_.update(*r, type, exposure, description_);
+    shown_ = r;
+    shownType_ = type;
+    shownExposure_ = exposure;
   } catch (const std::exception& e) {
     description_ = e.what();
   }

@@ -25,6 +25,11 @@ class Viewport {
   bool resolveView(EditorContext& ctx, std::string& node, std::string& port, PortType& type) const;
 
   DisplayPass display_;
+  // What the display texture shows now, so an unchanged view costs no pass per UI frame. Weak:
+  // holding the result would keep the executor from reusing its textures.
+  std::weak_ptr<const Resource> shown_;
+  PortType shownType_{};
+  float shownExposure_ = 0;
   bool hasImage_ = false;
   std::string description_;
   bool orbiting_ = false;
