@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 #include "exec/executor.h"
-#include "graph/atomic_file.h"
+#include "base/atomic_file.h"
 #include "graph/compiler.h"
 #include "io/image_io.h"
 #include "nodes.h"

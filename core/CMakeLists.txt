@@ -1,8 +1,9 @@
 # strata_core: graph model, compiler, executor, GL, sampling math, raw volumes. No format libraries.
 add_library(strata_core STATIC
+  base/atomic_file.cpp
   graph/diagnostics.cpp graph/value.cpp graph/node_decl.cpp graph/graph.cpp
   graph/param_view.cpp graph/registry.cpp graph/graph_yaml.cpp graph/compiler.cpp
-  graph/atomic_file.cpp graph/graph_editor.cpp
+  graph/graph_editor.cpp
   gl/context.cpp gl/objects.cpp gl/shader_library.cpp
   exec/gpu_services.cpp exec/node_impl.cpp exec/executor.cpp exec/accumulator.cpp
   sampling/paper_sampling.cpp

@@ -8,7 +8,7 @@
 
 #include "decl_helpers.h"
 #include "exec/node_impl.h"
-#include "graph/atomic_file.h"
+#include "base/atomic_file.h"
 #include "graph/diagnostics.h"
 #include "io/image_io.h"
 #include "nodes.h"

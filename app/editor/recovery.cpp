@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "graph/atomic_file.h"
+#include "base/atomic_file.h"
 
 namespace fs = std::filesystem;
 

@@ -30,7 +30,7 @@ std::string ExecContext::resolveOutputPath(const std::string& p) const {
 
 void ExecContext::fail(const std::string& message) const {
   Diagnostic d{spec_.loc, spec_.id, message};
-  throw Error(d);
+  throw Error(d.format());
 }
 
 }  // namespace strata

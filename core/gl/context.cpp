@@ -8,7 +8,7 @@
 #include <cstring>
 #include <vector>
 
-#include "graph/diagnostics.h"
+#include "base/error.h"
 
 namespace strata::gl {
 

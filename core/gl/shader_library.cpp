@@ -8,7 +8,7 @@
 #include <regex>
 #include <sstream>
 
-#include "graph/diagnostics.h"
+#include "base/error.h"
 
 namespace strata::gl {
 

@@ -1,9 +1,10 @@
 #pragma once
 // Errors that carry their context: file, line, column and node id, so a user can find the
 // offending line without reading code.
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "base/error.h"
 
 namespace strata {
 
@@ -30,13 +31,6 @@ class Diagnostics {
 
  private:
   std::vector<Diagnostic> items_;
-};
-
-// Thrown where a problem cannot be collected (I/O, GL); the message already has its context.
-class Error : public std::runtime_error {
- public:
-  explicit Error(const std::string& what) : std::runtime_error(what) {}
-  explicit Error(const Diagnostic& d) : std::runtime_error(d.format()) {}
 };
 
 // "did you mean" support: the closest candidate within a small edit distance, or "".

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "graph/atomic_file.h"
+#include "base/atomic_file.h"
 #include "graph/graph_editor.h"
 
 namespace strata {

@@ -1,5 +1,5 @@
 // The lean build has no OpenImageIO.
-#include "graph/diagnostics.h"
+#include "base/error.h"
 #include "io/image_io.h"
 
 namespace strata::io {

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "graph/atomic_file.h"
-#include "graph/diagnostics.h"
+#include "base/atomic_file.h"
+#include "base/error.h"
 #include "io/image_io.h"
 
 namespace strata::io {

@@ -1,5 +1,5 @@
 // The lean build has no ITK: raw volumes only.
-#include "graph/diagnostics.h"
+#include "base/error.h"
 #include "io/volume_io.h"
 
 namespace strata::io {

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "graph/diagnostics.h"
+#include "base/error.h"
 #include "io/volume_io.h"
 
 namespace strata::io {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <limits>
 
-#include "graph/diagnostics.h"
+#include "base/error.h"
 #include "io/volume_io.h"
 
 namespace strata::io {
