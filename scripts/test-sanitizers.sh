@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer (any finding
 # aborts the test that hit it, so it fails). The GL tests run too, on llvmpipe. The editor is
-# left out: its tests need an X server and ImGui/GLFW/X leak by design at exit.
+# left out: its tests need an X server and ImGui/GLFW/X leak by design at exit. Tests labelled
+# release_only (long statistical runs, a real Slurm cluster) run in the Release suite alone.
 # Usage: bash scripts/test-sanitizers.sh [ctest arguments]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,4 +15,4 @@ export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppress
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd build-sanitize
 echo "sanitizers (ASan + UBSan):"
-ctest --output-on-failure -j2 "$@"
+ctest --output-on-failure -j2 -LE release_only "$@"
