@@ -149,3 +149,97 @@ TEST(GraphEditor, GroupsAreOneUndoStepAndFreshIdsAreFree) {
   EXPECT_EQ(e.addNode("Camera", "camera"), "");
   EXPECT_EQ(e.freshId("Camera"), "camera2");
 }
+
+namespace {
+
+// A stack where one node (sss) feeds two layers, and beauty.specular one.
+Graph layered() {
+  Diagnostics d;
+  Graph g = parseGraph(
+      "strata: 1\nname: l\nnodes:\n"
+      "  vol: {type: Volume, procedural: sphere}\n"
+      "  cam: {type: Camera}\n"
+      "  sky: {type: Environment, kind: uniform}\n"
+      "  tf: {type: TransferFunction}\n"
+      "  surf: {type: Surfaces, iso: [0.3, 0.6]}\n"
+      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+      "  beauty: {type: IsoBeauty, hit: hit, environment: sky}\n"
+      "  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf}\n"
+      "  comp: {type: Composite, layers: [beauty.diffuse, {input: beauty.specular, gain: 0.5}, "
+      "sss, {input: sss.attenuation, mode: multiply}]}\n"
+      "  out: {type: Output, image: comp, path: o.exr}\n",
+      "l.yaml", builtinRegistry(), d);
+  EXPECT_TRUE(d.ok()) << d.str();
+  return g;
+}
+
+const Value* attr(const Graph& g, int layer, const std::string& name) {
+  for (const auto& a : g.find("comp")->input("layers")->links[layer].attrs)
+    if (a.name == name) return &a.value;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(GraphEditor, SetByNameReachesLinkAttributesEveryWay) {
+  GraphEditor e(layered(), builtinRegistry());
+  EXPECT_EQ(e.setByName("comp.layers.1.gain", "0"), "");  // the editor's script naming
+  EXPECT_EQ(*attr(e.graph(), 1, "gain"), Value(0.0));
+  EXPECT_EQ(e.setByName("comp.layers[0].gain", "2"), "");
+  EXPECT_EQ(*attr(e.graph(), 0, "gain"), Value(2.0));
+  EXPECT_EQ(e.setByName("comp.layers[beauty.specular].gain", "[1, 0.5, 0.5]"), "");
+  EXPECT_EQ(*attr(e.graph(), 1, "gain"), Value(std::vector<double>{1, 0.5, 0.5}));
+  // `sss` written bare is sss.scatter, its first output: both spellings find layer 2.
+  EXPECT_EQ(e.setByName("comp.layers[sss.scatter].enabled", "false"), "");
+  EXPECT_EQ(*attr(e.graph(), 2, "enabled"), Value(false));
+  EXPECT_EQ(e.setByName("comp.layers[sss.attenuation].mode", "add"), "");
+  EXPECT_EQ(*attr(e.graph(), 3, "mode"), Value(std::string("add")));
+  EXPECT_EQ(e.setByName("comp.layers[beauty.diffuse].color", "[1, 0.9, 0.8]"), "");
+  EXPECT_EQ(*attr(e.graph(), 0, "color"), Value(std::vector<double>{1, 0.9, 0.8}));
+  EXPECT_EQ(e.setByName("cam.azimuth", "30"), "");  // plain parameters still work
+  EXPECT_EQ(e.graph().find("cam")->param("azimuth")->value, Value(30.0));
+  // Each is one undoable command.
+  for (int i = 0; i < 7; ++i) EXPECT_TRUE(e.undo());
+  EXPECT_EQ(saveGraph(e.graph(), builtinRegistry()), saveGraph(layered(), builtinRegistry()));
+}
+
+TEST(GraphEditor, SetByNameSaysWhichLinkWhenItIsNotOne) {
+  GraphEditor e(layered(), builtinRegistry());
+  const std::string before = saveGraph(e.graph(), builtinRegistry());
+  // sss feeds two layers: the error lists both, with the names that pick each.
+  const std::string twice = e.setByName("comp.layers[sss].gain", "2");
+  EXPECT_NE(twice.find("'sss' feeds 2 links of comp.layers: 2 (sss.scatter), 3 (sss.attenuation)"),
+            std::string::npos)
+      << twice;
+  EXPECT_NE(twice.find("comp.layers[sss.scatter]"), std::string::npos) << twice;
+  const std::string nowhere = e.setByName("comp.layers[ao].gain", "2");
+  EXPECT_NE(nowhere.find("no link of comp.layers comes from 'ao'"), std::string::npos) << nowhere;
+  EXPECT_NE(nowhere.find("0 (beauty.diffuse), 1 (beauty.specular)"), std::string::npos) << nowhere;
+  EXPECT_NE(e.setByName("comp.layers.4.gain", "1").find("has no link 4"), std::string::npos);
+  EXPECT_NE(e.setByName("comp.layers.1.gian", "1").find("did you mean 'gain'"), std::string::npos);
+  EXPECT_NE(e.setByName("comp.layers.1.gain", "-1").find("out of range"), std::string::npos);
+  EXPECT_NE(e.setByName("comp.layers.1.mode", "screen").find("no choice 'screen'"),
+            std::string::npos);
+  EXPECT_NE(e.setByName("comp.layers=1", "1").find("no parameter"), std::string::npos);
+  EXPECT_NE(e.setByName("comp.layers", "1").find("is a list of links, not a parameter"),
+            std::string::npos);
+  EXPECT_NE(e.setByName("comp.layrs.1.gain", "1").find("did you mean 'layers'"), std::string::npos);
+  EXPECT_NE(e.setByName("hit.volume.0.gain", "1").find("single input"), std::string::npos);
+  EXPECT_NE(e.setByName("comp.layers.beauty.gain", "1").find("comp.layers[beauty"),
+            std::string::npos);
+  EXPECT_NE(e.setByName("comp.layers[1.gain", "1").find("missing ']'"), std::string::npos);
+  EXPECT_NE(e.setByName("cmp.layers.1.gain", "1").find("did you mean 'comp'"), std::string::npos);
+  EXPECT_EQ(saveGraph(e.graph(), builtinRegistry()), before);
+  EXPECT_FALSE(e.canUndo());
+}
+
+TEST(GraphEditor, SetOverridesReachLayersThroughTheCommandLineParser) {
+  Graph g = layered();
+  EXPECT_EQ(applyOverride(g, builtinRegistry(), "comp.layers.1.gain=0"), "");
+  EXPECT_EQ(*attr(g, 1, "gain"), Value(0.0));
+  EXPECT_EQ(applyOverride(g, builtinRegistry(), "comp.layers[beauty.specular].gain=[1,0.5,0.5]"),
+            "");
+  EXPECT_EQ(*attr(g, 1, "gain"), Value(std::vector<double>{1, 0.5, 0.5}));
+  const std::string e = applyOverride(g, builtinRegistry(), "comp.layers[sss].gain=2");
+  EXPECT_EQ(e.rfind("--set comp.layers[sss].gain: 'sss' feeds 2 links", 0), 0u) << e;
+}

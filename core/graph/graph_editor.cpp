@@ -263,6 +263,123 @@ std::string GraphEditor::moveLink(const std::string& node, const std::string& in
   return commit(std::move(next), "");
 }
 
+namespace {
+
+bool allDigits(const std::string& s) {
+  return !s.empty() && s.size() < 10 &&
+         std::all_of(s.begin(), s.end(), [](char c) { return std::isdigit((unsigned char)c); });
+}
+
+}  // namespace
+
+std::string GraphEditor::resolveLink(const std::string& node, const std::string& input,
+                                     const std::string& selector, int& index) const {
+  std::string err;
+  const NodeDecl* d = declOf(node, err);
+  if (!d) return err;
+  const InputDecl* in = d->input(input);
+  if (!in) return d->type + " has no input '" + input + "'" + suggestion(input, names(d->inputs));
+  if (!in->multi) {
+    std::vector<std::string> lists;
+    for (const auto& i : d->inputs)
+      if (i.multi) lists.push_back(i.name);
+    return "'" + input + "' is a single input; only the links of a list input have attributes" +
+           (lists.empty() ? std::string(" (" + d->type + " has none)") : suggestion(input, lists));
+  }
+  const InputSpec* spec = graph_.find(node)->input(input);
+  const std::vector<Connection> none;
+  const auto& links = spec ? spec->links : none;
+  // A bare `node` link means the source's first output: name it, so users see the port to write.
+  auto source = [&](const Connection& c) {
+    if (!c.from.port.empty()) return c.from.node + "." + c.from.port;
+    const NodeSpec* src = graph_.find(c.from.node);
+    const NodeDecl* sd = src ? reg_->find(src->type) : nullptr;
+    return sd && !sd->outputs.empty() ? c.from.node + "." + sd->outputs[0].name : c.from.node;
+  };
+  auto listing = [&](const std::vector<int>& which) {
+    std::string s;
+    for (int i : which)
+      s += (s.empty() ? "" : ", ") + std::to_string(i) + " (" + source(links[i]) + ")";
+    return s.empty() ? std::string("none") : s;
+  };
+  std::vector<int> all(links.size());
+  for (size_t i = 0; i < links.size(); ++i) all[i] = int(i);
+  const std::string where = node + "." + input;
+  if (allDigits(selector)) {
+    index = std::stoi(selector);
+    if (index >= int(links.size()))
+      return where + " has no link " + selector + "; its links: " + listing(all);
+    return "";
+  }
+  const auto ref = LinkRef::parse(selector);
+  if (!ref) return "'" + selector + "' is neither a link index nor a source (node or node.port)";
+  std::vector<int> hits;
+  for (int i : all) {
+    const std::string s = source(links[i]);
+    if (links[i].from.node == ref->node && (ref->port.empty() || s == ref->node + "." + ref->port))
+      hits.push_back(i);
+  }
+  if (hits.size() == 1) {
+    index = hits[0];
+    return "";
+  }
+  if (hits.empty())
+    return "no link of " + where + " comes from '" + selector + "'; its links: " + listing(all);
+  return "'" + selector + "' feeds " + std::to_string(hits.size()) + " links of " + where + ": " +
+         listing(hits) + "; name one by index (" + where + "." + std::to_string(hits[0]) +
+         ") or by port (" + where + "[" + source(links[hits[0]]) + "])";
+}
+
+std::string GraphEditor::setByName(const std::string& target, const std::string& text) {
+  const std::string form = "write node.param, node.input.N.attr or node.input[source].attr";
+  const size_t cut = target.find_first_of(".[");
+  if (cut == std::string::npos || cut == 0 || target[cut] == '[')
+    return "'" + target + "' names no parameter: " + form;
+  const std::string node = target.substr(0, cut);
+  const std::string rest = target.substr(cut + 1);
+  const size_t cut2 = rest.find_first_of(".[");
+  if (cut2 == std::string::npos) {
+    std::string err;
+    const NodeDecl* d = declOf(node, err);
+    if (!d) return err;
+    if (!d->param(rest))
+      if (const InputDecl* in = d->input(rest)) {
+        if (!in->multi) return "'" + rest + "' is an input (a link), not a parameter";
+        std::string attrs;
+        for (const auto& p : in->linkParams) attrs += (attrs.empty() ? "" : ", ") + p.name;
+        return "'" + rest +
+               "' is a list of links, not a parameter: set one link's attribute, e.g. " + node +
+               "." + rest + ".0." + (in->linkParams.empty() ? "attr" : in->linkParams[0].name) +
+               " (attributes: " + attrs + ")";
+      }
+    return setParam(node, rest, text);
+  }
+  const std::string input = rest.substr(0, cut2);
+  std::string selector, attr;
+  if (rest[cut2] == '.') {
+    const std::string tail = rest.substr(cut2 + 1);
+    const size_t dot = tail.find('.');
+    if (dot == std::string::npos) return "'" + target + "': " + form;
+    selector = tail.substr(0, dot);
+    attr = tail.substr(dot + 1);
+    if (!allDigits(selector))
+      return "'" + target + "': '" + selector +
+             "' is not a link index; to pick a link by its source write " + node + "." + input +
+             "[" + selector + "...].attr";
+  } else {
+    const size_t close = rest.find(']', cut2);
+    if (close == std::string::npos) return "'" + target + "': missing ']'";
+    selector = rest.substr(cut2 + 1, close - cut2 - 1);
+    if (close + 1 >= rest.size() || rest[close + 1] != '.') return "'" + target + "': " + form;
+    attr = rest.substr(close + 2);
+  }
+  if (attr.empty() || attr.find_first_of(".[]") != std::string::npos)
+    return "'" + target + "': " + form;
+  int index = 0;
+  if (auto e = resolveLink(node, input, selector, index); !e.empty()) return e;
+  return setLinkAttr(node, input, index, attr, text);
+}
+
 std::string GraphEditor::moveNode(const std::string& id, std::array<double, 2> xy) {
   if (!graph_.find(id)) return "no node '" + id + "'" + suggestion(id, ids(graph_));
   Graph next = graph_;

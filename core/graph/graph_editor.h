@@ -37,6 +37,11 @@ class GraphEditor {
   std::string resetLinkAttr(const std::string& node, const std::string& input, int index,
                             const std::string& attr);  // back to the declared default
   std::string moveLink(const std::string& node, const std::string& input, int from, int to);
+  // What `--set` and jobs files change, named as text: `node.param`, or an attribute of one link
+  // of a list input (a Composite's layer) as `node.input.N.attr` (the editor's script targets),
+  // `node.input[N].attr`, or by the link's source, `node.input[src.port].attr` or
+  // `node.input[src].attr` (when `src` feeds several links, the error lists them).
+  std::string setByName(const std::string& target, const std::string& yamlValue);
   std::string moveNode(const std::string& id, std::array<double, 2> xy);
 
   // An id for a new node of `type` that no node has yet: "ambientocclusion", "...2", ...
@@ -72,6 +77,9 @@ class GraphEditor {
   };
   std::string commit(Graph next, const std::string& mergeKey);
   const NodeDecl* declOf(const std::string& id, std::string& error) const;
+  // The link `selector` (an index or a source `node[.port]`) picks on node.input, or an error.
+  std::string resolveLink(const std::string& node, const std::string& input,
+                          const std::string& selector, int& index) const;
 
   Graph graph_;
   const Registry* reg_;

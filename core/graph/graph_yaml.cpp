@@ -499,15 +499,14 @@ std::string parseValueText(const std::string& text, const ParamDecl& decl, Value
 
 std::string applyOverride(Graph& g, const Registry& reg, const std::string& assignment) {
   const auto eq = assignment.find('=');
-  const auto dot = assignment.find('.');
+  const auto dot = assignment.find_first_of(".[");
   if (eq == std::string::npos || dot == std::string::npos || dot > eq)
     return "--set expects node.param=value, got '" + assignment + "'";
-  const std::string id = assignment.substr(0, dot);
-  const std::string name = assignment.substr(dot + 1, eq - dot - 1);
+  const std::string target = assignment.substr(0, eq);
   GraphEditor editor(std::move(g), reg);
-  const std::string e = editor.setParam(id, name, assignment.substr(eq + 1));
+  const std::string e = editor.setByName(target, assignment.substr(eq + 1));
   g = editor.graph();
-  return e.empty() ? "" : "--set " + id + "." + name + ": " + e;
+  return e.empty() ? "" : "--set " + target + ": " + e;
 }
 
 }  // namespace strata
