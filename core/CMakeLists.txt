@@ -12,6 +12,13 @@ target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_core PUBLIC PkgConfig::EPOXY yaml-cpp glm::glm ZLIB::ZLIB)
 target_compile_definitions(strata_core PUBLIC STRATA_SHADER_DIR="${STRATA_SHADER_DIR}")
 
+# strata_batch: jobs files, items, shards, manifests, resume. No GL: unit-tested like the compiler.
+# The jobs-file parser is its own translation unit, a pure function of the text (fuzzable alone).
+add_library(strata_batch STATIC
+  batch/jobs_file.cpp batch/items.cpp batch/plan.cpp batch/content_hash.cpp batch/manifest.cpp
+  batch/resume.cpp batch/stale_temps.cpp)
+target_link_libraries(strata_batch PUBLIC strata_core)
+
 # strata_io: the format libraries, each optional so the lean build stays possible.
 add_library(strata_io STATIC)
 target_link_libraries(strata_io PUBLIC strata_core)

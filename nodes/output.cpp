@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <set>
 
+#include "base/atomic_file.h"
 #include "decl_helpers.h"
 #include "exec/node_impl.h"
-#include "base/atomic_file.h"
 #include "graph/diagnostics.h"
 #include "io/image_io.h"
 #include "nodes.h"
@@ -90,6 +90,11 @@ io::Image toPng(const std::vector<float>& px, int w, int h, float scale, PortTyp
   return png;
 }
 
+std::string layerPng(const std::string& png, const std::string& layer) {
+  const std::filesystem::path base(png);
+  return (base.parent_path() / (base.stem().string() + "." + layer + ".png")).string();
+}
+
 class OutputNode : public NodeImpl {
  public:
   void execute(ExecContext& ctx) override {
@@ -110,19 +115,11 @@ class OutputNode : public NodeImpl {
       PortType type;
     };
     std::vector<Layer> layers;
-    // Port names make the friendliest layer names ("diffuse", "ao"); where two links would
-    // share one, both take node_port instead.
-    std::vector<std::string> names;
+    std::vector<LayerSource> sources;
     for (const auto& l : ctx.inputs("layers"))
-      names.push_back(l.attrs.isSet("name") ? l.attrs.text("name")
-                                            : defaultLayerName(l.type, l.sourceNode, l.sourcePort));
-    for (size_t i = 0; i < names.size(); ++i) {
-      const auto& l = ctx.inputs("layers")[i];
-      if (l.attrs.isSet("name")) continue;
-      if (std::count(names.begin(), names.end(), names[i]) > 1 || names[i] == "R" ||
-          names[i] == "A")
-        names[i] = sanitize(l.sourceNode + "_" + l.sourcePort);
-    }
+      sources.push_back(
+          {l.attrs.isSet("name") ? l.attrs.text("name") : "", l.type, l.sourceNode, l.sourcePort});
+    const std::vector<std::string> names = layerNames(sources);
     size_t index = 0;
     for (const auto& l : ctx.inputs("layers")) {
       const std::string name = names[index++];
@@ -173,10 +170,8 @@ class OutputNode : public NodeImpl {
       io::writeImage(targets.back(), toPng(beauty, w, h, scale, PortType::Color));
       ctx.reportFile(targets.back());
       if (layerPngs) {
-        const std::filesystem::path base(targets.back());
         for (const auto& l : layers) {
-          const std::string path =
-              (base.parent_path() / (base.stem().string() + "." + l.name + ".png")).string();
+          const std::string path = layerPng(targets.back(), l.name);
           io::writeImage(path, toPng(l.px, w, h, scale, l.type));
           ctx.reportFile(path);
         }
@@ -207,6 +202,47 @@ void check(const NodeSpec& n, const ParamView& p, Diagnostics& diags) {
 }
 
 }  // namespace
+
+// The EXR layer name of each link: its `name`, else the port ("diffuse", "ao"); where two
+// links would share one, both take node_port instead.
+std::vector<std::string> layerNames(const std::vector<LayerSource>& links) {
+  std::vector<std::string> names;
+  for (const auto& l : links)
+    names.push_back(!l.name.empty() ? l.name : defaultLayerName(l.type, l.node, l.port));
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (!links[i].name.empty()) continue;
+    if (std::count(names.begin(), names.end(), names[i]) > 1 || names[i] == "R" || names[i] == "A")
+      names[i] = sanitize(links[i].node + "_" + links[i].port);
+  }
+  return names;
+}
+
+std::vector<std::string> outputFiles(const NodeSpec& out, const Graph& g, const Registry& reg) {
+  const NodeDecl* decl = reg.find(out.type);
+  if (!decl || decl->type != "Output") return {};
+  const ParamView p(decl->params, out.params);
+  std::vector<std::string> files;
+  if (p.isSet("path")) files.push_back(p.text("path"));
+  if (!p.isSet("png")) return files;
+  files.push_back(p.text("png"));
+  if (!p.flag("png_layers")) return files;
+  std::vector<LayerSource> sources;
+  if (const InputSpec* in = out.input("layers"))
+    for (const auto& c : in->links) {
+      const NodeSpec* src = g.find(c.from.node);
+      const NodeDecl* sd = src ? reg.find(src->type) : nullptr;
+      if (!sd || sd->outputs.empty()) continue;
+      const OutputDecl* port = c.from.port.empty() ? &sd->outputs[0] : sd->output(c.from.port);
+      if (!port) continue;
+      std::string name;
+      for (const auto& a : c.attrs)
+        if (a.name == "name") name = std::get<std::string>(a.value);
+      sources.push_back({name, port->type, c.from.node, port->name});
+    }
+  const std::string png = files.back();
+  for (const auto& name : layerNames(sources)) files.push_back(layerPng(png, name));
+  return files;
+}
 
 NodeDecl outputDecl() {
   NodeDecl d;

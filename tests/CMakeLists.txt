@@ -15,6 +15,11 @@ add_executable(test_graph graph_load_test.cpp graph_compile_test.cpp graph_save_
 target_link_libraries(test_graph PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_graph DISCOVERY_MODE PRE_TEST)
 
+# Batch without GL: jobs files, items, shards, manifests, resume.
+add_executable(test_batch batch_jobs_test.cpp batch_manifest_test.cpp)
+target_link_libraries(test_batch PRIVATE strata_batch strata_test_support GTest::gtest_main)
+gtest_discover_tests(test_batch DISCOVERY_MODE PRE_TEST)
+
 # GL tests on whatever EGL gives (llvmpipe here).
 add_executable(test_gl executor_cache_test.cpp first_hit_test.cpp furnace_test.cpp
   composite_test.cpp output_test.cpp shader_library_test.cpp layer_stack_test.cpp

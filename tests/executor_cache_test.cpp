@@ -162,3 +162,50 @@ TEST(ExecutorCache, ReRunningANodeReusesItsTextures) {
   f.exec.run(f.rs);
   EXPECT_EQ(test::gpu().counters().textures, textures);
 }
+
+namespace {
+
+// Runs `frames` ticks towards a frame target, as a batch renders one item; returns beauty's
+// diffuse layer at the end.
+test::Pixels renderItem(Fixture& f, int frames, int& tick) {
+  f.rs.frameTarget = frames;
+  for (int i = 0; i < frames; ++i) {
+    f.rs.frame = tick++;
+    f.rs.writeOutputs = i + 1 == frames;
+    f.exec.run(f.rs);
+  }
+  return test::readBack(*f.exec.output("beauty", "diffuse"));
+}
+
+}  // namespace
+
+TEST(ExecutorCache, FrameTargetKeepsAnEstimateOfExactlyThatManyFrames) {
+  Fixture f(scene());
+  int tick = 0;
+  renderItem(f, 4, tick);
+  EXPECT_EQ(f.exec.frames("beauty"), 4);
+  EXPECT_EQ(f.exec.executions("beauty"), 4);
+  // The next item of a gain sweep: the passes keep their 4 frames, the composite re-runs once.
+  f.g.find("comp")->inputRef("layers").links[1].attrs[0].value = 0.9;
+  f.exec.setGraph(f.g);
+  const int compBefore = f.exec.executions("comp");
+  renderItem(f, 4, tick);
+  EXPECT_EQ(f.exec.executions("beauty"), 4);
+  EXPECT_EQ(f.exec.frames("beauty"), 4);
+  EXPECT_EQ(f.exec.executions("comp"), compBefore + 1);
+  // More frames continue the estimate, fewer start it over; either way the result is what a
+  // fresh render of that many frames gives, bit for bit (an estimate depends on seed and count).
+  const test::Pixels six = renderItem(f, 6, tick);
+  EXPECT_EQ(f.exec.frames("beauty"), 6);
+  EXPECT_EQ(f.exec.executions("beauty"), 6);
+  const test::Pixels two = renderItem(f, 2, tick);
+  EXPECT_EQ(f.exec.frames("beauty"), 2);
+  for (int frames : {6, 2}) {
+    Fixture fresh(scene());
+    fresh.g.find("comp")->inputRef("layers").links[1].attrs[0].value = 0.9;
+    fresh.exec.setGraph(fresh.g);
+    int t = 0;
+    const test::Pixels want = renderItem(fresh, frames, t);
+    EXPECT_EQ((frames == 6 ? six : two).rgba, want.rgba) << frames << " frames";
+  }
+}

@@ -115,8 +115,14 @@ RunReport Executor::run(const RunSettings& settings) {
     }
     const bool sameKey = st.valid && st.key == key;
     const bool stochastic = cn.decl->stochastic;
-    if (!(sameKey && (!stochastic || st.lastFrame == settings.frame))) {
-      const bool accumulate = stochastic && sameKey;
+    const int64_t target = settings.frameTarget;
+    bool keep = sameKey;
+    if (sameKey && stochastic)
+      keep = target > 0
+                 ? st.frames == target || (st.frames < target && st.lastFrame == settings.frame)
+                 : st.lastFrame == settings.frame;
+    if (!keep) {
+      const bool accumulate = stochastic && sameKey && (target == 0 || st.frames < target);
       std::map<std::string, std::vector<LinkInput>> inputs;
       for (size_t i = 0; i < cn.inputs.size(); ++i) {
         const InputDecl& in = cn.decl->inputs[i];

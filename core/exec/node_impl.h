@@ -20,6 +20,10 @@ struct RunSettings {
   // Progressive rendering: a stochastic pass whose inputs and parameters are unchanged adds
   // this frame's samples to its running estimate when `frame` differs from its last one.
   int frame = 0;
+  // Batch items rendered one after another: a stochastic pass whose key is unchanged keeps an
+  // estimate of exactly this many frames (a gain sweep renders its passes once), adds frames to
+  // one with fewer, and starts over from one with more. 0: accumulate on every new `frame`.
+  int64_t frameTarget = 0;
   bool writeOutputs = true;    // false: Output nodes wait (intermediate progressive frames)
   std::string graphDir = ".";  // relative input paths resolve here
   std::string outputDir;       // relative output paths resolve here ("" = graphDir)

@@ -1,0 +1,478 @@
+#include "batch/jobs_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace strata::batch {
+
+namespace {
+
+SourceLoc locOf(const YAML::Node& n, const std::string& file) {
+  const auto m = n.Mark();
+  if (m.line < 0) return {file, 0, 0};
+  return {file, m.line + 1, m.column + 1};
+}
+
+std::string describe(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return "nothing";
+}
+
+bool toInt(const YAML::Node& n, int64_t& out) {
+  if (!n.IsScalar()) return false;
+  const std::string& s = n.Scalar();
+  auto r = std::from_chars(s.data(), s.data() + s.size(), out);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+bool toDouble(const std::string& s, double& out) {
+  const char* b = s.data();
+  const char* e = s.data() + s.size();
+  if (b != e && *b == '+') ++b;
+  auto r = std::from_chars(b, e, out);
+  return r.ec == std::errc() && r.ptr == e && std::isfinite(out);
+}
+
+uint64_t fnv1a(const std::string& s) {
+  uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
+  return h;
+}
+
+// File names take letters, digits and . + - as they are; everything else becomes '_'. A long
+// value keeps its start and a hash of the whole, so two long values still name two items.
+std::string nameSafe(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    out +=
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '+' || c == '-' ? c : '_';
+  if (out.size() > 40) {
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%08llx", (unsigned long long)(fnv1a(s) & 0xffffffffULL));
+    out = out.substr(0, 24) + "~" + hash;
+  }
+  return out;
+}
+
+std::string canonicalLabel(const YAML::Node& n) {
+  if (n.IsScalar()) {
+    double d;
+    if (toDouble(n.Scalar(), d)) {
+      char buf[64];
+      auto r = std::to_chars(buf, buf + sizeof buf, d);
+      return std::string(buf, r.ptr);
+    }
+    return n.Scalar();
+  }
+  std::string s;
+  for (const auto& item : n) s += (s.empty() ? "" : "+") + canonicalLabel(item);
+  return s;
+}
+
+bool hasMap(const YAML::Node& n) {
+  if (n.IsMap()) return true;
+  if (n.IsSequence())
+    for (const auto& item : n)
+      if (hasMap(item)) return true;
+  return false;
+}
+
+struct Parser {
+  const std::string& file;
+  Diagnostics& diags;
+
+  void error(const YAML::Node& at, const std::string& message) {
+    diags.error(locOf(at, file), "", message);
+  }
+
+  // Keys of a map, each once: yaml-cpp keeps a repeated key silently, and the second value
+  // would be ignored just as silently.
+  template <typename F>
+  void forEachKey(const YAML::Node& map, const std::vector<std::string>& allowed,
+                  const std::string& what, F&& f) {
+    std::vector<std::string> seen;
+    for (const auto& kv : map) {
+      if (!kv.first.IsScalar()) {
+        error(kv.first, what + ": a key must be a name, got " + describe(kv.first));
+        continue;
+      }
+      const std::string key = kv.first.Scalar();
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+        error(kv.first, "key '" + key + "' is given twice");
+        continue;
+      }
+      seen.push_back(key);
+      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        error(kv.first, "unknown key '" + key + "' in " + what + suggestion(key, allowed));
+        continue;
+      }
+      f(key, kv.first, kv.second);
+    }
+  }
+
+  bool value(const YAML::Node& n, const std::string& key, JobValue& out) {
+    if (!n.IsDefined() || n.IsNull() || hasMap(n)) {
+      error(n, "'" + key + "' takes a value (a number, a name or a list), got " + describe(n));
+      return false;
+    }
+    YAML::Emitter e;
+    e << YAML::Flow << n;
+    out.yaml = e.c_str();
+    out.label = nameSafe(canonicalLabel(n));
+    out.loc = locOf(n, file);
+    return true;
+  }
+
+  static bool isGraphTarget(const std::string& key) {
+    return key.find_first_of(".[") != std::string::npos && key.front() != '.' && key.front() != '[';
+  }
+
+  void sets(const YAML::Node& n, std::vector<Setting>& out) {
+    if (!n.IsMap()) {
+      error(n, "'set' is a map of node.param (or node.input[source].attr) to a value, got " +
+                   describe(n));
+      return;
+    }
+    forEachKey(n, {}, "set", [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
+      if (!isGraphTarget(key)) {
+        error(k, "'" + key + "' is not node.param" +
+                     (key == "size" || key == "seed" || key == "frames"
+                          ? std::string(": '" + key + "' is a top-level key of the jobs file")
+                          : std::string(" (or node.input[source].attr)")));
+        return;
+      }
+      Setting s{key, {}, locOf(k, file)};
+      if (value(v, key, s.value)) out.push_back(std::move(s));
+    });
+  }
+
+  bool size(const YAML::Node& n, std::string& out) {
+    int w = 0, h = 0;
+    int64_t a, b;
+    if (n.IsScalar() && parseSize(n.Scalar(), w, h)) {
+      out = n.Scalar();
+      return true;
+    }
+    if (n.IsSequence() && n.size() == 2 && toInt(n[0], a) && toInt(n[1], b) && a >= 1 &&
+        a <= 16384 && b >= 1 && b <= 16384) {
+      out = std::to_string(a) + "x" + std::to_string(b);
+      return true;
+    }
+    error(n, "'size' expects WxH or [W, H] (1..16384 each), got " + describe(n));
+    return false;
+  }
+
+  bool seed(const YAML::Node& n, uint32_t& out) {
+    int64_t s;
+    if (toInt(n, s) && s >= 0 && s <= 0xffffffffLL) {
+      out = uint32_t(s);
+      return true;
+    }
+    error(n, "'seed' expects an integer 0..4294967295" + std::string(" or per-item, got ") +
+                 describe(n));
+    return false;
+  }
+
+  bool frames(const YAML::Node& n, int& out) {
+    int64_t f;
+    if (toInt(n, f) && f >= 1 && f <= 100000000) {
+      out = int(f);
+      return true;
+    }
+    error(n, "'frames' (progressive frames per item) expects an integer 1..100000000, got " +
+                 describe(n));
+    return false;
+  }
+
+  void graphs(const YAML::Node& n, JobsFile& jobs) {
+    if (!n.IsSequence()) {
+      error(n, "'graphs' is a list of graph files, got " + describe(n));
+      return;
+    }
+    if (n.size() == 0) error(n, "'graphs' is empty: name at least one graph file");
+    for (const auto& item : n) {
+      GraphEntry g;
+      g.loc = locOf(item, file);
+      if (item.IsScalar()) {
+        g.path = item.Scalar();
+      } else if (item.IsMap()) {
+        forEachKey(item, {"path", "name", "set"}, "a graph entry",
+                   [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+                     if (key == "set")
+                       sets(v, g.sets);
+                     else if (!v.IsScalar() || v.Scalar().empty())
+                       error(v, "'" + key + "' expects a name, got " + describe(v));
+                     else
+                       (key == "path" ? g.path : g.name) = v.Scalar();
+                   });
+        if (!item["path"]) {
+          error(item, "a graph entry needs 'path: file.yaml'");
+          continue;
+        }
+      } else {
+        error(item, "a graph is a file name or {path, name, set}, got " + describe(item));
+        continue;
+      }
+      if (g.path.empty()) continue;
+      if (g.name.empty()) g.name = std::filesystem::path(g.path).stem().string();
+      g.name = nameSafe(g.name);
+      jobs.graphs.push_back(std::move(g));
+    }
+  }
+
+  void sweeps(const YAML::Node& n, JobsFile& jobs) {
+    if (!n.IsMap()) {
+      error(n, "'vary' is a map of node.param (or size, seed, frames) to a list of values, got " +
+                   describe(n));
+      return;
+    }
+    forEachKey(
+        n, {}, "vary", [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
+          Sweep s;
+          s.key = key;
+          s.loc = locOf(k, file);
+          const bool special = key == "size" || key == "seed" || key == "frames";
+          if (!special && !isGraphTarget(key)) {
+            error(k, "cannot vary '" + key +
+                         "': write node.param, node.input[source].attr, size, seed or frames");
+            return;
+          }
+          YAML::Node list = v;
+          if (v.IsMap()) {
+            forEachKey(v, {"values", "label"}, "a sweep",
+                       [&](const std::string& sub, const YAML::Node&, const YAML::Node& x) {
+                         if (sub == "label") {
+                           if (!x.IsScalar() || x.Scalar().empty())
+                             error(x, "'label' expects a name, got " + describe(x));
+                           else
+                             s.label = nameSafe(x.Scalar());
+                         }
+                       });
+            list = v["values"];
+            if (!list) {
+              error(v, "the sweep over '" + key + "' needs 'values: [...]'");
+              return;
+            }
+          }
+          if (!list.IsSequence()) {
+            error(list,
+                  "the sweep over '" + key + "' expects a list of values, got " + describe(list));
+            return;
+          }
+          if (list.size() == 0) {
+            error(list,
+                  "the sweep over '" + key +
+                      "' has no values, so the product of the sweeps is empty: nothing to render");
+            return;
+          }
+          for (const auto& item : list) {
+            JobValue jv;
+            if (special) {
+              // Checked here, and written the one way, so [64, 64] and 64x64 name the same item.
+              std::string text;
+              uint32_t sd;
+              int fr;
+              if (key == "size" && !size(item, text)) continue;
+              if (key == "seed" && seed(item, sd)) text = std::to_string(sd);
+              if (key == "frames" && frames(item, fr)) text = std::to_string(fr);
+              if (text.empty()) continue;
+              jv = {text, text, locOf(item, file)};
+            } else if (!value(item, key, jv)) {
+              continue;
+            }
+            const bool repeated =
+                std::any_of(s.values.begin(), s.values.end(),
+                            [&](const JobValue& o) { return o.label == jv.label; });
+            if (repeated) {
+              error(item, "the sweep over '" + key + "' has the value " + jv.label + " twice");
+              continue;
+            }
+            s.values.push_back(std::move(jv));
+          }
+          if (s.values.size() == list.size()) jobs.sweeps.push_back(std::move(s));
+        });
+  }
+
+  void turntable(const YAML::Node& n, Turntable& t) {
+    t.loc = locOf(n, file);
+    int64_t views = 0;
+    auto viewsOf = [&](const YAML::Node& v) {
+      if (toInt(v, views) && views >= 1 && views <= 1000000) return true;
+      error(v, "turntable 'views' expects an integer 1..1000000, got " + describe(v));
+      return false;
+    };
+    if (n.IsScalar()) {
+      if (viewsOf(n)) t.views = int(views);
+      return;
+    }
+    if (!n.IsMap()) {
+      error(n, "'turntable' is {views: N, degrees: 360, camera: id} or a number of views, got " +
+                   describe(n));
+      return;
+    }
+    forEachKey(n, {"views", "degrees", "camera"}, "turntable",
+               [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+                 if (key == "views") {
+                   if (viewsOf(v)) t.views = int(views);
+                 } else if (key == "degrees") {
+                   if (!v.IsScalar() || !toDouble(v.Scalar(), t.degrees) || t.degrees == 0 ||
+                       std::fabs(t.degrees) > 3600)
+                     error(v, "turntable 'degrees' expects a number, not 0, within ±3600, got " +
+                                  describe(v));
+                 } else if (!v.IsScalar() || v.Scalar().empty()) {
+                   error(v, "turntable 'camera' expects a node id, got " + describe(v));
+                 } else {
+                   t.camera = v.Scalar();
+                 }
+               });
+    if (!n["views"]) error(n, "turntable needs 'views: N' (the number of camera positions)");
+  }
+
+  JobsFile parse(const std::string& text) {
+    JobsFile jobs;
+    jobs.file = file;
+    jobs.name = std::filesystem::path(file).stem().string();
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      diags.error({file, e.mark.line + 1, e.mark.column + 1}, "", "malformed YAML: " + e.msg);
+      return jobs;
+    }
+    if (!root.IsMap()) {
+      diags.error({file, 1, 1}, "", "a jobs file is a YAML map starting with 'strata-jobs: 1'");
+      return jobs;
+    }
+    if (root["nodes"] && root["strata"]) {
+      diags.error({file, 1, 1}, "",
+                  "this is a graph file, not a jobs file (a jobs file starts with 'strata-jobs: " +
+                      std::to_string(kJobsFormatVersion) + "' and lists graphs)");
+      return jobs;
+    }
+    const YAML::Node ver = root["strata-jobs"];
+    int64_t version = 0;
+    if (!ver || !toInt(ver, version))
+      diags.error({file, 1, 1}, "",
+                  "missing format version: the file must start with 'strata-jobs: " +
+                      std::to_string(kJobsFormatVersion) + "'");
+    else if (version != kJobsFormatVersion)
+      error(ver, "jobs format version " + std::to_string(version) +
+                     " is not supported (this strata reads version " +
+                     std::to_string(kJobsFormatVersion) + ")");
+    const std::vector<std::string> keys{"strata-jobs", "name",   "output", "graphs", "set",
+                                        "size",        "frames", "seed",   "vary",   "turntable"};
+    forEachKey(root, keys, "the jobs file",
+               [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+                 if (key == "name" || key == "output") {
+                   if (!v.IsScalar() || v.Scalar().empty()) {
+                     error(v, "'" + key + "' expects a name, got " + describe(v));
+                   } else if (key == "name") {
+                     jobs.name = nameSafe(v.Scalar());
+                   } else {
+                     jobs.output = v.Scalar();
+                     jobs.outputLoc = locOf(v, file);
+                   }
+                 } else if (key == "graphs") {
+                   graphs(v, jobs);
+                 } else if (key == "set") {
+                   sets(v, jobs.sets);
+                 } else if (key == "size") {
+                   jobs.sizeLoc = locOf(v, file);
+                   size(v, jobs.size);
+                 } else if (key == "frames") {
+                   frames(v, jobs.frames);
+                 } else if (key == "seed") {
+                   if (v.IsScalar() && v.Scalar() == "per-item")
+                     jobs.seedPerItem = true;
+                   else
+                     seed(v, jobs.seed);
+                 } else if (key == "vary") {
+                   sweeps(v, jobs);
+                 } else if (key == "turntable") {
+                   turntable(v, jobs.turntable);
+                 }
+               });
+    if (!root["graphs"])
+      diags.error({file, 1, 1}, "", "missing 'graphs': the graph files to render");
+    // A value that is both fixed and varied means one of them is a mistake.
+    for (const auto& s : jobs.sweeps) {
+      const bool setToo = std::any_of(jobs.sets.begin(), jobs.sets.end(),
+                                      [&](const Setting& x) { return x.target == s.key; });
+      const bool topToo = (s.key == "size" && root["size"]) || (s.key == "seed" && root["seed"]) ||
+                          (s.key == "frames" && root["frames"]);
+      if (setToo || topToo)
+        diags.error(s.loc, "", "'" + s.key + "' is both set and varied: keep one");
+      for (const auto& g : jobs.graphs)
+        for (const auto& x : g.sets)
+          if (x.target == s.key)
+            diags.error(x.loc, "",
+                        "'" + s.key + "' is set for " + g.name + " and varied: keep one");
+    }
+    // Item names show each sweep by its label: the shortest tail of its key that no other has.
+    auto parts = [](const std::string& key) {
+      std::vector<std::string> p{""};
+      for (char c : key)
+        if (c == '.' || c == '[' || c == ']') {
+          if (!p.back().empty()) p.push_back("");
+        } else {
+          p.back() += c;
+        }
+      if (p.back().empty()) p.pop_back();
+      return p;
+    };
+    auto tail = [](const std::vector<std::string>& p, size_t k) {
+      std::string s;
+      for (size_t i = p.size() - std::min(k, p.size()); i < p.size(); ++i)
+        s += (s.empty() ? "" : ".") + p[i];
+      return s;
+    };
+    for (auto& s : jobs.sweeps) {
+      if (!s.label.empty()) continue;
+      const auto mine = parts(s.key);
+      for (size_t k = 1; k <= mine.size(); ++k) {
+        const bool unique = std::none_of(
+            jobs.sweeps.begin(), jobs.sweeps.end(),
+            [&](const Sweep& o) { return &o != &s && tail(parts(o.key), k) == tail(mine, k); });
+        if (unique || k == mine.size()) {
+          s.label = nameSafe(tail(mine, k));
+          break;
+        }
+      }
+    }
+    for (const auto& s : jobs.sweeps)
+      for (const auto& o : jobs.sweeps)
+        if (&o != &s && o.label == s.label && &o < &s)
+          diags.error(s.loc, "", "two sweeps are labelled '" + s.label + "': give one a 'label:'");
+    return jobs;
+  }
+};
+
+}  // namespace
+
+bool parseSize(const std::string& text, int& width, int& height) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) return false;
+  int64_t w = 0, h = 0;
+  auto a = std::from_chars(text.data(), text.data() + x, w);
+  auto b = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
+  if (a.ec != std::errc() || a.ptr != text.data() + x || b.ec != std::errc() ||
+      b.ptr != text.data() + text.size() || w < 1 || h < 1 || w > 16384 || h > 16384)
+    return false;
+  width = int(w);
+  height = int(h);
+  return true;
+}
+
+JobsFile parseJobs(const std::string& text, const std::string& file, Diagnostics& diags) {
+  Parser p{file, diags};
+  return p.parse(text);
+}
+
+}  // namespace strata::batch

@@ -1,0 +1,85 @@
+#pragma once
+// Jobs files: what `strata batch` renders. YAML, versioned like graphs (`strata-jobs: 1`), with
+// the same file:line:col errors. The parser is a pure function of the text and the file's name
+// (no GL, no file system), so it can be fuzzed and tested on strings.
+//
+//   strata-jobs: 1
+//   graphs: [../graphs/head.yaml, {path: g.yaml, name: g-hq, set: {beauty.diffuse_samples: 64}}]
+//   set: {cam.elevation: 10}           # overrides for every graph
+//   size: 256x256                      # every Camera
+//   frames: 8                          # progressive frames per item
+//   seed: 1                            # or per-item
+//   vary:                              # sweeps; several keys give their product
+//     comp.layers[beauty.specular].gain: [0, 0.5, 1]
+//     surf.kd: {values: [0.7, 0.85], label: kd}
+//   turntable: {views: 36, degrees: 360, camera: cam}
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "graph/diagnostics.h"
+
+namespace strata::batch {
+
+constexpr int kJobsFormatVersion = 1;
+
+// A value as written: YAML text for the graph's own parser (which knows its type), and a short
+// canonical text for item names ("0.50" and "0.5" name the same item).
+struct JobValue {
+  std::string yaml;   // "0.5", "[1, 0.5, 0.5]", "multiply"
+  std::string label;  // "0.5", "1+0.5+0.5", "multiply"
+  SourceLoc loc;
+};
+
+// One override: a graph target (node.param, node.input.N.attr, node.input[src].attr) or one of
+// the item settings `size`, `seed`, `frames`.
+struct Setting {
+  std::string target;
+  JobValue value;
+  SourceLoc loc;  // of the key
+};
+
+struct Sweep {
+  std::string key;
+  std::string label;  // in item names: `label:`, else the shortest suffix of the key that is unique
+  std::vector<JobValue> values;
+  SourceLoc loc;
+};
+
+struct GraphEntry {
+  std::string path;  // as written, relative to the jobs file
+  std::string name;  // prefix of its items' names: `name:`, else the file's stem
+  std::vector<Setting> sets;
+  SourceLoc loc;
+};
+
+struct Turntable {
+  int views = 0;  // 0: no turntable
+  double degrees = 360;
+  std::string camera;  // "": the graph's only Camera
+  SourceLoc loc;
+};
+
+struct JobsFile {
+  std::string file;
+  std::string name;    // `name:`, else the file's stem: names the batch folder
+  std::string output;  // `output:` as written ("" when absent)
+  SourceLoc outputLoc;
+  std::vector<GraphEntry> graphs;
+  std::vector<Setting> sets;  // graph targets only
+  std::string size;           // "WxH", "" = each graph's own
+  SourceLoc sizeLoc;
+  uint32_t seed = 1;
+  bool seedPerItem = false;  // `seed: per-item`: from each item's values, never its position
+  int frames = 1;
+  std::vector<Sweep> sweeps;  // in file order; the last varies fastest
+  Turntable turntable;
+};
+
+// Every problem goes to `diags`; what could be read is returned.
+JobsFile parseJobs(const std::string& text, const std::string& file, Diagnostics& diags);
+
+// `WxH` with 1..16384 each; false when it is not.
+bool parseSize(const std::string& text, int& width, int& height);
+
+}  // namespace strata::batch
