@@ -5,6 +5,17 @@ endif()
 add_executable(strata main.cpp session.cpp cmd_render.cpp cmd_validate.cpp cmd_compare.cpp
   cmd_bench.cpp cmd_nodes.cpp cmd_reference.cpp tradeoff.cpp)
 target_link_libraries(strata PRIVATE strata_nodes)
+
+# strata batch: jobs files, shards, Slurm; its build id (git commit, uncommitted changes) is
+# regenerated at every build, so resume never trusts outputs of other code.
+target_sources(strata PRIVATE cmd_batch.cpp batch_plan.cpp batch_run.cpp batch_status.cpp
+  slurm.cpp ${CMAKE_CURRENT_BINARY_DIR}/build_id.cpp)
+target_link_libraries(strata PRIVATE strata_batch)
+add_custom_target(strata_build_id
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build_id.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/build_id.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/build_id.cpp VERBATIM)
+add_dependencies(strata strata_build_id)
 if(TARGET CLI11::CLI11)
   target_link_libraries(strata PRIVATE CLI11::CLI11)
 else()

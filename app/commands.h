@@ -11,5 +11,6 @@ void addBenchCommand(CLI::App& cli, int& exitCode);
 void addNodesCommand(CLI::App& cli, int& exitCode);
 void addReferenceCommand(CLI::App& cli, int& exitCode);
 void addEditCommand(CLI::App& cli, int& exitCode);  // only with STRATA_HAVE_EDITOR
+void addBatchCommand(CLI::App& cli, int& exitCode);
 
 }  // namespace strata::app

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   strata::app::addBenchCommand(cli, exitCode);
   strata::app::addReferenceCommand(cli, exitCode);
   strata::app::addNodesCommand(cli, exitCode);
+  strata::app::addBatchCommand(cli, exitCode);
 #ifdef STRATA_HAVE_EDITOR
   strata::app::addEditCommand(cli, exitCode);
 #endif

@@ -343,7 +343,25 @@ struct Parser {
     try {
       root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
-      diags.error({file, e.mark.line + 1, e.mark.column + 1}, "", "malformed YAML: " + e.msg);
+      // The likeliest cause here: a layer target in a flow map, where [ ] are YAML's own.
+      size_t at = 0;
+      for (int l = 0; l < e.mark.line; ++l) {
+        const size_t nl = text.find('\n', at);
+        if (nl == std::string::npos) {
+          at = text.size();
+          break;
+        }
+        at = nl + 1;
+      }
+      const std::string line = text.substr(at, text.find('\n', at) - at);
+      const bool bracketInBraces =
+          line.find('{') != std::string::npos && line.find('[') > line.find('{') &&
+          line.find('[') != std::string::npos && line.find('.') < line.find('[');
+      diags.error({file, e.mark.line + 1, e.mark.column + 1}, "",
+                  "malformed YAML: " + e.msg +
+                      (bracketInBraces ? std::string(" (inside { }, a key with [ ] needs quotes: "
+                                                     "{\"comp.layers[src.port].gain\": 1})")
+                                       : std::string()));
       return jobs;
     }
     if (!root.IsMap()) {
