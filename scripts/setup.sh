@@ -11,6 +11,7 @@ PACKAGES=(
   libglfw3-dev libimgui-dev xvfb xauth libgl1 libglx-mesa0 fonts-dejavu-core
   gnuplot-nox
   libgtest-dev libbenchmark-dev
+  slurmctld slurmd slurm-client munge
   mricron-data blender-data
 )
 

@@ -20,6 +20,11 @@ add_executable(test_batch batch_jobs_test.cpp batch_manifest_test.cpp)
 target_link_libraries(test_batch PRIVATE strata_batch strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_batch DISCOVERY_MODE PRE_TEST)
 
+# strata batch --slurm on a real single-node Slurm (scripts/slurm-local.sh): Release suite only.
+add_executable(test_slurm batch_slurm_test.cpp)
+target_link_libraries(test_slurm PRIVATE strata_test_support GTest::gtest_main)
+gtest_discover_tests(test_slurm DISCOVERY_MODE PRE_TEST PROPERTIES LABELS release_only TIMEOUT 900)
+
 # GL tests on whatever EGL gives (llvmpipe here).
 add_executable(test_gl executor_cache_test.cpp first_hit_test.cpp furnace_test.cpp
   composite_test.cpp output_test.cpp shader_library_test.cpp layer_stack_test.cpp

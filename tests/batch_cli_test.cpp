@@ -110,10 +110,9 @@ TEST(BatchCli, ASweepReusesTheCacheAndResumes) {
   for (const auto& l : done) {
     traced += ran(l, "beauty");
     EXPECT_TRUE(ran(l, "comp") && ran(l, "out")) << l;
-    EXPECT_EQ(ran(l, "beauty"),
-              field(l, "item").find("_gain-0_") != std::string::npos ||
-                  field(l, "item").substr(field(l, "item").size() - 7) == "_gain-0")
-        << l;
+    // The first gain of each kd traces; the rest reuse its passes.
+    const std::string item = field(l, "item");
+    EXPECT_EQ(ran(l, "beauty"), item.size() > 7 && item.substr(item.size() - 7) == "_gain-0") << l;
   }
   EXPECT_EQ(traced, 2);
   for (const auto& l : done)
@@ -263,6 +262,7 @@ TEST(BatchCli, AKilledRunLeavesNoPartialFileAndTheNextRunFinishesIt) {
                       fs::file_time_type::clock::now() - std::chrono::minutes(5));
   const pid_t pid = fork();
   if (pid == 0) {
+    if (!freopen("/dev/null", "w", stdout)) _exit(126);
     execl(STRATA_BINARY, STRATA_BINARY, "batch", dir.file("j.yaml").c_str(), nullptr);
     _exit(127);
   }
@@ -296,7 +296,7 @@ TEST(BatchCli, AKilledRunLeavesNoPartialFileAndTheNextRunFinishesIt) {
   EXPECT_EQ(test::runStrata("batch " + dir.file("j.yaml") + " --status", &out), 0) << out;
 }
 
-TEST(BatchCli, DryRunListsAndPrintsTheSlurmScript) {
+TEST(BatchCli, DryRunListsItemsAndTheArrayScript) {
   test::TempDir dir;
   test::writeText(dir.file("ball.yaml"), sphere());
   test::writeText(dir.file("j.yaml"),
