@@ -69,7 +69,7 @@ double logLogSlope(const std::vector<TradeoffRow>& rows) {
 }  // namespace
 
 TEST(Cli, EveryCommandHasHelp) {
-  for (const char* cmd : {"", "render", "validate", "compare", "bench", "nodes"}) {
+  for (const char* cmd : {"", "render", "validate", "compare", "bench", "nodes", "batch"}) {
     std::string out;
     EXPECT_EQ(test::runStrata(std::string(cmd) + " --help", &out), 0) << cmd;
     EXPECT_NE(out.find("Usage"), std::string::npos) << cmd;
