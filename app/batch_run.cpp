@@ -128,11 +128,18 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force) {
     return 1;
   }
   const std::vector<batch::Entry> earlier = batch::readManifests(plan.batchDir);
-  const auto runStart = fileSystemNow(plan.batchDir);
+  // A killed run's temporaries, of this shard's files only, go before anything renders.
+  std::vector<std::string> mine;
+  for (size_t i = range.first; i < range.last; ++i)
+    mine.insert(mine.end(), plan.items[i].files.begin(), plan.items[i].files.end());
+  const std::vector<std::string> removed =
+      batch::removeStaleTemporaries(mine, fileSystemNow(plan.batchDir));
   const std::string host = hostName(), slurm = slurmTask();
   std::printf("batch %s: shard %s, items %zu..%zu of %zu, output %s\n", plan.jobs.name.c_str(),
               shardText.c_str(), range.first, range.last == 0 ? 0 : range.last - 1,
               plan.items.size(), plan.outputDir.c_str());
+  for (const auto& f : removed)
+    std::printf("removed a killed run's temporary file %s\n", f.c_str());
   std::fflush(stdout);
 
   std::unique_ptr<GpuSession> session;
@@ -175,8 +182,11 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force) {
         << "\n";
     for (const auto& o : it.overrides) log << "set " << o << "\n";
     for (const auto& [f, h] : e.inputs) log << "input " << f << " " << h << "\n";
-    for (const auto& f : batch::removeStaleTemporaries(it.files, runStart))
-      log << "removed a killed run's temporary file " << f << "\n";
+    for (const auto& f : removed)
+      for (const auto& target : it.files)
+        if (fs::path(f).parent_path() == fs::path(target).parent_path() &&
+            batch::isTemporaryOf(fs::path(f).filename().string(), target))
+          log << "removed a killed run's temporary file " << f << "\n";
     log.flush();
 
     const auto started = std::chrono::steady_clock::now();

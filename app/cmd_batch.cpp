@@ -59,10 +59,12 @@ void addBatchCommand(CLI::App& cli, int& exitCode) {
     }
     if (o->slurm && shard)
       return fail("--shard and --slurm do not go together: with --slurm, task K renders shard K");
-    if (!o->slurm && (o->tasks || !o->sbatch.empty() || o->noWait || o->missing))
-      return fail("--tasks, --sbatch, --no-wait and --missing go with --slurm");
+    if (!o->slurm && (!o->sbatch.empty() || o->noWait || o->missing || (o->tasks && !o->status)))
+      return fail(
+          "--tasks, --sbatch, --no-wait and --missing go with --slurm (--tasks also with "
+          "--status)");
     if (o->status && (o->slurm || shard || o->dryRun || o->force))
-      return fail("--status only reads the manifests: it takes -o alone");
+      return fail("--status only reads the manifests: it takes -o and --tasks alone");
     const auto plan = planBatch(*o);
     if (!plan) {
       exitCode = 1;

@@ -255,11 +255,6 @@ TEST(BatchCli, AKilledRunLeavesNoPartialFileAndTheNextRunFinishesIt) {
                   "strata-jobs: 1\ngraphs: [ball.yaml]\nsize: 48x48\nframes: 400\nvary:\n"
                   "  surf.kd: [0.5, 0.6]\n");
   const fs::path o = dir.path() / "j";
-  // A temporary from an earlier killed run, older than the next run's start.
-  fs::create_directories(o);
-  test::writeText((o / ".ball_kd-0.6.tmp-4242-0.exr").string(), "half an EXR");
-  fs::last_write_time(o / ".ball_kd-0.6.tmp-4242-0.exr",
-                      fs::file_time_type::clock::now() - std::chrono::minutes(5));
   const pid_t pid = fork();
   if (pid == 0) {
     if (!freopen("/dev/null", "w", stdout)) _exit(126);
@@ -278,8 +273,12 @@ TEST(BatchCli, AKilledRunLeavesNoPartialFileAndTheNextRunFinishesIt) {
   waitpid(pid, &status, 0);
   ASSERT_TRUE(manifestLines(o / "j.batch", "done").empty()) << "the item ended before the kill";
   for (const auto& f : fs::directory_iterator(o))
-    EXPECT_TRUE(f.is_directory() || f.path().filename().string().rfind(".ball_kd-0.6.tmp-", 0) == 0)
-        << f.path();  // no output, whole or partial
+    EXPECT_TRUE(f.is_directory()) << f.path();  // no output, whole or partial
+  // What a writer killed in the middle of its file would leave: its temporary, older than the
+  // next run's start.
+  test::writeText((o / ".ball_kd-0.6.tmp-4242-0.exr").string(), "half an EXR");
+  fs::last_write_time(o / ".ball_kd-0.6.tmp-4242-0.exr",
+                      fs::file_time_type::clock::now() - std::chrono::minutes(5));
   std::string out;
   EXPECT_EQ(test::runStrata("batch " + dir.file("j.yaml") + " --status", &out), 1);
   EXPECT_NE(out.find("ball_kd-0.5: started"), std::string::npos) << out;
