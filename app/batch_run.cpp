@@ -148,7 +148,7 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force) {
   batch::FileHashes hashes;
   Progress progress(count);
   std::vector<std::string> failures;
-  int tick = 0;
+  int64_t tick = 0;  // a new `frame` for every run of the executor, across items
   const auto t0 = std::chrono::steady_clock::now();
   for (size_t i = range.first; i < range.last; ++i) {
     const PlannedItem& it = plan.items[i];
@@ -208,7 +208,7 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force) {
       RunReport last;
       for (int f = 0; f < it.item.frames; ++f) {
         progress.show(at, it.item.name, f + 1, it.item.frames);
-        rs.frame = tick++;
+        rs.frame = int(tick++ % 1000000000);
         rs.writeOutputs = f + 1 == it.item.frames;
         last = exec->run(rs);
         merge(e.nodes, last);

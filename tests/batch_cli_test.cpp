@@ -168,6 +168,23 @@ TEST(BatchCli, AnItemRendersTheSameInWhicheverShard) {
     seeds.insert(a.attributes.at("strata:seed"));
   }
   EXPECT_EQ(seeds.size(), 4u);  // per-item seeds: each view its own noise
+  // A gain sweep, split so that an item reusing its neighbour's passes in one run starts fresh
+  // in the other: the same pixels either way (an estimate depends on seed and frame count only).
+  test::writeText(dir.file("g.yaml"),
+                  "strata-jobs: 1\ngraphs: [ball.yaml]\nframes: 3\nvary: {comp.layers.1.gain: [0, "
+                  "0.5, 1, 2]}\n");
+  ASSERT_EQ(test::runStrata("batch " + dir.file("g.yaml") + " -o " + dir.file("one"), &out), 0);
+  for (const char* s : {"0/2", "1/2"})
+    ASSERT_EQ(test::runStrata(
+                  "batch " + dir.file("g.yaml") + " -o " + dir.file("two") + " --shard " + s, &out),
+              0)
+        << out;
+  for (const char* gain : {"0", "0.5", "1", "2"}) {
+    const std::string name = std::string("ball_gain-") + gain + ".exr";
+    EXPECT_EQ(io::readImage(dir.file("one/" + name)).pixels,
+              io::readImage(dir.file("two/" + name)).pixels)
+        << name;
+  }
   // The turntable turned the camera by 90/4 degrees a view, from the graph's 30.
   const auto done = manifestLines(dir.path() / "two" / "j.batch", "done");
   ASSERT_EQ(done.size(), 4u);
