@@ -228,6 +228,7 @@ TEST(BatchCli, AFailingItemIsReportedAndTheOthersGoOn) {
 TEST(BatchCli, BadJobsFilesAreRefusedBeforeAnythingRenders) {
   test::TempDir dir;
   test::writeText(dir.file("ball.yaml"), sphere());
+  test::writeText(dir.file("copy.yaml"), sphere());
   struct Case {
     std::string jobs, args, expected;
   };
@@ -243,8 +244,11 @@ TEST(BatchCli, BadJobsFilesAreRefusedBeforeAnythingRenders) {
       {head + "vary:\n  surf.kd: []\n", "", "product of the sweeps is empty"},
       {head + "set: {out.path: same.exr}\nvary:\n  surf.kd: [0.5, 0.6]\n", "",
        ""},  // fine: the sweep's suffix keeps the files apart
-      {"strata-jobs: 1\ngraphs: [ball.yaml, {path: ball.yaml, name: again}]\n", "",
-       "items 'ball' and 'again' both write " + dir.file("j/ball.exr")},
+      {"strata-jobs: 1\ngraphs: [ball.yaml, copy.yaml]\n", "",
+       "items 'ball' and 'copy' both write " + dir.file("j/ball.exr") +
+           ": every item needs its own files (give one graph entry a 'name:'"},
+      {"strata-jobs: 1\ngraphs: [ball.yaml, {path: ball.yaml, name: again, set: {surf.kd: 1}}]\n",
+       "", ""},  // fine: the named entry writes to j/again/
       {head + "vary:\n  surf.kd: [0.5]\n", "--shard 3/2", "--shard 3/2: K must be from 0 to 1"},
       {"strata-jobs: 1\ngraphs: [nothere.yaml]\n", "", "cannot open graph file"},
       {head + "set: {comp.layers[beauty.specular].gain: 1}\n", "", "needs quotes"},
@@ -255,6 +259,10 @@ TEST(BatchCli, BadJobsFilesAreRefusedBeforeAnythingRenders) {
     const int rc = test::runStrata("batch " + dir.file("j.yaml") + " " + c.args, &out);
     if (c.expected.empty()) {
       EXPECT_EQ(rc, 0) << c.jobs << out;
+      if (c.jobs.find("name: again") != std::string::npos) {
+        EXPECT_TRUE(fs::exists(dir.file("j/ball.exr"))) << out;
+        EXPECT_TRUE(fs::exists(dir.file("j/again/ball.exr"))) << out;
+      }
       fs::remove_all(dir.file("j"));
       continue;
     }

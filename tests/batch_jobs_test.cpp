@@ -292,6 +292,21 @@ TEST(BatchJobs, AnItemAppliesThroughTheGraphEditor) {
                                       "size=48x24", "cam.azimuth=170"}));
 }
 
+TEST(BatchJobs, ANamedGraphEntryWritesIntoItsOwnFolder) {
+  // One graph twice, with other settings: the named entry's files go to a folder of its name.
+  const auto items = expandOk(
+      "strata-jobs: 1\ngraphs: [g/head.yaml, {path: g/head.yaml, name: hq, set: {surf.kd: 1}}]\n");
+  ASSERT_EQ(names(items), (std::vector<std::string>{"head", "hq"}));
+  Diagnostics d;
+  const Graph plain = applyItem(headGraph(), items[0], builtinRegistry(), d);
+  const Graph hq = applyItem(headGraph(), items[1], builtinRegistry(), d);
+  ASSERT_TRUE(d.ok()) << d.str();
+  EXPECT_EQ(std::get<std::string>(plain.find("out")->param("path")->value), "exr/head.exr");
+  EXPECT_EQ(std::get<std::string>(hq.find("out")->param("path")->value), "hq/exr/head.exr");
+  EXPECT_EQ(std::get<std::string>(hq.find("out")->param("png")->value), "hq/head.png");
+  EXPECT_EQ(number(hq, "surf", "kd"), 1);
+}
+
 TEST(BatchJobs, ASweepOverWhatTheGraphLacksIsAnErrorAtTheSweep) {
   const std::string text =
       "strata-jobs: 1\ngraphs: [g/head.yaml]\nvary:\n"

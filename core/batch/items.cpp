@@ -30,6 +30,7 @@ std::vector<Item> expandJobs(const JobsFile& jobs, Diagnostics& diags) {
     for (;;) {
       Item base;
       base.graph = g;
+      if (entry.named) base.folder = entry.name;
       base.sets = jobs.sets;
       base.sets.insert(base.sets.end(), entry.sets.begin(), entry.sets.end());
       base.size = jobs.size;

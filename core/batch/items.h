@@ -16,6 +16,7 @@ struct Item {
   size_t index = 0;    // position in the expansion (for listing and sharding only)
   std::string name;    // the graph entry's name + suffix
   std::string suffix;  // added to each output file's stem: "_gain-0.5_0007", "" when none
+  std::string folder;  // relative outputs go below it: the graph entry's explicit name, or ""
   size_t graph = 0;    // into JobsFile::graphs
   // Graph targets in the order they apply: the jobs file's `set`, the graph's, the sweeps'.
   std::vector<Setting> sets;

@@ -221,6 +221,7 @@ struct Parser {
         continue;
       }
       if (g.path.empty()) continue;
+      g.named = !g.name.empty();
       if (g.name.empty()) g.name = std::filesystem::path(g.path).stem().string();
       g.name = nameSafe(g.name);
       jobs.graphs.push_back(std::move(g));

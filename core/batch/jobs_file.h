@@ -49,6 +49,9 @@ struct Sweep {
 struct GraphEntry {
   std::string path;  // as written, relative to the jobs file
   std::string name;  // prefix of its items' names: `name:`, else the file's stem
+  // Named explicitly: its items' files go to a folder of that name in the output folder, so one
+  // graph can be listed twice with different settings.
+  bool named = false;
   std::vector<Setting> sets;
   SourceLoc loc;
 };

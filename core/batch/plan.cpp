@@ -73,7 +73,7 @@ Graph applyItem(const Graph& graph, const Item& item, const Registry& reg, Diagn
     }
   }
   Graph g = ed.graph();
-  if (item.suffix.empty()) return g;
+  if (item.suffix.empty() && item.folder.empty()) return g;
   for (auto& n : g.nodes) {
     const NodeDecl* d = reg.find(n.type);
     if (!d || d->category != NodeCategory::Output) continue;
@@ -83,6 +83,7 @@ Graph applyItem(const Graph& graph, const Item& item, const Registry& reg, Diagn
         continue;
       std::filesystem::path f(std::get<std::string>(p.value));
       f.replace_filename(f.stem().string() + item.suffix + f.extension().string());
+      if (!item.folder.empty() && f.is_relative()) f = std::filesystem::path(item.folder) / f;
       p.value = f.string();
     }
   }
@@ -105,8 +106,8 @@ void checkCollisions(const std::vector<Item>& items,
         diags.error({jobsFile, 0, 0}, "",
                     "items '" + items[it->second].name + "' and '" + items[i].name +
                         "' both write " + f +
-                        ": every item needs its own files (vary something that names them, or "
-                        "give the graphs' Outputs different paths)");
+                        ": every item needs its own files (give one graph entry a 'name:', and its "
+                        "files go to a folder of that name)");
     }
 }
 

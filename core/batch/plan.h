@@ -12,7 +12,8 @@
 namespace strata::batch {
 
 // The item's `set`s and sweep values, its size on every Camera, its turntable angle, and its
-// suffix on each Output's file names (`head.exr` → `head_gain-0.5.exr`). Problems go to `diags`
+// suffix on each Output's file names (`head.exr` → `head_gain-0.5.exr`, below the graph entry's
+// folder when it has an explicit name: `head-hq/head_gain-0.5.exr`). Problems go to `diags`
 // at the jobs file's line, naming the graph. `applied` gets each change as `target=value`.
 Graph applyItem(const Graph& graph, const Item& item, const Registry& reg, Diagnostics& diags,
                 std::vector<std::string>* applied = nullptr);
