@@ -2,7 +2,8 @@
 add_library(strata_core STATIC
   base/atomic_file.cpp
   graph/diagnostics.cpp graph/value.cpp graph/node_decl.cpp graph/graph.cpp
-  graph/param_view.cpp graph/registry.cpp graph/graph_yaml.cpp graph/compiler.cpp
+  graph/param_view.cpp graph/registry.cpp graph/graph_yaml.cpp graph/graph_yaml_values.cpp
+  graph/graph_yaml_load.cpp graph/graph_yaml_save.cpp graph/compiler.cpp
   graph/graph_editor.cpp
   gl/context.cpp gl/objects.cpp gl/shader_library.cpp
   exec/gpu_services.cpp exec/node_impl.cpp exec/executor.cpp exec/accumulator.cpp
