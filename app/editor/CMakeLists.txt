@@ -14,6 +14,7 @@ add_library(strata_editor STATIC
   file_browser.cpp
   recovery.cpp
   script.cpp
+  script_parse.cpp
   ui_marks.cpp
   port_style.cpp)
 target_include_directories(strata_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

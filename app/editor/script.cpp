@@ -4,125 +4,20 @@
 
 #include <algorithm>
 #include <fstream>
-#include <map>
 #include <sstream>
 
 #include "graph/diagnostics.h"
 
 namespace strata::editor {
 
-namespace {
-
-const std::map<std::string, int>& namedKeys() {
-  static const std::map<std::string, int> keys = {
-      {"ctrl", GLFW_KEY_LEFT_CONTROL},
-      {"shift", GLFW_KEY_LEFT_SHIFT},
-      {"alt", GLFW_KEY_LEFT_ALT},
-      {"super", GLFW_KEY_LEFT_SUPER},
-      {"delete", GLFW_KEY_DELETE},
-      {"backspace", GLFW_KEY_BACKSPACE},
-      {"enter", GLFW_KEY_ENTER},
-      {"escape", GLFW_KEY_ESCAPE},
-      {"tab", GLFW_KEY_TAB},
-      {"space", GLFW_KEY_SPACE},
-      {"left", GLFW_KEY_LEFT},
-      {"right", GLFW_KEY_RIGHT},
-      {"up", GLFW_KEY_UP},
-      {"down", GLFW_KEY_DOWN},
-      {"home", GLFW_KEY_HOME},
-      {"end", GLFW_KEY_END},
-  };
-  return keys;
-}
-
-bool parseChord(const std::string& chord, std::vector<int>& keys) {
-  std::stringstream ss(chord);
-  std::string part;
-  while (std::getline(ss, part, '+')) {
-    for (auto& c : part) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (const auto it = namedKeys().find(part); it != namedKeys().end())
-      keys.push_back(it->second);
-    else if (part.size() == 1 && part[0] >= 'a' && part[0] <= 'z')
-      keys.push_back(GLFW_KEY_A + (part[0] - 'a'));
-    else if (part.size() == 1 && part[0] >= '0' && part[0] <= '9')
-      keys.push_back(GLFW_KEY_0 + (part[0] - '0'));
-    else if (part.size() >= 2 && part[0] == 'f' &&
-             std::isdigit(static_cast<unsigned char>(part[1])))
-      keys.push_back(GLFW_KEY_F1 + std::stoi(part.substr(1)) - 1);
-    else
-      return false;
-  }
-  return !keys.empty();
-}
-
-int parseButton(const std::string& b) {
-  if (b == "left") return 0;
-  if (b == "right") return 1;
-  if (b == "middle") return 2;
-  return -1;
-}
-
-std::vector<std::string> splitWords(const std::string& line) {
-  std::vector<std::string> w;
-  std::stringstream ss(line);
-  std::string x;
-  while (ss >> x) w.push_back(x);
-  return w;
-}
-
-}  // namespace
-
 ScriptPlayer ScriptPlayer::load(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot read the script");
+  std::stringstream text;
+  text << in.rdbuf();
   ScriptPlayer p;
   p.file_ = path;
-  std::string line;
-  int number = 0;
-  static const std::map<std::string, std::pair<int, int>> arity = {
-      {"move", {1, 1}},       {"click", {1, 2}},  {"double-click", {1, 1}},
-      {"drag", {2, 3}},       {"scroll", {2, 2}}, {"key", {1, 1}},
-      {"type", {0, 99}},      {"wait", {1, 1}},   {"settle", {0, 1}},
-      {"screenshot", {1, 2}}, {"crash", {0, 0}},  {"expect-ran", {1, 99}}};
-  while (std::getline(in, line)) {
-    ++number;
-    const auto first = line.find_first_not_of(" \t");
-    if (first == std::string::npos || line[first] == '#') continue;
-    auto words = splitWords(line);
-    Step s{number, words[0], {words.begin() + 1, words.end()}};
-    const auto it = arity.find(s.verb);
-    auto where = [&] { return path + ":" + std::to_string(number) + ": "; };
-    if (it == arity.end()) {
-      std::vector<std::string> verbs;
-      for (const auto& [v, a] : arity) verbs.push_back(v);
-      throw Error(where() + "unknown command '" + s.verb + "'" + suggestion(s.verb, verbs));
-    }
-    if (s.verb == "type") {
-      const auto at = line.find("type", first) + 4;
-      s.args = {at < line.size() ? line.substr(at + 1) : ""};
-    } else if (int(s.args.size()) < it->second.first || int(s.args.size()) > it->second.second) {
-      throw Error(where() + "'" + s.verb + "' takes " + std::to_string(it->second.first) +
-                  (it->second.first == it->second.second
-                       ? ""
-                       : " to " + std::to_string(it->second.second)) +
-                  " argument(s)");
-    }
-    std::vector<int> keys;
-    if (s.verb == "key" && !parseChord(s.args[0], keys))
-      throw Error(where() + "cannot read the key chord '" + s.args[0] +
-                  "' (modifiers ctrl, shift, alt joined by + to a letter, digit or key name)");
-    if ((s.verb == "click" || s.verb == "drag") && s.args.size() == (s.verb == "click" ? 2u : 3u) &&
-        parseButton(s.args.back()) < 0)
-      throw Error(where() + "button '" + s.args.back() + "' is not left, right or middle");
-    if (s.verb == "wait" || s.verb == "scroll" || (s.verb == "settle" && !s.args.empty())) {
-      try {
-        (void)std::stod(s.args.back());
-      } catch (...) {
-        throw Error(where() + "'" + s.args.back() + "' is not a number");
-      }
-    }
-    p.steps_.push_back(std::move(s));
-  }
+  for (auto& s : parseScript(text.str(), path)) p.steps_.push_back(std::move(s));
   return p;
 }
 
@@ -132,30 +27,15 @@ void ScriptPlayer::fail(const std::string& why) {
   micro_.clear();
 }
 
-bool ScriptPlayer::resolve(const std::string& target, const UiMarks& marks, ImVec2& at) const {
-  // NAME[@fx,fy][+dx,dy] or @x,y
-  std::string name = target;
-  float fx = 0.5f, fy = 0.5f, dx = 0, dy = 0;
-  if (const auto plus = name.find_last_of('+');
-      plus != std::string::npos && plus > 0 && name.find(',', plus) != std::string::npos) {
-    std::sscanf(name.c_str() + plus + 1, "%f,%f", &dx, &dy);
-    name = name.substr(0, plus);
+bool ScriptPlayer::resolve(const ScriptTarget& t, const UiMarks& marks, ImVec2& at) const {
+  if (t.name.empty()) {
+    at = ImVec2(t.fx + t.dx, t.fy + t.dy);
+    return true;
   }
-  if (const auto atSign = name.find('@'); atSign != std::string::npos) {
-    float a = 0, b = 0;
-    std::sscanf(name.c_str() + atSign + 1, "%f,%f", &a, &b);
-    if (atSign == 0) {
-      at = ImVec2(a + dx, b + dy);
-      return true;
-    }
-    fx = a;
-    fy = b;
-    name = name.substr(0, atSign);
-  }
-  const MarkedRect* r = marks.find(name);
+  const MarkedRect* r = marks.find(t.name);
   if (!r) return false;
-  at = ImVec2(r->min.x + (r->max.x - r->min.x) * fx + dx,
-              r->min.y + (r->max.y - r->min.y) * fy + dy);
+  at = ImVec2(r->min.x + (r->max.x - r->min.x) * t.fx + t.dx,
+              r->min.y + (r->max.y - r->min.y) * t.fy + t.dy);
   return true;
 }
 
@@ -167,44 +47,43 @@ ScriptPlayer::Micro ScriptPlayer::micro(Micro::Kind k, int button, int frames) {
   return m;
 }
 
-void ScriptPlayer::expand(const Step& s) {
+void ScriptPlayer::expand(const ScriptStep& s) {
   stepLine_ = s.line;
-  auto glide = [&](const std::string& t, int frames) {
+  auto glide = [&](const ScriptTarget& t, int frames) {
     Micro m = micro(Micro::Glide, 0, frames);
     m.target = t;
     micro_.push_back(m);
   };
-  auto button = [&](size_t i) { return s.args.size() > i ? parseButton(s.args[i]) : 0; };
   if (s.verb == "move") {
-    glide(s.args[0], 6);
+    glide(s.targets[0], 6);
   } else if (s.verb == "click" || s.verb == "double-click") {
-    glide(s.args[0], 6);
+    glide(s.targets[0], 6);
     micro_.push_back(micro(Micro::Wait, 0, 1));
-    const int b = s.verb == "click" ? button(1) : 0;
+    const int b = s.button;
     for (int i = 0; i < (s.verb == "click" ? 1 : 2); ++i) {
       micro_.push_back(micro(Micro::Down, b));
       micro_.push_back(micro(Micro::Up, b));
     }
     micro_.push_back(micro(Micro::Wait, 0, 2));
   } else if (s.verb == "drag") {
-    const int b = button(2);
-    glide(s.args[0], 6);
+    const int b = s.button;
+    glide(s.targets[0], 6);
     micro_.push_back(micro(Micro::Wait, 0, 1));
     micro_.push_back(micro(Micro::Down, b));
     micro_.push_back(micro(Micro::Wait, 0, 1));
-    glide(s.args[1], 12);
+    glide(s.targets[1], 12);
     micro_.push_back(micro(Micro::Wait, 0, 2));
     micro_.push_back(micro(Micro::Up, b));
     micro_.push_back(micro(Micro::Wait, 0, 2));
   } else if (s.verb == "scroll") {
-    glide(s.args[0], 4);
+    glide(s.targets[0], 4);
     Micro m = micro(Micro::Wheel);
-    m.amount = std::stof(s.args[1]);
+    m.amount = s.amount;
     micro_.push_back(m);
     micro_.push_back(micro(Micro::Wait, 0, 2));
   } else if (s.verb == "key") {
     Micro down = micro(Micro::KeysDown);
-    parseChord(s.args[0], down.keys);
+    down.keys = s.keys;
     Micro up = down;
     up.kind = Micro::KeysUp;
     micro_.push_back(down);
@@ -212,17 +91,17 @@ void ScriptPlayer::expand(const Step& s) {
     micro_.push_back(micro(Micro::Wait, 0, 2));
   } else if (s.verb == "type") {
     Micro m = micro(Micro::Chars);
-    m.text = s.args[0];
+    m.text = s.text;
     micro_.push_back(m);
     micro_.push_back(micro(Micro::Wait, 0, 1));
   } else if (s.verb == "wait") {
-    micro_.push_back(micro(Micro::Wait, 0, std::max(1, std::stoi(s.args[0]))));
+    micro_.push_back(micro(Micro::Wait, 0, std::max(1, s.frames)));
   } else if (s.verb == "settle") {
-    micro_.push_back(micro(Micro::Settle, 0, s.args.empty() ? 600 : std::stoi(s.args[0])));
+    micro_.push_back(micro(Micro::Settle, 0, s.frames));
   } else if (s.verb == "screenshot") {
     Micro m = micro(Micro::Shot);
-    m.text = s.args[0];
-    m.target = s.args.size() > 1 ? s.args[1] : "";
+    m.text = s.text;
+    if (!s.targets.empty()) m.target = s.targets[0];
     micro_.push_back(m);
     micro_.push_back(micro(Micro::Wait, 0, 1));
   } else if (s.verb == "expect-ran") {
@@ -253,7 +132,7 @@ void ScriptPlayer::feed(ImGuiIO& io, const UiMarks& marks, ScriptHost& host) {
               break;
             }
             std::string near;
-            const std::string stem = m.target.substr(0, m.target.find_first_of("@+"));
+            const std::string& stem = m.target.name;
             const std::string prefix = stem.substr(0, stem.find(':') + 1);
             for (const auto& n : marks.names())
               if (!prefix.empty() && n.rfind(prefix, 0) == 0 && near.size() < 300) near += " " + n;
@@ -307,10 +186,10 @@ void ScriptPlayer::feed(ImGuiIO& io, const UiMarks& marks, ScriptHost& host) {
       case Micro::Shot: {
         ImVec2 unused;
         const MarkedRect* crop = nullptr;
-        if (!m.target.empty()) {
-          crop = marks.find(m.target);
+        if (!m.target.text.empty()) {
+          crop = marks.find(m.target.name);
           if (!crop || !resolve(m.target, marks, unused)) {
-            fail("nothing called '" + m.target + "' to crop the screenshot to");
+            fail("nothing called '" + m.target.text + "' to crop the screenshot to");
             return;
           }
         }

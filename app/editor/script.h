@@ -2,29 +2,15 @@
 // Script mode (`strata edit --script FILE`): real mouse and keyboard input, fed to ImGui frame
 // by frame exactly where the window system's would be, so a test exercises the same code a
 // user's hand does. Targets are the names the editor marks on screen each frame
-// ("out:hit.hit", "in:ao.hit", "comp.layers.1.gain", "node:ao", "canvas"), optionally with a
-// position inside the rectangle (@0.25,0.5) and a pixel offset (+10,-4).
-//
-//   move TARGET              glide the mouse there
-//   click TARGET [BUTTON]    left, right or middle
-//   double-click TARGET
-//   drag FROM TO [BUTTON]    press at FROM, glide to TO, release
-//   scroll TARGET AMOUNT     the wheel, in notches (positive: away from the user)
-//   key CHORD                ctrl+s, ctrl+shift+z, delete, enter, escape, f, ...
-//   type TEXT                characters into the focused field
-//   wait FRAMES
-//   settle [FRAMES]          until the viewport shows the current graph (default limit 600)
-//   screenshot PATH [TARGET] the window, or one marked rectangle of it, as PNG
-//   expect-ran ID...         the last update that ran anything ran exactly these nodes
-//                            (fails the script otherwise)
-//   crash                    exit at once without cleanup (tests crash recovery)
-// Lines starting with # are comments.
+// ("out:hit.hit", "in:ao.hit", "comp.layers.1.gain", "node:ao", "canvas"). The language and
+// its parser are in script_parse.h (built without ImGui, so it can be fuzzed alone).
 #include <imgui.h>
 
 #include <deque>
 #include <string>
 #include <vector>
 
+#include "editor/script_parse.h"
 #include "editor/ui_marks.h"
 
 namespace strata::editor {
@@ -50,11 +36,6 @@ class ScriptPlayer {
   const std::string& error() const { return error_; }
 
  private:
-  struct Step {
-    int line = 0;
-    std::string verb;
-    std::vector<std::string> args;
-  };
   struct Micro {
     enum Kind {
       Glide,
@@ -71,7 +52,7 @@ class ScriptPlayer {
       Crash
     };
     Kind kind = Wait;
-    std::string target;  // Glide, Shot
+    ScriptTarget target;  // Glide, Shot (empty name: the whole window)
     int button = 0;
     int frames = 0;
     std::vector<int> keys;  // GLFW key codes
@@ -80,12 +61,12 @@ class ScriptPlayer {
     float amount = 0;
   };
   static Micro micro(Micro::Kind k, int button = 0, int frames = 0);
-  void expand(const Step& s);
-  bool resolve(const std::string& target, const UiMarks& marks, ImVec2& at) const;
+  void expand(const ScriptStep& s);
+  bool resolve(const ScriptTarget& target, const UiMarks& marks, ImVec2& at) const;
   void fail(const std::string& why);
 
   std::string file_;
-  std::deque<Step> steps_;
+  std::deque<ScriptStep> steps_;
   std::deque<Micro> micro_;
   int stepLine_ = 0;
   std::string error_;
