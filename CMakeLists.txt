@@ -30,7 +30,8 @@ find_package(glm REQUIRED)
 find_package(ZLIB REQUIRED)
 
 if(STRATA_WITH_ITK)
-  find_package(ITK REQUIRED COMPONENTS ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta)
+  # ITKIOGDCM is DICOM (Debian's ITK carries it; it must be asked for by name).
+  find_package(ITK REQUIRED COMPONENTS ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta ITKIOGDCM)
 endif()
 
 set(STRATA_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")

@@ -76,6 +76,7 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
             if (rs.writeOutputs) {
               r.files = fr.files;
               r.samples = fr.samples;
+              r.notes = fr.notes;
             }
           }
         }
@@ -90,6 +91,9 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
           for (const auto& p : exec.compiled().pruned) std::printf(" %s", p.c_str());
         }
         std::printf(", %.0f ms\n", ms);
+        for (const auto& w : r.warnings) std::fprintf(stderr, "    warning: %s\n", w.c_str());
+        // What the volumes are and how their axes lie: nothing is reoriented silently.
+        for (const auto& [k, v] : r.notes) std::printf("    %s: %s\n", k.c_str(), v.c_str());
         for (const auto& f : r.files) std::printf("    wrote %s\n", f.c_str());
         if (o->profile) printTimings(r);
       } catch (const std::exception& e) {

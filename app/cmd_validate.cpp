@@ -28,14 +28,20 @@ void addValidateCommand(CLI::App& cli, int& exitCode) {
         for (const auto& n : g.nodes) {
           const NodeDecl* d = reg.find(n.type);
           if (d->category != NodeCategory::Resource) continue;
+          bool missing = false;
           for (const auto& p : n.params) {
             const ParamDecl* pd = d->param(p.name);
             if (!pd || pd->type != ParamType::Path) continue;
             std::filesystem::path f(std::get<std::string>(p.value));
             if (f.is_relative()) f = std::filesystem::path(g.directory()) / f;
-            if (!std::filesystem::exists(f))
+            if (!std::filesystem::exists(f)) {
               diags.error(p.loc, n.id, "'" + p.name + "': file not found: " + f.string());
+              missing = true;
+            }
           }
+          // The readers' own checks: headers, data sizes, complete streams (what render says).
+          if (!missing && d->checkFiles)
+            d->checkFiles(n, ParamView(d->params, n.params), g.directory(), diags);
         }
       if (!diags.ok()) {
         std::cerr << diags.str();

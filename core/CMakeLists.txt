@@ -8,7 +8,8 @@ add_library(strata_core STATIC
   gl/context.cpp gl/objects.cpp gl/shader_library.cpp
   exec/gpu_services.cpp exec/node_impl.cpp exec/executor.cpp exec/accumulator.cpp
   sampling/paper_sampling.cpp
-  io/volume_raw.cpp io/image_compare.cpp)
+  io/volume_raw.cpp io/volume_check.cpp io/nifti_header.cpp io/nrrd_header.cpp
+  io/metaimage_header.cpp io/dicom_meta.cpp io/image_compare.cpp)
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_core PUBLIC PkgConfig::EPOXY yaml-cpp glm::glm ZLIB::ZLIB)
 target_compile_definitions(strata_core PUBLIC STRATA_SHADER_DIR="${STRATA_SHADER_DIR}")
@@ -25,7 +26,7 @@ else()
   target_sources(strata_io PRIVATE io/image_missing.cpp)
 endif()
 if(STRATA_WITH_ITK)
-  target_sources(strata_io PRIVATE io/volume_itk.cpp)
+  target_sources(strata_io PRIVATE io/volume_itk.cpp io/volume_dicom.cpp io/itk_messages.cpp)
   target_include_directories(strata_io SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
   target_link_libraries(strata_io PRIVATE ${ITK_LIBRARIES})
 else()

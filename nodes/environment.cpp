@@ -1,5 +1,6 @@
 // Environment: distant light from a lat-long HDR map, or a procedural uniform / gradient sky.
 #include <cmath>
+#include <filesystem>
 
 #include "decl_helpers.h"
 #include "environment_sampling.h"
@@ -31,7 +32,13 @@ class EnvironmentNode : public NodeImpl {
     } else {
       e->kind = EnvironmentResource::Kind::Map;
       e->source = ctx.resolveInputPath(p.text("path"));
-      const io::Image img = io::readImage(e->source);
+      // RGBA32F for the GL beside the file's pixels; both limits before a pixel is read.
+      io::Image img;
+      try {
+        img = io::readImage(e->source, {ctx.gpu().info().max2DTextureSize, 16});
+      } catch (const Error& err) {
+        ctx.fail(err.what());
+      }
       if (img.channels.size() < 3 && img.channels.size() != 1)
         ctx.fail(e->source + ": an environment needs RGB (or grey) channels");
       std::vector<float> rgba(size_t(img.width) * img.height * 4, 1.0f);
@@ -54,6 +61,18 @@ class EnvironmentNode : public NodeImpl {
     ctx.setOutput("environment", e);
   }
 };
+
+// strata validate: the map's header against the memory budget (no GL: no texture limit).
+void checkFiles(const NodeSpec& n, const ParamView& p, const std::string& dir, Diagnostics& diags) {
+  if (p.text("kind") != "map" || !p.isSet("path")) return;
+  std::filesystem::path f(p.text("path"));
+  if (f.is_relative()) f = (std::filesystem::path(dir) / f).lexically_normal();
+  try {
+    io::checkImageLimits(f.string(), io::probeImage(f.string()), {0, 16});
+  } catch (const Error& e) {
+    diags.error(n.param("path") ? n.param("path")->loc : n.loc, n.id, e.what());
+  }
+}
 
 void check(const NodeSpec& n, const ParamView& p, Diagnostics& diags) {
   if (p.text("kind") == "map" && !p.isSet("path"))
@@ -84,6 +103,7 @@ NodeDecl environmentDecl() {
   };
   d.outputs = {{"environment", PortType::Environment, "the light"}};
   d.check = check;
+  d.checkFiles = checkFiles;
   d.create = [] { return std::make_unique<EnvironmentNode>(); };
   return d;
 }

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <set>
 
+#include "base/atomic_file.h"
 #include "decl_helpers.h"
 #include "exec/node_impl.h"
-#include "base/atomic_file.h"
 #include "graph/diagnostics.h"
 #include "io/image_io.h"
 #include "nodes.h"
@@ -154,6 +154,7 @@ class OutputNode : public NodeImpl {
     for (const auto& [k, v] : ctx.upstreamSamples())
       samples += (samples.empty() ? "" : " ") + k + "=" + std::to_string(v);
     exr.attributes["strata:samples"] = samples;
+    for (const auto& [k, v] : ctx.upstreamNotes()) exr.attributes["strata:" + k] = v;
 
     // Check both destinations before writing either, so a bad one leaves no file at all.
     std::vector<std::string> targets;

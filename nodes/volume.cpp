@@ -1,10 +1,13 @@
 // Volume: a scanned (or procedural) scalar field, windowed to [0, 1], uploaded as a 3D texture.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 
 #include "decl_helpers.h"
 #include "exec/node_impl.h"
 #include "graph/diagnostics.h"
+#include "io/volume_headers.h"
 #include "io/volume_io.h"
 #include "nodes.h"
 
@@ -18,6 +21,7 @@ io::VolumeData makeSphere(glm::ivec3 dims) {
   io::VolumeData v;
   v.dims = dims;
   v.source = "procedural sphere";
+  v.format = "procedural";
   v.voxels.resize(size_t(dims.x) * dims.y * dims.z);
   size_t i = 0;
   for (int z = 0; z < dims.z; ++z)
@@ -43,14 +47,30 @@ void flip(io::VolumeData& v, const std::vector<double>& axes) {
   v.voxels = std::move(out);
 }
 
+// The resampled volume beside the one it is made from.
+void checkResampleBudget(const std::string& source, const std::vector<double>& dims,
+                         uint64_t inputVoxels) {
+  io::checkMemoryBudget(
+      source, "resampling to " + formatValue(Value(dims)),
+      uint64_t(dims[0]) * uint64_t(dims[1]) * uint64_t(dims[2]) * 4 + inputVoxels * 4);
+}
+
 // Trilinear resampling to new dims over the same box (benchmarks at a chosen size, e.g. 512³).
 io::VolumeData resample(const io::VolumeData& in, const std::vector<double>& dims, int maxDim) {
   io::checkVolumeDims(in.source + " (resampled)", int64_t(dims[0]), int64_t(dims[1]),
                       int64_t(dims[2]), maxDim);
-  io::VolumeData out;
+  checkResampleBudget(in.source, dims, in.voxels.size());
+  io::VolumeData out;  // everything but the voxels, which are made below
+  out.source = in.source;
+  out.format = in.format;
+  out.direction = in.direction;
+  out.hasDirection = in.hasDirection;
+  out.slope = in.slope;
+  out.intercept = in.intercept;
+  out.series = in.series;
+  out.warnings = in.warnings;
   out.dims = glm::ivec3(int(dims[0]), int(dims[1]), int(dims[2]));
   out.spacing = in.spacing * glm::dvec3(in.dims) / glm::dvec3(out.dims);
-  out.source = in.source;
   out.voxels.resize(size_t(out.dims.x) * out.dims.y * out.dims.z);
   auto at = [&](int x, int y, int z) {
     x = std::clamp(x, 0, in.dims.x - 1);
@@ -106,51 +126,99 @@ void buildBricks(ExecContext& ctx, VolumeResource& v, const std::vector<uint16_t
   glTextureSubImage3D(v.bricks->id(), 0, 0, 0, 0, n.x, n.y, n.z, GL_RG, GL_FLOAT, mm.data());
 }
 
+// The file (or procedural field) as the parameters describe it, before flip and resample: what
+// rendering uploads and what `strata validate` checks. `maxDim` 0: no GL limit known.
+io::VolumeData loadVolumeData(const ParamView& p, const std::string& path, int maxDim) {
+  glm::dvec3 spacing(1.0);
+  if (p.isSet("spacing")) spacing = glm::dvec3(p.vec3("spacing"));
+  if (p.text("procedural") == "sphere") {
+    const std::vector<double> d =
+        p.isSet("dims") ? p.list("dims") : std::vector<double>{64, 64, 64};
+    io::checkVolumeDims("procedural sphere", int64_t(d[0]), int64_t(d[1]), int64_t(d[2]), maxDim);
+    io::checkMemoryBudget("procedural sphere", "the field",
+                          uint64_t(d[0]) * uint64_t(d[1]) * uint64_t(d[2]) * 4);
+    io::VolumeData data = makeSphere(glm::ivec3(int(d[0]), int(d[1]), int(d[2])));
+    data.spacing = spacing;
+    return data;
+  }
+  if (p.isSet("dims") || io::isRawPath(path)) {
+    if (!p.isSet("dims"))
+      throw Error(path +
+                  ": a raw volume needs 'dims: [x, y, z]' (and 'voxel', 'endian', 'spacing')");
+    io::RawVolumeSpec spec;
+    spec.path = path;
+    const std::vector<double> d = p.list("dims");
+    // Checked as 64-bit numbers before anything narrows them to int.
+    io::checkVolumeDims(path, int64_t(d[0]), int64_t(d[1]), int64_t(d[2]), maxDim);
+    spec.dims = glm::ivec3(int(d[0]), int(d[1]), int(d[2]));
+    const auto& names = io::voxelTypeNames();
+    spec.type = static_cast<io::VoxelType>(std::find(names.begin(), names.end(), p.text("voxel")) -
+                                           names.begin());
+    spec.bigEndian = p.text("endian") == "big";
+    spec.spacing = spacing;
+    spec.headerBytes = static_cast<uint64_t>(p.integer("header_bytes"));
+    return io::readRawVolume(spec, maxDim);
+  }
+  io::VolumeData data = io::readVolumeFile(path, {maxDim, p.isSet("spacing"), p.text("series")});
+  if (p.isSet("spacing")) data.spacing = spacing;
+  return data;
+}
+
+std::string number(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
+
 class VolumeNode : public NodeImpl {
  public:
   void execute(ExecContext& ctx) override {
     const ParamView& p = ctx.params();
     const int maxDim = ctx.gpu().info().max3DTextureSize;
+    const bool procedural = p.text("procedural") == "sphere";
     io::VolumeData data;
-    const std::string shape = p.text("procedural");
-    glm::dvec3 spacing(1.0);
-    if (p.isSet("spacing")) spacing = glm::dvec3(p.vec3("spacing"));
-    if (shape == "sphere") {
-      const std::vector<double> d =
-          p.isSet("dims") ? p.list("dims") : std::vector<double>{64, 64, 64};
-      io::checkVolumeDims("procedural sphere", int64_t(d[0]), int64_t(d[1]), int64_t(d[2]), maxDim);
-      data = makeSphere(glm::ivec3(int(d[0]), int(d[1]), int(d[2])));
-      data.spacing = spacing;
-    } else {
-      const std::string path = ctx.resolveInputPath(p.text("path"));
-      if (p.isSet("dims") || io::isRawPath(path)) {
-        if (!p.isSet("dims"))
-          ctx.fail(path +
-                   ": a raw volume needs 'dims: [x, y, z]' (and 'voxel', 'endian', 'spacing')");
-        io::RawVolumeSpec spec;
-        spec.path = path;
-        const std::vector<double> d = p.list("dims");
-        // Checked as 64-bit numbers before anything narrows them to int.
-        io::checkVolumeDims(path, int64_t(d[0]), int64_t(d[1]), int64_t(d[2]), maxDim);
-        spec.dims = glm::ivec3(int(d[0]), int(d[1]), int(d[2]));
-        const auto& names = io::voxelTypeNames();
-        spec.type = static_cast<io::VoxelType>(
-            std::find(names.begin(), names.end(), p.text("voxel")) - names.begin());
-        spec.bigEndian = p.text("endian") == "big";
-        spec.spacing = spacing;
-        spec.headerBytes = static_cast<uint64_t>(p.integer("header_bytes"));
-        data = io::readRawVolume(spec, maxDim);
-      } else {
-        data = io::readVolumeFile(path, maxDim);
-        if (p.isSet("spacing")) data.spacing = spacing;
+    try {
+      data = loadVolumeData(p, procedural ? "" : ctx.resolveInputPath(p.text("path")), maxDim);
+      const uint64_t count = data.voxels.size();
+      if (p.isSet("flip")) {
+        io::checkMemoryBudget(data.source, "flipping", count * 8);
+        flip(data, p.list("flip"));
       }
+      if (p.isSet("resample")) data = resample(data, p.list("resample"), maxDim);
+      // 16-bit texels beside the float voxels, and the texture (host memory on llvmpipe).
+      io::checkMemoryBudget(data.source,
+                            "uploading " + std::to_string(data.voxels.size()) + " voxels",
+                            data.voxels.size() * (4 + 2 + 2));
+    } catch (const Error& e) {
+      ctx.fail(e.what());
     }
-    if (p.isSet("flip")) flip(data, p.list("flip"));
-    if (p.isSet("resample")) data = resample(data, p.list("resample"), maxDim);
+    for (const auto& w : data.warnings) ctx.reportWarning(w);
+    report(ctx, data);
     ctx.setOutput("volume", upload(ctx, data));
   }
 
  private:
+  // What was read, and how its axes lie: the render report and the EXR header carry it.
+  static void report(ExecContext& ctx, const io::VolumeData& d) {
+    ctx.reportNote("source", d.source);
+    if (!d.format.empty()) ctx.reportNote("format", d.format);
+    ctx.reportNote("dims", std::to_string(d.dims.x) + " " + std::to_string(d.dims.y) + " " +
+                               std::to_string(d.dims.z));
+    ctx.reportNote("spacing",
+                   number(d.spacing.x) + " " + number(d.spacing.y) + " " + number(d.spacing.z));
+    if (d.hasDirection) {
+      ctx.reportNote("orientation", io::orientationCode(d));
+      ctx.reportNote("direction", io::directionText(d));
+    } else if (d.format != "" && d.format != "procedural") {
+      ctx.reportNote("orientation", "unknown (the file has none): voxel axes as stored");
+    }
+    if (std::isnan(d.slope))
+      ctx.reportNote("rescale", "per slice (each slice's slope and intercept applied)");
+    else if (d.slope != 1 || d.intercept != 0)
+      ctx.reportNote("rescale", "slope " + number(d.slope) + ", intercept " + number(d.intercept));
+    if (!d.series.empty()) ctx.reportNote("series", d.series);
+  }
+
   std::shared_ptr<VolumeResource> upload(ExecContext& ctx, const io::VolumeData& d) {
     auto v = std::make_shared<VolumeResource>();
     v->dims = d.dims;
@@ -228,6 +296,30 @@ void check(const NodeSpec& n, const ParamView& p, Diagnostics& diags) {
   }
 }
 
+// strata validate: the same reader as rendering, short of the upload (no GL, so no texture
+// limit but the memory budget's).
+void checkFiles(const NodeSpec& n, const ParamView& p, const std::string& dir, Diagnostics& diags) {
+  try {
+    const bool procedural = p.text("procedural") == "sphere";
+    uint64_t voxels = 0;
+    std::string source = "procedural sphere";
+    if (procedural) {
+      const std::vector<double> d =
+          p.isSet("dims") ? p.list("dims") : std::vector<double>{64, 64, 64};
+      voxels = uint64_t(d[0]) * uint64_t(d[1]) * uint64_t(d[2]);
+    } else if (p.isSet("path")) {
+      std::filesystem::path f(p.text("path"));
+      if (f.is_relative()) f = (std::filesystem::path(dir) / f).lexically_normal();
+      const io::VolumeData d = loadVolumeData(p, f.string(), 0);
+      voxels = d.voxels.size();
+      source = d.source;
+    }
+    if (p.isSet("resample")) checkResampleBudget(source, p.list("resample"), voxels);
+  } catch (const Error& e) {
+    diags.error(n.param("path") ? n.param("path")->loc : n.loc, n.id, e.what());
+  }
+}
+
 }  // namespace
 
 NodeDecl volumeDecl() {
@@ -238,7 +330,12 @@ NodeDecl volumeDecl() {
       "A scalar volume: NIfTI, NRRD, MetaImage or raw (plain or gzip), or a procedural test "
       "field. Windowed to [0, 1] and placed in a box whose longest side is 1 world unit.";
   d.params = {
-      pathParam("path", "volume file, relative to the graph file"),
+      pathParam("path",
+                "volume file or DICOM folder (or one file of a DICOM series), relative to the "
+                "graph file"),
+      stringParam("series", Value{},
+                  "DICOM: which series of a folder holding several (its UID, number or "
+                  "description)"),
       enumParam("procedural", "none", {"none", "sphere"},
                 "a test field instead of a file: 'sphere' is 1 − r (r in half-box units)"),
       vec3Param("dims", Value{}, "raw or procedural: voxels along x, y, z"),
@@ -257,6 +354,7 @@ NodeDecl volumeDecl() {
   };
   d.outputs = {{"volume", PortType::Volume, "the windowed volume in its world box"}};
   d.check = check;
+  d.checkFiles = checkFiles;
   d.create = [] { return std::make_unique<VolumeNode>(); };
   return d;
 }

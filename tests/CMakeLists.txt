@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(strata_test_support STATIC support/test_support.cpp)
+add_library(strata_test_support STATIC support/test_support.cpp support/volume_fixtures.cpp)
 target_include_directories(strata_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_test_support PUBLIC strata_nodes GTest::gtest)
 target_compile_definitions(strata_test_support PUBLIC STRATA_BINARY="$<TARGET_FILE:strata>"
@@ -28,7 +28,7 @@ target_link_libraries(test_reference PRIVATE strata_test_support GTest::gtest_ma
 gtest_discover_tests(test_reference DISCOVERY_MODE PRE_TEST)
 
 # Volume readers, against fixtures written by ITK and by hand.
-add_executable(test_io volume_io_test.cpp)
+add_executable(test_io volume_io_test.cpp volume_strict_test.cpp dicom_test.cpp)
 target_link_libraries(test_io PRIVATE strata_test_support GTest::gtest_main)
 if(STRATA_WITH_ITK)
   target_include_directories(test_io SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})

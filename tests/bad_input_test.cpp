@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/image_io.h"
 #include "support/test_support.h"
+#include "support/volume_fixtures.h"
 
 using namespace strata;
 
@@ -36,6 +38,8 @@ struct Case {
   std::function<void(const test::TempDir&)> prepare;  // fixture files
   std::vector<std::string> expect;                    // substrings of the error
   std::string outDir = "out";
+  bool validate = false;  // `strata validate` must say the same (it reads what render reads)
+  std::string env = "";   // environment for both ("STRATA_MEMORY_BUDGET_MB=1")
 };
 
 void writeBytes(const std::string& path, size_t n) {
@@ -76,14 +80,17 @@ std::vector<Case> cases() {
                withVolume("path: nowhere.nii.gz"),
                nullptr,
                {"nowhere.nii.gz", "not found"}});
+  c.back().validate = true;
   c.push_back({"missing_environment",
                withVolume("procedural: sphere", "path: nowhere.exr"),
                nullptr,
                {"nowhere.exr", "not found"}});
+  c.back().validate = true;
   c.push_back({"truncated_raw",
                withVolume("path: v.raw, dims: [8, 8, 8], voxel: uint16"),
                [](const test::TempDir& d) { writeBytes(d.file("v.raw"), 1000); },
                {"v.raw", "file has 1000 bytes", "needs 1024", "truncated"}});
+  c.back().validate = true;
   c.push_back({"truncated_gzip",
                withVolume("path: v.raw.gz, dims: [8, 8, 8]"),
                [](const test::TempDir& d) {
@@ -93,6 +100,7 @@ std::vector<Case> cases() {
                  gzclose(gz);
                },
                {"v.raw.gz", "truncated"}});
+  c.back().validate = true;
   c.push_back({"header_dims_mismatch",
                withVolume("path: v.nhdr"),
                [](const test::TempDir& d) {
@@ -101,7 +109,8 @@ std::vector<Case> cases() {
                                  "raw\ndata file: v.bin\n");
                  writeBytes(d.file("v.bin"), 100);
                },
-               {"v.nhdr", "cannot read volume"}});
+               {"v.nhdr", "holds 100 bytes of voxel data in the file", "needs 512"}});
+  c.back().validate = true;
   c.push_back({"dims_overflow",
                withVolume("path: v.raw, dims: [4000000000, 4000000000, 4000000000]"),
                [](const test::TempDir& d) { writeBytes(d.file("v.raw"), 10); },
@@ -125,6 +134,101 @@ std::vector<Case> cases() {
          writeBytes(d.file("v.bin"), 64);
        },
        {"v.nhdr", "unsupported voxel type"}});
+  c.back().validate = true;
+  // The strict readers (one case per bullet of the issue; the rest in volume_strict_test.cpp).
+  auto nifti = [&](const std::string& name, const std::function<void(test::Nifti&)>& f,
+                   std::vector<std::string> expect, const std::string& file = "v.nii") {
+    c.push_back({name, withVolume("path: " + file),
+                 [f, file](const test::TempDir& d) {
+                   test::Nifti n = test::Nifti::ramp();
+                   f(n);
+                   test::Bytes b = n.bytes();
+                   if (file.ends_with(".gz")) b = test::gzipBytes(b);
+                   test::writeBytes(d.file(file), b);
+                 },
+                 expect});
+    c.back().validate = true;
+    c.back().expect.insert(c.back().expect.begin(), file);
+  };
+  nifti("nifti_data_short", [](test::Nifti& n) { n.data.resize(30); },
+        {"holds 30 bytes of voxel data after vox_offset 352", "needs 48 (cut off?)"});
+  c.push_back({"nifti_gz_cut_short",
+               withVolume("path: v.nii.gz"),
+               [](const test::TempDir& d) {
+                 test::Bytes gz = test::gzipBytes(test::Nifti::ramp().bytes());
+                 gz.resize(gz.size() - 5);
+                 test::writeBytes(d.file("v.nii.gz"), gz);
+               },
+               {"v.nii.gz", "gzip stream is cut short"}});
+  c.back().validate = true;
+  nifti("nifti_dim_zero", [](test::Nifti& n) { n.dim[0] = 0; }, {"dim[1] is 0"});
+  nifti("nifti_dim_negative", [](test::Nifti& n) { n.dim[1] = -3; }, {"dim[2] is -3"});
+  nifti("nifti_vox_offset_beyond_end", [](test::Nifti& n) { n.voxOffset = 4096; },
+        {"vox_offset 4096 is beyond the end of the file"});
+  nifti("nifti_bitpix_disagrees", [](test::Nifti& n) { n.bitpix = 32; },
+        {"bitpix is 32, but datatype 4 (int16) has 16 bits"});
+  nifti("nifti_no_magic", [](test::Nifti& n) { n.magic = "    "; }, {"has no NIfTI magic"});
+  c.push_back({"mha_data_short",
+               withVolume("path: v.mha"),
+               [](const test::TempDir& d) {
+                 test::writeText(d.file("v.mha"),
+                                 "ObjectType = Image\nNDims = 3\nDimSize = 8 8 8\nElementType = "
+                                 "MET_USHORT\nElementDataFile = LOCAL\n" +
+                                     std::string(700, 'x'));
+               },
+               {"v.mha", "holds 700 bytes of voxel data after its header",
+                "8x8x8 uint16 needs 1024 (cut off?)"}});
+  c.back().validate = true;
+  // Limits before allocation: the GL's and the memory budget's.
+  c.push_back({"environment_wider_than_gl",
+               withVolume("procedural: sphere", "path: wide.exr"),
+               [](const test::TempDir& d) {
+                 io::Image img;
+                 img.width = 16385;  // llvmpipe's 2D limit is 16384
+                 img.height = 1;
+                 img.channels = {"R", "G", "B"};
+                 img.pixels.assign(size_t(img.width) * 3, 1.0f);
+                 io::writeImage(d.file("wide.exr"), img);
+               },
+               {"wide.exr", "16385x1 is larger than the largest 2D texture this GL supports"}});
+  c.push_back({"environment_over_memory_budget",
+               withVolume("procedural: sphere, dims: [8, 8, 8]", "path: sky.exr"),
+               [](const test::TempDir& d) {
+                 io::Image img;
+                 img.width = 512;
+                 img.height = 256;
+                 img.channels = {"R", "G", "B"};
+                 img.pixels.assign(size_t(img.width) * img.height * 3, 1.0f);
+                 io::writeImage(d.file("sky.exr"), img);
+               },
+               {"sky.exr", "a 512x256 image with 3 channels needs 4 MiB",
+                "more than the memory budget of 1 MiB"}});
+  c.back().validate = true;
+  c.back().env = "STRATA_MEMORY_BUDGET_MB=1";
+  c.push_back({"volume_over_memory_budget",
+               withVolume("path: v.raw, dims: [128, 128, 64]"),
+               [](const test::TempDir& d) { writeBytes(d.file("v.raw"), 128 * 128 * 64); },
+               {"v.raw", "reading 1048576 voxels needs 5 MiB", "memory budget of 1 MiB"}});
+  c.back().validate = true;
+  c.back().env = "STRATA_MEMORY_BUDGET_MB=1";
+  c.push_back(
+      {"resample_over_memory_budget",
+       withVolume("procedural: sphere, dims: [8, 8, 8], resample: [256, 256, 256]"),
+       nullptr,
+       {"node 'vol'", "resampling to [256, 256, 256] needs 65 MiB", "memory budget of 16 MiB"}});
+  c.back().validate = true;
+  c.back().env = "STRATA_MEMORY_BUDGET_MB=16";
+  c.push_back({"resample_over_gl_limit",
+               withVolume("procedural: sphere, dims: [8, 8, 8], resample: [4096, 2, 2]"),
+               nullptr,
+               {"(resampled)", "largest 3D texture (2048 per axis)"}});
+  std::string bigImage = withVolume("procedural: sphere, dims: [8, 8, 8]");
+  bigImage.replace(bigImage.find("width: 16, height: 16"), 21, "width: 1024, height: 1024");
+  c.push_back({"image_over_memory_budget",
+               bigImage,
+               nullptr,
+               {"1024x1024 RGBA32F needs 16 MiB", "memory budget of 8 MiB"}});
+  c.back().env = "STRATA_MEMORY_BUDGET_MB=8";
   std::string iso = withVolume("procedural: sphere");
   iso.replace(iso.find("iso: [0.5]"), 10, "iso: [5]");
   c.push_back({"isovalue_outside_data_range",
@@ -158,8 +262,9 @@ TEST_P(BadInput, ClearErrorNonZeroExitNoOutput) {
   if (c.prepare) c.prepare(dir);
   const auto before = dir.listing();
   std::string out;
+  const std::string env = c.env.empty() ? "" : "env " + c.env;
   const int rc =
-      test::runStrata("render " + dir.file("g.yaml") + " -o " + dir.file(c.outDir), &out);
+      test::runStrataWith(env, "render " + dir.file("g.yaml") + " -o " + dir.file(c.outDir), &out);
   EXPECT_EQ(rc, 1) << out;  // 1: the graph failed; never a crash (signals give -1)
   for (const auto& e : c.expect)
     EXPECT_NE(out.find(e), std::string::npos) << "missing '" << e << "' in:\n" << out;
@@ -172,6 +277,15 @@ TEST_P(BadInput, ClearErrorNonZeroExitNoOutput) {
   EXPECT_EQ(after, before);
   if (std::filesystem::is_directory(dir.file("out"))) {
     EXPECT_TRUE(std::filesystem::is_empty(dir.file("out"))) << c.name;
+  }
+  if (c.validate) {
+    std::string v;
+    EXPECT_EQ(test::runStrataWith(env, "validate " + dir.file("g.yaml"), &v), 1) << v;
+    for (const auto& e : c.expect)
+      EXPECT_NE(v.find(e), std::string::npos) << "validate: missing '" << e << "' in:\n" << v;
+    auto again = dir.listing();
+    again.erase(std::remove(again.begin(), again.end(), "out"), again.end());
+    EXPECT_EQ(again, before);
   }
 }
 

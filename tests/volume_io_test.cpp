@@ -21,6 +21,13 @@ using namespace strata::io;
 
 namespace {
 
+// What a GL with 2048³ textures (llvmpipe's limit) lets a volume be.
+io::VolumeReadOptions gl2048() {
+  io::VolumeReadOptions o;
+  o.maxDim = 2048;
+  return o;
+}
+
 void writeBytes(const std::string& path, const std::vector<unsigned char>& b) {
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), b.size());
 }
@@ -195,7 +202,7 @@ TEST(MedicalFormats, NiftiNrrdAndMetaImageReadTheSameVolume) {
   writeFixture(itk::NrrdImageIO::New(), dir.file("v.nrrd"));
   writeFixture(itk::MetaImageIO::New(), dir.file("v.mha"));
   for (const char* name : {"v.nii.gz", "v.nii", "v.nrrd", "v.mha"}) {
-    const VolumeData v = readVolumeFile(dir.file(name), 2048);
+    const VolumeData v = readVolumeFile(dir.file(name), gl2048());
     ASSERT_EQ(v.dims, glm::ivec3(5, 4, 3)) << name;
     EXPECT_NEAR(v.spacing.x, 0.5, 1e-6) << name;
     EXPECT_NEAR(v.spacing.z, 2.0, 1e-6) << name;
@@ -210,9 +217,11 @@ TEST(MedicalFormats, DetachedHeadersAndBadFilesAreClear) {
                   "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 4 4 4\nspacings: 1 1 1\n"
                   "encoding: raw\ndata file: v.bin\n");
   writeBytes(dir.file("v.bin"), std::vector<unsigned char>(64, 9));
-  EXPECT_EQ(readVolumeFile(dir.file("v.nhdr"), 2048).voxels[63], 9.0f);
+  EXPECT_EQ(readVolumeFile(dir.file("v.nhdr"), gl2048()).voxels[63], 9.0f);
   writeBytes(dir.file("v.bin"), std::vector<unsigned char>(10, 9));
-  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("v.nhdr"), 2048); }).find("cannot read volume"),
+  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("v.nhdr"), gl2048()); })
+                .find("holds 10 bytes of voxel data in the file, but the header's 4x4x4 uint8 "
+                      "needs 64 (cut off?)"),
             std::string::npos);
   // Unsupported voxel type: 64-bit integers.
   test::writeText(dir.file("l.nhdr"),
@@ -220,20 +229,22 @@ TEST(MedicalFormats, DetachedHeadersAndBadFilesAreClear) {
                   "little\ndata file: l.bin\n");
   writeBytes(dir.file("l.bin"), std::vector<unsigned char>(64, 0));
   EXPECT_NE(
-      errorOf([&] { readVolumeFile(dir.file("l.nhdr"), 2048); }).find("unsupported voxel type"),
+      errorOf([&] { readVolumeFile(dir.file("l.nhdr"), gl2048()); }).find("unsupported voxel type"),
       std::string::npos);
   // Too large for the GL limit: refused from the header alone.
   test::writeText(
       dir.file("big.nhdr"),
       "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 4096 2 2\nencoding: raw\ndata file: v.bin\n");
-  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("big.nhdr"), 2048); }).find("largest 3D texture"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf([&] { readVolumeFile(dir.file("big.nhdr"), gl2048()); }).find("largest 3D texture"),
+      std::string::npos);
   test::writeText(dir.file("junk.nii"), "this is not nifti");
-  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("junk.nii"), 2048); }).find("junk.nii"),
+  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("junk.nii"), gl2048()); }).find("junk.nii"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("none.mha"), 2048); }).find("not found"),
+  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("none.mha"), gl2048()); }).find("not found"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { readVolumeFile(dir.file("v.xyz"), 2048); }).find("unknown volume format"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf([&] { readVolumeFile(dir.file("v.xyz"), gl2048()); }).find("unknown volume format"),
+      std::string::npos);
 }
 #endif

@@ -90,6 +90,7 @@ RunReport Executor::run(const RunSettings& settings) {
   };
   std::vector<Pending> timers;
   std::map<std::string, int64_t> samples;
+  std::map<std::string, std::string> notes;
   for (const auto& cn : compiled_.order) {
     const NodeSpec& spec = graph_.nodes[cn.node];
     NodeState& st = states_[spec.id];
@@ -134,6 +135,7 @@ RunReport Executor::run(const RunSettings& settings) {
       if (!st.impl) st.impl = cn.decl->create();
       ExecContext ctx(spec, *cn.decl, gpu_, settings, std::move(inputs), samples);
       ctx.setAccumulatedFrames(accumulate ? st.frames : 0);
+      ctx.setUpstreamNotes(&notes);
       auto timer = std::make_unique<gl::TimerQuery>();
       const auto t0 = std::chrono::steady_clock::now();
       // Release the previous result first: nothing downstream keeps it, and a node that kept
@@ -160,6 +162,8 @@ RunReport Executor::run(const RunSettings& settings) {
       st.failure.clear();
       st.outputs = ctx.outputs();
       st.samples = ctx.samples();
+      st.notes = ctx.notes();
+      for (const auto& w : ctx.warnings()) report.warnings.push_back(w);
       st.key = key;
       st.valid = true;
       st.lastFrame = settings.frame;
@@ -171,10 +175,12 @@ RunReport Executor::run(const RunSettings& settings) {
       timers.push_back({report.nodes.size(), std::move(timer)});
     }
     for (const auto& [k, v] : st.samples) samples[k] = v;
+    for (const auto& [k, v] : st.notes) notes[k] = v;
     report.nodes.push_back(timing);
   }
   for (auto& p : timers) report.nodes[p.index].gpuMs = p.timer->milliseconds();
   report.samples = samples;
+  report.notes = notes;
   return report;
 }
 

@@ -27,6 +27,8 @@ struct RunReport {
   int executed = 0;
   std::vector<std::string> files;
   std::map<std::string, int64_t> samples;
+  std::map<std::string, std::string> notes;  // "vol.orientation" → "RAS" (ExecContext::reportNote)
+  std::vector<std::string> warnings;         // from the nodes that ran this time
   // With RunSettings::continueOnError: nodes that threw (id → message), and nodes not run
   // because something upstream failed.
   std::map<std::string, std::string> failed;
@@ -60,6 +62,7 @@ class Executor {
     int executions = 0;
     std::map<std::string, std::shared_ptr<const Resource>> outputs;
     std::map<std::string, int64_t> samples;
+    std::map<std::string, std::string> notes;
     int lastFrame = 0;
     int64_t frames = 0;  // in the running estimate (stochastic nodes)
     // A node that failed is not retried until its key changes (continueOnError runs).

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <vector>
 
+#include "base/error.h"
+#include "io/volume_headers.h"
 #include "sampling/paper_sampling.h"
 #include "sampling/rng.h"
 
@@ -13,6 +15,12 @@ GpuServices::GpuServices(std::string shaderDir, gl::ContextInfo info)
 
 std::shared_ptr<gl::Texture> GpuServices::image(int w, int h, std::shared_ptr<gl::Texture> reuse) {
   if (reuse && reuse.use_count() == 1 && reuse->width() == w && reuse->height() == h) return reuse;
+  // Before the GL is asked: llvmpipe would try to allocate anything, then fail later.
+  const std::string size = std::to_string(w) + "x" + std::to_string(h);
+  if (info_.max2DTextureSize > 0 && (w > info_.max2DTextureSize || h > info_.max2DTextureSize))
+    throw Error("a " + size + " image is larger than the largest 2D texture this GL supports (" +
+                std::to_string(info_.max2DTextureSize) + " per side)");
+  io::checkMemoryBudget("image", size + " RGBA32F", uint64_t(w) * uint64_t(h) * 16);
   ++counters_.textures;
   return std::make_shared<gl::Texture>(gl::Texture::create2D(GL_RGBA32F, w, h));
 }

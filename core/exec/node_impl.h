@@ -83,6 +83,22 @@ class ExecContext {
   const std::map<std::string, int64_t>& samples() const { return samples_; }
   const std::map<std::string, int64_t>& upstreamSamples() const { return upstreamSamples_; }
   void reportFile(const std::string& path) { files_.push_back(path); }
+  // Facts for the render report and the EXR header ("vol.orientation" → "RAS"), and warnings
+  // about sound data a user should still see (the render report, the editor's log).
+  void reportNote(const std::string& what, const std::string& value) {
+    notes_[spec_.id + "." + what] = value;
+  }
+  const std::map<std::string, std::string>& notes() const { return notes_; }
+  void reportWarning(const std::string& text) {
+    warnings_.push_back("node '" + spec_.id + "': " + text);
+  }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  // The notes of every node run before this one (Output writes them into its header).
+  const std::map<std::string, std::string>& upstreamNotes() const {
+    static const std::map<std::string, std::string> none;
+    return upstreamNotes_ ? *upstreamNotes_ : none;
+  }
+  void setUpstreamNotes(const std::map<std::string, std::string>* n) { upstreamNotes_ = n; }
   const std::vector<std::string>& files() const { return files_; }
 
   std::string resolveInputPath(const std::string& p) const;
@@ -101,6 +117,9 @@ class ExecContext {
   std::map<std::string, int64_t> samples_;
   const std::map<std::string, int64_t>& upstreamSamples_;
   std::vector<std::string> files_;
+  std::map<std::string, std::string> notes_;
+  std::vector<std::string> warnings_;
+  const std::map<std::string, std::string>* upstreamNotes_ = nullptr;
   int64_t accumulated_ = 0;
 };
 

@@ -81,6 +81,11 @@ struct NodeDecl {
   // gives the node an input links to, or null. Optional; runs once the links are resolved.
   using Upstream = std::function<const NodeSpec*(const NodeSpec&, const std::string&)>;
   std::function<void(const NodeSpec&, const ParamView&, const Upstream&, Diagnostics&)> checkLinks;
+  // Checks of the files a resource reads, short of GL (headers, data sizes, complete streams):
+  // `strata validate` runs them with `dir` the graph's folder; rendering runs the same reader.
+  // Optional.
+  std::function<void(const NodeSpec&, const ParamView&, const std::string& dir, Diagnostics&)>
+      checkFiles;
   std::function<std::unique_ptr<NodeImpl>()> create;
   // Uses random numbers: its cache key includes the seed and the frame.
   bool stochastic = false;

@@ -5,6 +5,7 @@
 #include "base/atomic_file.h"
 #include "base/error.h"
 #include "io/image_io.h"
+#include "io/volume_headers.h"
 
 namespace strata::io {
 
@@ -38,11 +39,19 @@ void writeImage(const std::string& path, const Image& img) {
   });
 }
 
-Image readImage(const std::string& path) {
+ImageInfo probeImage(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw Error(path + ": image file not found");
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw Error(path + ": cannot read image: " + OIIO::geterror());
+  return {in->spec().width, in->spec().height, in->spec().nchannels};
+}
+
+Image readImage(const std::string& path, const ImageLimits& limits) {
   if (!std::filesystem::exists(path)) throw Error(path + ": image file not found");
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw Error(path + ": cannot read image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
+  checkImageLimits(path, {spec.width, spec.height, spec.nchannels}, limits);
   Image img;
   img.width = spec.width;
   img.height = spec.height;

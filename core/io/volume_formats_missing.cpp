@@ -8,7 +8,7 @@ bool volumeFormatsAvailable() {
   return false;
 }
 
-VolumeData readVolumeFile(const std::string& path, int) {
+VolumeData readVolumeFile(const std::string& path, const VolumeReadOptions&) {
   throw Error(path +
               ": this strata was built without ITK (STRATA_WITH_ITK=OFF), so it reads "
               "raw volumes only; give dims and type for a raw file");

@@ -1,14 +1,22 @@
-// NIfTI, NRRD and MetaImage through ITK's ImageIO classes. The IO object is chosen by
-// extension rather than ITK's factory, so which reader runs never depends on registration.
+// NIfTI, NRRD and MetaImage through ITK's ImageIO classes, after strata's own header checks
+// (volume_headers.h) have passed: ITK reads only files whose header and data size are known to
+// agree, and whatever it says while reading is routed into strata's diagnostics. The IO object
+// is chosen by extension rather than ITK's factory, so which reader runs never depends on
+// registration.
 #include <itkImageIOBase.h>
 #include <itkMetaImageIO.h>
 #include <itkNiftiImageIO.h>
 #include <itkNrrdImageIO.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "base/error.h"
+#include "io/itk_convert.h"
+#include "io/itk_messages.h"
+#include "io/volume_dicom.h"
+#include "io/volume_headers.h"
 #include "io/volume_io.h"
 
 namespace strata::io {
@@ -28,46 +36,70 @@ itk::ImageIOBase::Pointer ioFor(const std::string& path) {
   return nullptr;
 }
 
-template <typename T>
-void convert(const std::vector<char>& buf, std::vector<float>& out) {
-  const T* p = reinterpret_cast<const T*>(buf.data());
-  for (size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(p[i]);
+std::string dimsText(const int64_t d[3]) {
+  return std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
 }
 
 }  // namespace
 
-VolumeData readVolumeFile(const std::string& path, int maxDim) {
+VolumeData readVolumeFile(const std::string& path, const VolumeReadOptions& o) {
   auto io = ioFor(path);
-  if (!io)
+  if (!io) {
+    if (isDicomPath(path)) return readDicomVolume(path, o);
     throw Error(path +
-                ": unknown volume format (valid: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, "
-                "or raw with dims and type given)");
-  if (!std::filesystem::exists(path)) throw Error(path + ": volume file not found");
+                ": unknown volume format (valid: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, a "
+                "DICOM folder or file, or raw with dims and type given)");
+  }
+  const VolumeHeader h = checkVolumeFile(path, {o.maxDim, o.spacingGiven});
+  const bool rescaled = h.slope != 1 || h.intercept != 0;
+  // ITK's buffer (float when it rescales) and strata's float copy, side by side.
+  checkMemoryBudget(path, "reading " + std::to_string(h.voxelCount()) + " voxels",
+                    h.voxelCount() * (rescaled ? 4 : voxelBytes(h.type)) + h.voxelCount() * 4);
   VolumeData v;
   v.source = path;
+  v.format = h.format;
+  v.slope = h.slope;
+  v.intercept = h.intercept;
+  v.warnings = h.warnings;
+  ItkMessageScope messages;
   try {
     if (!io->CanReadFile(path.c_str()))
-      throw Error(path + ": not a readable " + io->GetNameOfClass() + " file (bad header?)");
+      throw Error(path + ": ITK's " + io->GetNameOfClass() + " does not recognize the file");
     io->SetFileName(path);
     io->ReadImageInformation();
+    for (auto& w : checkItkMessages(messages, path)) v.warnings.push_back(w);
     const unsigned nd = io->GetNumberOfDimensions();
-    if (nd < 2 || nd > 4)
-      throw Error(path + ": " + std::to_string(nd) + "-dimensional images are not volumes");
     int64_t d[3] = {1, 1, 1};
     double sp[3] = {1, 1, 1};
     for (unsigned i = 0; i < std::min(nd, 3u); ++i) {
       d[i] = static_cast<int64_t>(io->GetDimensions(i));
       sp[i] = io->GetSpacing(i);
     }
-    if (nd == 4 && io->GetDimensions(3) > 1)
-      throw Error(path + ": a time series (4D, " + std::to_string(io->GetDimensions(3)) +
-                  " frames); strata reads one frame volumes");
     if (io->GetNumberOfComponents() != 1)
       throw Error(path + ": " + std::to_string(io->GetNumberOfComponents()) +
                   " components per voxel; strata reads scalar volumes");
-    checkVolumeDims(path, d[0], d[1], d[2], maxDim);
+    // ITK must read what strata checked; if the two disagree, neither can be trusted.
+    for (unsigned i = 3; i < nd; ++i)
+      if (io->GetDimensions(i) > 1)
+        throw Error(path + ": ITK reads " + std::to_string(nd) + " dimensions, the header 3");
+    if (d[0] != h.dims[0] || d[1] != h.dims[1] || d[2] != h.dims[2])
+      throw Error(path + ": ITK reads dimensions " + dimsText(d) + ", but the header says " +
+                  dimsText(h.dims));
+    const auto type = io->GetComponentType();
+    if (!(rescaled ? type == itk::IOComponentEnum::FLOAT || type == itk::IOComponentEnum::DOUBLE
+                   : itkTypeIs(type, h.type)))
+      throw Error(path + ": ITK reads voxels of type " +
+                  itk::ImageIOBase::GetComponentTypeAsString(type) + ", but the header says " +
+                  voxelTypeNames()[int(h.type)] + (rescaled ? " rescaled to float" : ""));
+    checkVolumeDims(path, d[0], d[1], d[2], o.maxDim);
     v.dims = {int(d[0]), int(d[1]), int(d[2])};
-    for (int i = 0; i < 3; ++i) v.spacing[i] = sp[i] > 0 && std::isfinite(sp[i]) ? sp[i] : 1.0;
+    for (int i = 0; i < 3; ++i)
+      v.spacing[i] = sp[i] > 0 && std::isfinite(sp[i]) ? sp[i] : h.spacing[i];
+    for (int axis = 0; axis < int(std::min(nd, 3u)); ++axis) {
+      const std::vector<double> dir = io->GetDirection(axis);
+      for (int i = 0; i < 3 && i < int(dir.size()); ++i) v.direction[axis][i] = dir[i];
+    }
+    v.hasDirection = true;
     const size_t count = size_t(d[0]) * d[1] * d[2];
     // ImageIO reads only its IO region, which is empty until set: ask for the whole volume.
     itk::ImageIORegion region(nd);
@@ -78,41 +110,15 @@ VolumeData readVolumeFile(const std::string& path, int maxDim) {
     io->SetIORegion(region);
     std::vector<char> buf(io->GetImageSizeInBytes());
     io->Read(buf.data());
+    for (auto& w : checkItkMessages(messages, path)) v.warnings.push_back(w);
     v.voxels.resize(count);
-    using C = itk::IOComponentEnum;
-    switch (io->GetComponentType()) {
-      case C::UCHAR:
-        convert<uint8_t>(buf, v.voxels);
-        break;
-      case C::CHAR:
-        convert<int8_t>(buf, v.voxels);
-        break;
-      case C::USHORT:
-        convert<uint16_t>(buf, v.voxels);
-        break;
-      case C::SHORT:
-        convert<int16_t>(buf, v.voxels);
-        break;
-      case C::UINT:
-        convert<uint32_t>(buf, v.voxels);
-        break;
-      case C::INT:
-        convert<int32_t>(buf, v.voxels);
-        break;
-      case C::FLOAT:
-        convert<float>(buf, v.voxels);
-        break;
-      case C::DOUBLE:
-        convert<double>(buf, v.voxels);
-        break;
-      default:
-        throw Error(path + ": unsupported voxel type " +
-                    itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType()) +
-                    " (valid: 8/16/32-bit integers, float, double)");
-    }
+    convertItkVoxels(type, buf.data(), count, v.voxels.data(), path);
   } catch (const itk::ExceptionObject& e) {
     std::string what = e.GetDescription();
     while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
+    // What ITK said before it gave up is usually the better reason.
+    for (const auto& m : messages.take())
+      if (m.error || classifyItkMessage(m.text) == ItkSeverity::Error) what = m.text;
     throw Error(path + ": cannot read volume: " + what);
   }
   return v;

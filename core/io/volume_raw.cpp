@@ -1,12 +1,15 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 
 #include "base/error.h"
+#include "io/volume_headers.h"
 #include "io/volume_io.h"
 
 namespace strata::io {
@@ -50,6 +53,45 @@ void checkVolumeDims(const std::string& path, int64_t x, int64_t y, int64_t z, i
                 " voxels, more than strata loads into one texture (2^33)");
 }
 
+std::string orientationCode(const VolumeData& v) {
+  if (!v.hasDirection) return "";
+  // ITK's patient space is LPS: +x left, +y posterior, +z superior.
+  static const char pos[3] = {'L', 'P', 'S'}, neg[3] = {'R', 'A', 'I'};
+  std::string code;
+  for (int axis = 0; axis < 3; ++axis) {
+    const glm::dvec3 d = v.direction[axis];
+    int k = 0;
+    for (int i = 1; i < 3; ++i)
+      if (std::abs(d[i]) > std::abs(d[k])) k = i;
+    code += d[k] >= 0 ? pos[k] : neg[k];
+  }
+  return code;
+}
+
+std::string directionText(const VolumeData& v) {
+  std::string t;
+  char buf[32];
+  for (int axis = 0; axis < 3; ++axis)
+    for (int i = 0; i < 3; ++i) {
+      // Six decimals: enough to see an oblique acquisition, short enough for a header.
+      double x = std::round(v.direction[axis][i] * 1e6) / 1e6;
+      if (x == 0) x = 0;  // no "-0"
+      std::snprintf(buf, sizeof buf, "%.6g", x);
+      if (!t.empty()) t += ' ';
+      t += buf;
+    }
+  return t;
+}
+
+bool isDicomPath(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return true;
+  std::ifstream f(path, std::ios::binary);
+  char b[132];
+  f.read(b, 132);
+  return f.gcount() == 132 && std::memcmp(b + 128, "DICM", 4) == 0;
+}
+
 bool isRawPath(const std::string& path) {
   std::string p = path;
   std::transform(p.begin(), p.end(), p.begin(), ::tolower);
@@ -83,6 +125,8 @@ VolumeData readRawVolume(const RawVolumeSpec& s, int maxDim) {
   if (!std::filesystem::exists(s.path)) throw Error(s.path + ": volume file not found");
   const uint64_t count = uint64_t(s.dims.x) * s.dims.y * s.dims.z;
   const uint64_t need = count * voxelBytes(s.type);
+  // The file's bytes and the float voxels live side by side while decoding.
+  checkMemoryBudget(s.path, "reading " + std::to_string(count) + " voxels", need + count * 4);
   std::vector<unsigned char> bytes(need);
 
   unsigned char magic[2] = {0, 0};
@@ -148,6 +192,7 @@ VolumeData readRawVolume(const RawVolumeSpec& s, int maxDim) {
   v.dims = s.dims;
   v.spacing = s.spacing;
   v.source = s.path;
+  v.format = "raw";
   v.voxels.resize(count);
   const bool swap = s.bigEndian != hostIsBigEndian();
   const int b = voxelBytes(s.type);
