@@ -26,6 +26,8 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 find_package(yaml-cpp REQUIRED)
+# libyaml: its parser events carry start and end marks, which saving in place needs.
+pkg_check_modules(LIBYAML REQUIRED IMPORTED_TARGET yaml-0.1)
 find_package(glm REQUIRED)
 find_package(ZLIB REQUIRED)
 

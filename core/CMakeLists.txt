@@ -3,7 +3,8 @@ add_library(strata_core STATIC
   base/atomic_file.cpp
   graph/diagnostics.cpp graph/value.cpp graph/node_decl.cpp graph/graph.cpp
   graph/param_view.cpp graph/registry.cpp graph/graph_yaml.cpp graph/graph_yaml_values.cpp
-  graph/graph_yaml_load.cpp graph/graph_yaml_save.cpp graph/compiler.cpp
+  graph/graph_yaml_load.cpp graph/graph_yaml_save.cpp graph/yaml_spans.cpp graph/graph_text_save.cpp
+  graph/compiler.cpp
   graph/graph_editor.cpp
   gl/context.cpp gl/objects.cpp gl/shader_library.cpp
   exec/gpu_services.cpp exec/node_impl.cpp exec/executor.cpp exec/accumulator.cpp
@@ -11,7 +12,8 @@ add_library(strata_core STATIC
   io/volume_raw.cpp io/volume_check.cpp io/nifti_header.cpp io/nrrd_header.cpp
   io/metaimage_header.cpp io/dicom_meta.cpp io/image_compare.cpp)
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strata_core PUBLIC PkgConfig::EPOXY yaml-cpp glm::glm ZLIB::ZLIB)
+target_link_libraries(strata_core PUBLIC PkgConfig::EPOXY yaml-cpp glm::glm ZLIB::ZLIB
+  PRIVATE PkgConfig::LIBYAML)
 target_compile_definitions(strata_core PUBLIC STRATA_SHADER_DIR="${STRATA_SHADER_DIR}")
 
 # strata_io: the format libraries, each optional so the lean build stays possible.

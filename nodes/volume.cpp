@@ -330,9 +330,13 @@ NodeDecl volumeDecl() {
       "A scalar volume: NIfTI, NRRD, MetaImage or raw (plain or gzip), or a procedural test "
       "field. Windowed to [0, 1] and placed in a box whose longest side is 1 world unit.";
   d.params = {
-      pathParam("path",
-                "volume file or DICOM folder (or one file of a DICOM series), relative to the "
-                "graph file"),
+      [] {
+        ParamDecl p = pathParam("path",
+                                "volume file or DICOM folder (or one file of a DICOM series), "
+                                "relative to the graph file");
+        p.folders = true;
+        return p;
+      }(),
       stringParam("series", Value{},
                   "DICOM: which series of a folder holding several (its UID, number or "
                   "description)"),

@@ -5,7 +5,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
-  libglm-dev libyaml-cpp-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri zlib1g-dev
+  libglm-dev libyaml-cpp-dev libyaml-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri zlib1g-dev
   libopenimageio-dev libcli11-dev
   libinsighttoolkit5-dev libgdcm-tools
   libglfw3-dev libimgui-dev xvfb xauth libgl1 libglx-mesa0 fonts-dejavu-core

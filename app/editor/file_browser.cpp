@@ -6,15 +6,18 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "editor/ui_marks.h"
+
 namespace fs = std::filesystem;
 
 namespace strata::editor {
 
 void FileBrowser::open(const std::string& title, const std::string& start,
-                       std::vector<std::string> extensions, bool forSaving) {
+                       std::vector<std::string> extensions, bool forSaving, bool folders) {
   title_ = title;
   extensions_ = std::move(extensions);
   forSaving_ = forSaving;
+  folders_ = folders;
   std::error_code ec;
   fs::path p = start.empty() ? fs::current_path(ec) : fs::absolute(start, ec);
   if (fs::is_directory(p, ec)) {
@@ -85,6 +88,15 @@ bool FileBrowser::draw(std::string& chosen) {
     if (ImGui::Button(forSaving_ ? "Save" : "Open") && !name_.empty()) {
       chosen = fs::path(name_).is_absolute() ? name_ : (fs::path(folder_) / name_).string();
       done = true;
+    }
+    marks().markLastItem("button:browser.open");
+    if (folders_) {
+      ImGui::SameLine();
+      if (ImGui::Button("Use this folder")) {
+        chosen = folder_;
+        done = true;
+      }
+      marks().markLastItem("button:browser.folder");
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();

@@ -58,7 +58,8 @@ void Inspector::params(EditorContext& ctx, const NodeSpec& n, const NodeDecl& d)
       const Value v = shownValue(p, n.params);
       std::string start = std::holds_alternative<std::string>(v) ? std::get<std::string>(v) : "";
       if (!start.empty() && start[0] != '/') start = ctx.edit.graph().directory() + "/" + start;
-      browser_.open("Choose a file", start.empty() ? ctx.edit.graph().directory() : start, {});
+      browser_.open(p.folders ? "Choose a file or folder" : "Choose a file",
+                    start.empty() ? ctx.edit.graph().directory() : start, {}, false, p.folders);
     }
     if (e.released) ctx.edit.sealStep();
   }

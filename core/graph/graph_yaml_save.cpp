@@ -7,6 +7,7 @@
 
 #include "base/atomic_file.h"
 #include "graph/graph_yaml.h"
+#include "graph/graph_yaml_values.h"
 
 namespace strata {
 
@@ -60,6 +61,22 @@ void emitParams(YAML::Emitter& e, const std::vector<ParamSpec>& params) {
 }
 
 }  // namespace
+
+std::string valueText(const Value& v) {
+  YAML::Emitter e;
+  e << YAML::Flow;
+  emitValue(e, v);
+  return e.c_str();
+}
+
+std::string linkItemText(const Connection& c) {
+  if (c.attrs.empty()) return c.from.text();
+  YAML::Emitter e;
+  e << YAML::Flow << YAML::BeginMap << YAML::Key << "input" << YAML::Value << c.from.text();
+  emitParams(e, c.attrs);
+  e << YAML::EndMap;
+  return e.c_str();
+}
 
 std::string saveGraph(const Graph& g, const Registry& reg) {
   YAML::Emitter e;

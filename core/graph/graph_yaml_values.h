@@ -7,6 +7,7 @@
 #include <string>
 
 #include "graph/diagnostics.h"
+#include "graph/graph.h"
 #include "graph/node_decl.h"
 #include "graph/value.h"
 
@@ -18,5 +19,10 @@ bool toDouble(const YAML::Node& n, double& out);  // finite numbers only
 bool toInt(const YAML::Node& n, int64_t& out);
 // "" or what is wrong ("parameter 'kd' expects a float, got 'x'").
 std::string parseValue(const YAML::Node& n, const ParamDecl& d, Value& out);
+
+// The saver's text for one value, in flow style ("0.5", "[1, 0, 0]", "'a b'"), and for one
+// entry of a list input ("beauty.diffuse", "{input: ao, mode: multiply}"). graph_yaml_save.cpp.
+std::string valueText(const Value& v);
+std::string linkItemText(const Connection& c);
 
 }  // namespace strata

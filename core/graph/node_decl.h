@@ -48,6 +48,7 @@ struct ParamDecl {
   // up to 1e6 but lives in [0, 4]); typed values may still go to min/max. NaN: min/max.
   double uiMin = std::numeric_limits<double>::quiet_NaN();
   double uiMax = std::numeric_limits<double>::quiet_NaN();
+  bool folders = false;  // Path: a folder is a value too (a DICOM series); the picker offers it
 };
 
 struct InputDecl {
