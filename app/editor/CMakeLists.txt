@@ -2,6 +2,7 @@
 # declarations, a live viewport, and a script player that drives it all with real input events.
 add_library(strata_editor STATIC
   editor_app.cpp
+  editor_app_files.cpp
   editor_window.cpp
   canvas.cpp
   canvas_layout.cpp
