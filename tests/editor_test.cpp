@@ -13,6 +13,7 @@
 #include "io/image_io.h"
 #include "nodes.h"
 #include "support/test_support.h"
+#include "support/volume_fixtures.h"
 
 using namespace strata;
 
@@ -358,4 +359,94 @@ TEST(Editor, WithoutADisplayItSaysHowToGetOne) {
   std::string out;
   EXPECT_EQ(test::runStrataWith("env -u DISPLAY -u WAYLAND_DISPLAY", "edit " + s.graph, &out), 2);
   EXPECT_NE(out.find("xvfb-run"), std::string::npos) << out;
+}
+
+TEST(Editor, SavingKeepsTheUsersText) {
+  // Comments, key order (inputs first), spacing: what a hand-written graph has.
+  std::string text = std::string("# my sphere, by hand\n") + kGraph;
+  text.replace(text.find("  cam: {type: Camera,"), 21, "  # the view\n  cam:   {type: Camera,");
+  text.replace(
+      text.find("  hit: {type: FirstHit, volume: ball, camera: cam, surfaces: surf}"), 66,
+      "  hit: {surfaces: surf, camera: cam, volume: ball, type: FirstHit}  # first surface");
+  Session s(text.c_str());
+  std::string log;
+  // Saving without an edit writes the file exactly as it was.
+  ASSERT_EQ(s.edit("settle\nkey ctrl+s\n", &log), 0) << log;
+  EXPECT_EQ(read(s.graph), text);
+  // A gain drag changes its line, and only that one.
+  ASSERT_EQ(s.edit(std::string(kSelectComp) +
+                       "drag comp.layers.0.gain@0.2,0.5 comp.layers.0.gain@0.75,0.5\nsettle\n"
+                       "key ctrl+s\n",
+                   &log),
+            0)
+      << log;
+  const std::string saved = read(s.graph);
+  const size_t at = text.find("      - {input: beauty.diffuse, gain: 0.5}\n");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(saved.substr(0, at), text.substr(0, at));
+  const size_t next = text.find('\n', at) + 1;
+  const size_t savedNext = saved.find('\n', at) + 1;
+  EXPECT_EQ(saved.substr(savedNext), text.substr(next));
+  EXPECT_EQ(saved.substr(at, 37), "      - {input: beauty.diffuse, gain:");
+  EXPECT_GT(gain(loadSaved(s.graph), 0), 2.5);
+}
+
+TEST(Editor, AStepOutOfViewFailsWithItsLineAndWhatIsVisible) {
+  // graphs/layered.yaml with a sixth layer: its row lies below the inspector's visible part.
+  std::ifstream in(STRATA_SOURCE_DIR "/graphs/layered.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  text.replace(text.find("      - {input: white, gain: 0.6}\n"), 34,
+               "      - {input: white, gain: 0.6}\n      - {input: beauty.specular, gain: 0.3}\n");
+  text.replace(text.find("width: 512, height: 512"), 23, "width: 48, height: 48");
+  Session s(text.c_str());
+  const std::string drag = "drag comp.layers.5.gain@0.2,0.5 comp.layers.5.gain@0.6,0.5\n";
+  std::string log;
+  EXPECT_EQ(
+      s.edit("settle\nclick node:comp\nwait 3\n" + drag + "key ctrl+s\n", &log, "--max-frames 1"),
+      1);
+  EXPECT_NE(log.find("script.txt:4: 'comp.layers.5.gain@0.2,0.5' is scrolled or clipped out of "
+                     "view"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("visible: comp.layers.0.gain"), std::string::npos) << log;
+  EXPECT_EQ(read(s.graph), text);  // nothing was dragged, nothing saved
+  // Scrolled into view, the same drag moves that gain, and the save changes that line alone.
+  ASSERT_EQ(s.edit("settle\nclick node:comp\nwait 3\nscroll inspector -10\nwait 3\n" + drag +
+                       "settle\nkey ctrl+s\n",
+                   &log, "--max-frames 1"),
+            0)
+      << log;
+  const std::string saved = read(s.graph);
+  const std::string old = "      - {input: beauty.specular, gain: 0.3}\n";
+  const size_t at = text.find(old);
+  EXPECT_EQ(saved.substr(0, at), text.substr(0, at));
+  EXPECT_EQ(saved.substr(saved.find('\n', at)), text.substr(at + old.size() - 1));
+  EXPECT_GT(gain(loadSaved(s.graph), 5), 1.0);
+}
+
+TEST(Editor, ThePathPickerChoosesADicomFolder) {
+  Session s;
+  // A DICOM series beside the graph, in a folder of its own.
+  std::filesystem::create_directories(s.dir.path() / "ct");
+  for (int z = 0; z < 3; ++z) {
+    test::DicomSlice slice;
+    slice.instance = z + 1;
+    slice.position = {0, 0, double(z)};
+    slice.pixels.assign(size_t(slice.rows) * slice.cols, int16_t(100 * z));
+    test::writeBytes(s.dir.file("ct/IM" + std::to_string(z)), slice.bytes());
+  }
+  std::string log;
+  ASSERT_EQ(s.edit("settle\nclick node:ball\nwait 3\nclick ball.path.browse\nwait 3\n"
+                   "click browser.entry.ct/\nwait 3\nclick button:browser.folder\nwait 3\n"
+                   "key ctrl+s\n",
+                   &log),
+            0)
+      << log;
+  const Graph g = loadSaved(s.graph);
+  const ParamSpec* path = g.find("ball")->param("path");
+  ASSERT_NE(path, nullptr) << read(s.graph);
+  EXPECT_EQ(std::filesystem::path(std::get<std::string>(path->value)),
+            std::filesystem::absolute(s.dir.file("ct")));
 }

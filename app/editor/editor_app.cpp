@@ -127,7 +127,12 @@ void EditorApp::drawUi() {
 
   ImGui::SetNextWindowPos(ImVec2(left, top + viewH));
   ImGui::SetNextWindowSize(ImVec2(w - left, h - viewH));
-  if (ImGui::Begin("Inspector", nullptr, fixed)) inspector_.draw(ctx_);
+  if (ImGui::Begin("Inspector", nullptr, fixed)) {
+    // The whole panel, for scripts that scroll it ("scroll inspector -5").
+    const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    marks().mark("inspector", at, ImVec2(at.x + size.x, at.y + size.y));
+    inspector_.draw(ctx_);
+  }
   ImGui::End();
 
   drawModals();

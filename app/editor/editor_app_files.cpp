@@ -3,10 +3,14 @@
 #include <imgui.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "editor/canvas_layout.h"
 #include "editor/editor_app_impl.h"
 #include "editor/ui_marks.h"
+#include "base/atomic_file.h"
+#include "graph/graph_text_save.h"
 #include "graph/graph_yaml.h"
 
 namespace strata::editor {
@@ -15,6 +19,7 @@ void EditorApp::open(const std::string& path, bool offerRecovery) {
   const Registry& reg = builtinRegistry();
   Graph g;
   loadErrors_ = false;
+  fileText_.clear();
   std::error_code ec;
   if (path.empty()) {
     g.name = "untitled";
@@ -24,8 +29,12 @@ void EditorApp::open(const std::string& path, bool offerRecovery) {
     log_.info("new graph: Ctrl+S writes " + path);
   } else {
     Diagnostics d;
-    g = loadGraphFile(path, reg, d);
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    g = in ? parseGraph(text.str(), path, reg, d) : loadGraphFile(path, reg, d);
     g.file = path;
+    if (d.ok()) fileText_ = text.str();  // saving edits this text where the graph changed
     if (!d.ok()) {
       loadErrors_ = true;
       for (const auto& item : d.items()) log_.error(item.format());
@@ -36,6 +45,7 @@ void EditorApp::open(const std::string& path, bool offerRecovery) {
     }
   }
   fillMissingPositions(g, reg);
+  baseline_ = g;  // the positions laid out here are the editor's, not edits to save
   edit_ = GraphEditor(std::move(g), reg);
   live_.invalidate();
   ctx_.selection.clear();
@@ -61,12 +71,19 @@ void EditorApp::open(const std::string& path, bool offerRecovery) {
 bool EditorApp::save(const std::string& path) {
   Graph g = edit_.graph();
   g.file = path;
+  // The user's text, edited where the graph changed: comments, order and style stay.
+  const TextSave saved = saveGraphText(g, builtinRegistry(), fileText_, &baseline_);
   try {
-    saveGraphFile(g, builtinRegistry(), path);
+    writeTextAtomically(path, saved.text);
   } catch (const std::exception& e) {
     log_.error(std::string("not saved: ") + e.what());
     return false;
   }
+  if (!saved.preserved && !fileText_.empty())
+    log_.add(LogLevel::Warning, "saved " + path + " in strata's own layout (" + saved.why +
+                                    "): its comments and formatting are gone");
+  fileText_ = saved.text;
+  baseline_ = g;
   const std::string oldRecovery = recoveryFile_;
   edit_.setFile(path);
   edit_.markSaved();

@@ -92,6 +92,8 @@ class EditorApp : public ScriptHost {
   std::string shotPath_;
   std::optional<MarkedRect> shotCrop_;
   std::string openPath_;
+  std::string fileText_;  // the file as opened (or last saved); empty for a new graph
+  Graph baseline_;        // the graph as that text says it, with the editor's own layout
   std::string title_;
 };
 

@@ -69,7 +69,10 @@ bool FileBrowser::draw(std::string& chosen) {
     }
     ImGui::BeginChild("entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 2), true);
     for (const auto& e : entries_) {
-      if (ImGui::Selectable(e.c_str(), e == name_, ImGuiSelectableFlags_AllowDoubleClick)) {
+      const bool picked =
+          ImGui::Selectable(e.c_str(), e == name_, ImGuiSelectableFlags_AllowDoubleClick);
+      marks().markLastItem("browser.entry." + e);
+      if (picked) {
         if (e.back() == '/') {
           folder_ = (fs::path(folder_) / e.substr(0, e.size() - 1)).string();
           list(folder_);

@@ -3,7 +3,9 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "graph/diagnostics.h"
@@ -27,16 +29,55 @@ void ScriptPlayer::fail(const std::string& why) {
   micro_.clear();
 }
 
-bool ScriptPlayer::resolve(const ScriptTarget& t, const UiMarks& marks, ImVec2& at) const {
+ScriptPlayer::Found ScriptPlayer::resolve(const ScriptTarget& t, const UiMarks& marks,
+                                          ImVec2& at) const {
   if (t.name.empty()) {
     at = ImVec2(t.fx + t.dx, t.fy + t.dy);
-    return true;
+    return Found::Visible;
   }
   const MarkedRect* r = marks.find(t.name);
-  if (!r) return false;
+  if (!r) return Found::Missing;
   at = ImVec2(r->min.x + (r->max.x - r->min.x) * t.fx + t.dx,
               r->min.y + (r->max.y - r->min.y) * t.fy + t.dy);
-  return true;
+  // A press there would land on whatever is drawn over the clipped widget, or on nothing.
+  return r->shows(at) ? Found::Visible : Found::Clipped;
+}
+
+std::string ScriptPlayer::clippedMessage(const ScriptTarget& t, const UiMarks& marks,
+                                         ImVec2 at) const {
+  const MarkedRect& r = *marks.find(t.name);
+  char where[160];
+  std::snprintf(where, sizeof where, " (at %.0f,%.0f; its window shows x %.0f..%.0f, y %.0f..%.0f)",
+                at.x, at.y, r.clipMin.x, r.clipMax.x, r.clipMin.y, r.clipMax.y);
+  // What of its kind can be reached instead: the same widget of other rows first
+  // ("comp.layers.*.gain"), then the same row, then anything of the same node or panel.
+  const std::string& n = t.name;
+  const std::string head = n.substr(0, n.find_first_of(".:") + 1);
+  const std::string row = n.substr(0, n.find_last_of('.') + 1);
+  const std::string last = n.substr(n.find_last_of('.') + 1);
+  const std::vector<std::function<bool(const std::string&)>> kinds = {
+      [&](const std::string& m) {
+        return !head.empty() && m.rfind(head, 0) == 0 && m.size() > last.size() &&
+               m.compare(m.size() - last.size() - 1, last.size() + 1, "." + last) == 0;
+      },
+      [&](const std::string& m) { return !row.empty() && m.rfind(row, 0) == 0; },
+      [&](const std::string& m) { return !head.empty() && m.rfind(head, 0) == 0; }};
+  std::string visible;
+  for (const auto& kind : kinds) {
+    for (const auto& m : marks.names()) {
+      const MarkedRect* mr = marks.find(m);
+      if (kind(m) && mr && mr->visible() && visible.size() < 300) visible += " " + m;
+    }
+    if (!visible.empty()) break;
+  }
+  const bool canvas =
+      head == "node:" || head == "in:" || head == "out:" || head == "body:" || head == "link:";
+  const std::string hint = canvas ? "press f to frame every node"
+                           : at.y >= r.clipMax.y
+                               ? "scroll its panel down first, e.g. 'scroll inspector -5'"
+                               : "scroll its panel up first, e.g. 'scroll inspector 5'";
+  return "'" + t.text + "' is scrolled or clipped out of view" + where + ": " + hint +
+         (visible.empty() ? std::string() : "; visible:" + visible);
 }
 
 ScriptPlayer::Micro ScriptPlayer::micro(Micro::Kind k, int button, int frames) {
@@ -125,11 +166,17 @@ void ScriptPlayer::feed(ImGuiIO& io, const UiMarks& marks, ScriptHost& host) {
       case Micro::Glide: {
         if (glideFrame_ < 0) {
           ImVec2 to;
-          if (!resolve(m.target, marks, to)) {
-            // It may appear in a frame or two (a popup opening); then it is an error.
+          const Found found = resolve(m.target, marks, to);
+          if (found != Found::Visible) {
+            // It may appear (or scroll into view) in a frame or two, a popup opening; then it
+            // is an error.
             if (++resolveTries_ < 30) {
               done = false;
               break;
+            }
+            if (found == Found::Clipped) {
+              fail(clippedMessage(m.target, marks, to));
+              return;
             }
             std::string near;
             const std::string& stem = m.target.name;
@@ -146,13 +193,22 @@ void ScriptPlayer::feed(ImGuiIO& io, const UiMarks& marks, ScriptHost& host) {
           glideFrame_ = 0;
         }
         // Follow a target that moves while the mouse travels (a popup centring itself).
-        if (ImVec2 now; resolve(m.target, marks, now)) glideTo_ = now;
+        ImVec2 now;
+        const Found found = resolve(m.target, marks, now);
+        if (found != Found::Missing) glideTo_ = now;
         ++glideFrame_;
         const float t = float(glideFrame_) / float(std::max(1, m.frames));
         mouse_ = ImVec2(glideFrom_.x + (glideTo_.x - glideFrom_.x) * t,
                         glideFrom_.y + (glideTo_.y - glideFrom_.y) * t);
         done = glideFrame_ >= m.frames;
-        if (done) glideFrame_ = -1;
+        if (done) {
+          glideFrame_ = -1;
+          // Where the button goes down or up must be visible then, not only when aimed at.
+          if (found == Found::Clipped) {
+            fail(clippedMessage(m.target, marks, now));
+            return;
+          }
+        }
         break;
       }
       case Micro::Down:
@@ -188,7 +244,7 @@ void ScriptPlayer::feed(ImGuiIO& io, const UiMarks& marks, ScriptHost& host) {
         const MarkedRect* crop = nullptr;
         if (!m.target.text.empty()) {
           crop = marks.find(m.target.name);
-          if (!crop || !resolve(m.target, marks, unused)) {
+          if (!crop || resolve(m.target, marks, unused) == Found::Missing) {
             fail("nothing called '" + m.target.text + "' to crop the screenshot to");
             return;
           }

@@ -62,7 +62,10 @@ class ScriptPlayer {
   };
   static Micro micro(Micro::Kind k, int button = 0, int frames = 0);
   void expand(const ScriptStep& s);
-  bool resolve(const ScriptTarget& target, const UiMarks& marks, ImVec2& at) const;
+  enum class Found { Visible, Missing, Clipped };
+  // Where the target is now; Clipped when it is laid out but outside what its window shows.
+  Found resolve(const ScriptTarget& target, const UiMarks& marks, ImVec2& at) const;
+  std::string clippedMessage(const ScriptTarget& target, const UiMarks& marks, ImVec2 at) const;
   void fail(const std::string& why);
 
   std::string file_;

@@ -11,7 +11,12 @@ void UiMarks::endFrame() {
 }
 
 void UiMarks::mark(const std::string& name, ImVec2 min, ImVec2 max) {
-  current_[name] = {min, max};
+  MarkedRect r{min, max};
+  if (ImGui::GetCurrentContext() && ImGui::GetWindowDrawList()) {
+    r.clipMin = ImGui::GetWindowDrawList()->GetClipRectMin();
+    r.clipMax = ImGui::GetWindowDrawList()->GetClipRectMax();
+  }
+  current_[name] = r;
 }
 
 void UiMarks::markLastItem(const std::string& name) {
