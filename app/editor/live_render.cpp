@@ -168,6 +168,8 @@ void LiveRender::render(bool refine) {
   }
   for (const auto& id : r.skipped) status_[id].waitingOn = failedUpstream(id, r.failed);
   for (const auto& [k, v] : r.samples) samples_[k] = v;
+  // Warnings about sound data (a volume's header ITK had to interpret): once per run of the node.
+  for (const auto& w : r.warnings) log_.add(LogLevel::Warning, w);
   settled_ = r.executed == 0 || !(refine && room);
   if (!r.failed.empty()) settled_ = true;
   logChanges(before);

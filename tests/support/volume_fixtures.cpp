@@ -72,6 +72,7 @@ Bytes Nifti::bytes() const {
   put<float>(b, 116, sclInter, big);
   put<int16_t>(b, 252, qformCode, big);
   put<int16_t>(b, 254, sformCode, big);
+  for (int i = 0; i < 12; ++i) put<float>(b, 280 + 4 * i, srow[i], big);
   std::memcpy(b.data() + 344, magic.data(), std::min<size_t>(4, magic.size()));
   Bytes data = this->data;
   if (big && bitpix == 16)

@@ -25,6 +25,8 @@ struct Nifti {
   float sclSlope = 1, sclInter = 0;
   std::string magic = std::string("n+1\0", 4);
   int16_t sformCode = 0, qformCode = 0;
+  // srow_x, srow_y, srow_z: voxel (i, j, k, 1) → RAS millimetres, used when sformCode > 0.
+  std::array<float, 12> srow{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 2, 0};
   bool bigEndian = false;
   int32_t sizeofHdr = 348;
   Bytes data;  // voxels as stored

@@ -1,0 +1,80 @@
+// What a render says about the volume it read: the render report's lines and the EXR header's
+// strata:<volume>.* attributes, and the warnings about sound data. Nothing is reoriented.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "io/image_io.h"
+#include "support/test_support.h"
+#include "support/volume_fixtures.h"
+
+using namespace strata;
+
+namespace {
+
+std::string graphFor(const std::string& volume) {
+  return "strata: 1\nname: r\nnodes:\n  vol: {type: Volume, " + volume +
+         "}\n  sky: {type: Environment, kind: uniform}\n"
+         "  cam: {type: Camera, width: 8, height: 8}\n"
+         "  surf: {type: Surfaces, iso: [0], units: normalized}\n"
+         "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+         "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 1, "
+         "specular_samples: 1}\n"
+         "  comp: {type: Composite, layers: [beauty.diffuse]}\n"
+         "  out: {type: Output, image: comp, path: o.exr}\n";
+}
+
+}  // namespace
+
+TEST(VolumeReport, OrientationAndDirectionGoIntoTheReportAndTheExrHeader) {
+  test::TempDir dir;
+  // An sform whose voxel axes point anterior, superior and right (RAS millimetres): ASR.
+  test::Nifti n = test::Nifti::ramp();
+  n.sformCode = 1;
+  n.srow = {0, 0, 2, 0, 1, 0, 0, 0, 0, 1, 0, 0};
+  test::Bytes b = n.bytes();
+  b.resize(b.size() + 16, 0);  // and 16 bytes after the voxels
+  test::writeBytes(dir.file("v.nii"), b);
+  test::writeText(dir.file("g.yaml"), graphFor("path: v.nii"));
+  std::string out;
+  ASSERT_EQ(test::runStrata("render " + dir.file("g.yaml") + " -o " + dir.file("out"), &out), 0)
+      << out;
+  EXPECT_NE(out.find("vol.orientation: ASR"), std::string::npos) << out;
+  // ITK's LPS: the x axis increases toward anterior (−y), y toward superior, z toward right (−x).
+  EXPECT_NE(out.find("vol.direction: 0 -1 0 0 0 1 -1 0 0"), std::string::npos) << out;
+  EXPECT_NE(out.find("vol.format: NIfTI-1"), std::string::npos) << out;
+  EXPECT_NE(out.find("warning: node 'vol': " + dir.file("v.nii") +
+                     ": 16 bytes after the voxel data are ignored"),
+            std::string::npos)
+      << out;
+  const io::Image img = io::readImage(dir.file("out/o.exr"));
+  EXPECT_EQ(img.attributes.at("strata:vol.orientation"), "ASR");
+  EXPECT_EQ(img.attributes.at("strata:vol.direction"), "0 -1 0 0 0 1 -1 0 0");
+  EXPECT_EQ(img.attributes.at("strata:vol.dims"), "4 3 2");
+}
+
+TEST(VolumeReport, DicomRescaleAndSeriesAreReported) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.path() / "ct");
+  for (int z = 0; z < 3; ++z) {
+    test::DicomSlice s;
+    s.instance = z + 1;
+    s.position = {0, 0, 1.5 * z};
+    s.slope = 1;
+    s.intercept = -1024;
+    s.pixels.assign(size_t(s.rows) * s.cols, int16_t(1000 + 100 * z));
+    test::writeBytes(dir.file("ct/IM" + std::to_string(z)), s.bytes());
+  }
+  test::writeText(dir.file("g.yaml"), graphFor("path: ct"));
+  std::string out;
+  ASSERT_EQ(test::runStrata("render " + dir.file("g.yaml") + " -o " + dir.file("out"), &out), 0)
+      << out;
+  EXPECT_NE(out.find("vol.format: DICOM"), std::string::npos) << out;
+  EXPECT_NE(out.find("vol.rescale: slope 1, intercept -1024"), std::string::npos) << out;
+  EXPECT_NE(out.find("vol.series: 1.2.826.0.1.3680043.2.1125.1.1 (number 1, 'axial')"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("vol.spacing: 0.75 0.5 1.5"), std::string::npos) << out;
+  // validate reads it too, and says nothing is wrong.
+  EXPECT_EQ(test::runStrata("validate " + dir.file("g.yaml"), &out), 0) << out;
+}
