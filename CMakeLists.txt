@@ -14,6 +14,7 @@ option(STRATA_WITH_OIIO "Image formats (EXR, PNG, HDR environments) through Open
 option(STRATA_WITH_ITK "Medical volume formats (NIfTI, NRRD, MetaImage) through ITK" ON)
 option(STRATA_BUILD_TESTS "Build the test suite" ON)
 option(STRATA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STRATA_FUZZ "libFuzzer targets (tests/fuzz; clang, with STRATA_SANITIZE)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(STRATA_SANITIZE)
@@ -21,6 +22,13 @@ if(STRATA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(STRATA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STRATA_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Coverage for libFuzzer in every library the targets link; the targets add the fuzzer main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(PkgConfig REQUIRED)
@@ -44,4 +52,6 @@ add_subdirectory(app)
 if(STRATA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(STRATA_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -38,7 +38,7 @@ endif()
 gtest_discover_tests(test_io DISCOVERY_MODE PRE_TEST)
 
 # The command line as a user meets it: bad input, batch behaviour, compare exit codes.
-add_executable(test_cli cli_test.cpp bad_input_test.cpp)
+add_executable(test_cli cli_test.cpp bad_input_test.cpp volume_report_test.cpp)
 target_link_libraries(test_cli PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_cli DISCOVERY_MODE PRE_TEST)
 
@@ -75,3 +75,4 @@ if(STRATA_WITH_EDITOR)
     set_tests_properties(editor.${t} PROPERTIES RESOURCE_LOCK xvfb)
   endforeach()
 endif()
+add_subdirectory(fuzz)  # fuzz targets: their corpus and regression cases replayed (tests/fuzz)

@@ -29,11 +29,12 @@ Comparison compareImages(const Image& a, const Image& b) {
     return cmp;
   }
   const auto la = layersOf(a), lb = layersOf(b);
+  // (Lambdas capture a copy of the name: clang 14, the fuzz build's, cannot capture a binding.)
   for (const auto& [name, chans] : la)
-    if (std::none_of(lb.begin(), lb.end(), [&](auto& l) { return l.first == name; }))
+    if (std::none_of(lb.begin(), lb.end(), [n = name](auto& l) { return l.first == n; }))
       cmp.onlyInA.push_back(name);
   for (const auto& [name, chans] : lb) {
-    if (std::none_of(la.begin(), la.end(), [&](auto& l) { return l.first == name; })) {
+    if (std::none_of(la.begin(), la.end(), [n = name](auto& l) { return l.first == n; })) {
       cmp.onlyInB.push_back(name);
       continue;
     }

@@ -1,0 +1,4 @@
+strata: 1
+name: w
+nodes:
+  cam: {type: Camera}
