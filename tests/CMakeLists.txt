@@ -13,6 +13,12 @@ add_executable(test_graph graph_load_test.cpp graph_compile_test.cpp graph_save_
   graph_editor_test.cpp graph_text_save_test.cpp
   sampling_test.cpp compare_test.cpp)
 target_link_libraries(test_graph PRIVATE strata_test_support GTest::gtest_main)
+# The editor's script parser builds without ImGui (GLFW's header for key codes only).
+find_path(STRATA_GLFW_HEADER GLFW/glfw3.h)
+if(STRATA_GLFW_HEADER)
+  target_sources(test_graph PRIVATE script_parse_test.cpp ${PROJECT_SOURCE_DIR}/app/editor/script_parse.cpp)
+  target_include_directories(test_graph PRIVATE ${PROJECT_SOURCE_DIR}/app ${STRATA_GLFW_HEADER})
+endif()
 gtest_discover_tests(test_graph DISCOVERY_MODE PRE_TEST)
 
 # GL tests on whatever EGL gives (llvmpipe here).

@@ -253,6 +253,12 @@ TEST(Dicom, SliceSpacingRule) {
               checkSliceSpacing("f", {0, 2, 4, 4.1, 6}, n);
             }).find("varies"),
             std::string::npos);
+  // A gap of 10^230 slices is not slices missing, and must not overflow counting them
+  // (fuzz_volume_header; tests/fuzz/regressions/volume_header/slice-gap-1e230-medians).
+  EXPECT_NE(errorOf([&] {
+              checkSliceSpacing("f", {0, 1, 2, 1e230}, n);
+            }).find("varies"),
+            std::string::npos);
 }
 
 TEST(Dicom, SameVolumeAsDicomAndRawGivesTheSameDepthLayer) {

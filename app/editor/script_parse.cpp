@@ -142,6 +142,8 @@ std::vector<ScriptStep> parseScript(const std::string& text, const std::string& 
     const auto first = line.find_first_not_of(" \t");
     if (first == std::string::npos || line[first] == '#') continue;
     const auto words = splitWords(line);
+    // Blank to the stream though not to " \t" (a form feed, a vertical tab): nothing to do.
+    if (words.empty()) continue;
     ScriptStep s;
     s.line = number_;
     s.verb = words[0];

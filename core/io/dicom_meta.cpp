@@ -90,7 +90,8 @@ double checkSliceSpacing(const std::string& path, const std::vector<double>& pos
   for (size_t i = 0; i < gaps.size(); ++i) {
     if (std::abs(gaps[i] - median) <= tol) continue;
     const double k = gaps[i] / median;
-    if (std::abs(k - std::round(k)) * median <= tol && std::round(k) >= 2)
+    // A whole number of gaps is slices missing (within reason: beyond that it is two series).
+    if (k < 1e4 && std::abs(k - std::round(k)) * median <= tol && std::round(k) >= 2)
       throw Error(path + ": missing slice" + (std::round(k) > 2 ? "s" : "") + ": " +
                   std::to_string(int(std::round(k)) - 1) + " between " + at(i) + " and " +
                   at(i + 1) + ", where the slices are " + text::num(median) + " mm apart");
