@@ -14,6 +14,7 @@ option(STRATA_WITH_OIIO "Image formats (EXR, PNG, HDR environments) through Open
 option(STRATA_WITH_ITK "Medical volume formats (NIfTI, NRRD, MetaImage) through ITK" ON)
 option(STRATA_BUILD_TESTS "Build the test suite" ON)
 option(STRATA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STRATA_FUZZ "libFuzzer targets (tests/fuzz; clang, with STRATA_SANITIZE)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(STRATA_SANITIZE)
@@ -22,15 +23,25 @@ if(STRATA_SANITIZE)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(STRATA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STRATA_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Coverage for libFuzzer in every library the targets link; the targets add the fuzzer main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 find_package(yaml-cpp REQUIRED)
+# libyaml: its parser events carry start and end marks, which saving in place needs.
+pkg_check_modules(LIBYAML REQUIRED IMPORTED_TARGET yaml-0.1)
 find_package(glm REQUIRED)
 find_package(ZLIB REQUIRED)
 
 if(STRATA_WITH_ITK)
-  find_package(ITK REQUIRED COMPONENTS ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta)
+  # ITKIOGDCM is DICOM (Debian's ITK carries it; it must be asked for by name).
+  find_package(ITK REQUIRED COMPONENTS ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta ITKIOGDCM)
 endif()
 
 set(STRATA_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
@@ -41,4 +52,6 @@ add_subdirectory(app)
 if(STRATA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(STRATA_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -2,14 +2,18 @@
 add_library(strata_core STATIC
   base/atomic_file.cpp
   graph/diagnostics.cpp graph/value.cpp graph/node_decl.cpp graph/graph.cpp
-  graph/param_view.cpp graph/registry.cpp graph/graph_yaml.cpp graph/compiler.cpp
+  graph/param_view.cpp graph/registry.cpp graph/graph_yaml.cpp graph/graph_yaml_values.cpp
+  graph/graph_yaml_load.cpp graph/graph_yaml_save.cpp graph/yaml_spans.cpp graph/graph_text_save.cpp
+  graph/compiler.cpp
   graph/graph_editor.cpp
   gl/context.cpp gl/objects.cpp gl/shader_library.cpp
   exec/gpu_services.cpp exec/node_impl.cpp exec/executor.cpp exec/accumulator.cpp
   sampling/paper_sampling.cpp
-  io/volume_raw.cpp io/image_compare.cpp)
+  io/volume_raw.cpp io/volume_check.cpp io/nifti_header.cpp io/nrrd_header.cpp
+  io/metaimage_header.cpp io/dicom_meta.cpp io/image_compare.cpp)
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strata_core PUBLIC PkgConfig::EPOXY yaml-cpp glm::glm ZLIB::ZLIB)
+target_link_libraries(strata_core PUBLIC PkgConfig::EPOXY yaml-cpp glm::glm ZLIB::ZLIB
+  PRIVATE PkgConfig::LIBYAML)
 target_compile_definitions(strata_core PUBLIC STRATA_SHADER_DIR="${STRATA_SHADER_DIR}")
 
 # strata_batch: jobs files, items, shards, manifests, resume. No GL: unit-tested like the compiler.
@@ -31,7 +35,7 @@ else()
   target_sources(strata_io PRIVATE io/image_missing.cpp)
 endif()
 if(STRATA_WITH_ITK)
-  target_sources(strata_io PRIVATE io/volume_itk.cpp)
+  target_sources(strata_io PRIVATE io/volume_itk.cpp io/volume_dicom.cpp io/itk_messages.cpp)
   target_include_directories(strata_io SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
   target_link_libraries(strata_io PRIVATE ${ITK_LIBRARIES})
 else()

@@ -151,6 +151,7 @@ class OutputNode : public NodeImpl {
     for (const auto& [k, v] : ctx.upstreamSamples())
       samples += (samples.empty() ? "" : " ") + k + "=" + std::to_string(v);
     exr.attributes["strata:samples"] = samples;
+    for (const auto& [k, v] : ctx.upstreamNotes()) exr.attributes["strata:" + k] = v;
 
     // Check both destinations before writing either, so a bad one leaves no file at all.
     std::vector<std::string> targets;

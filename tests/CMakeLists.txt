@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(strata_test_support STATIC support/test_support.cpp)
+add_library(strata_test_support STATIC support/test_support.cpp support/volume_fixtures.cpp)
 target_include_directories(strata_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_test_support PUBLIC strata_nodes GTest::gtest)
 target_compile_definitions(strata_test_support PUBLIC STRATA_BINARY="$<TARGET_FILE:strata>"
@@ -10,9 +10,15 @@ add_dependencies(strata_test_support strata)
 
 # Structural tests: no GL anywhere.
 add_executable(test_graph graph_load_test.cpp graph_compile_test.cpp graph_save_test.cpp
-  graph_editor_test.cpp
+  graph_editor_test.cpp graph_text_save_test.cpp
   sampling_test.cpp compare_test.cpp)
 target_link_libraries(test_graph PRIVATE strata_test_support GTest::gtest_main)
+# The editor's script parser builds without ImGui (GLFW's header for key codes only).
+find_path(STRATA_GLFW_HEADER GLFW/glfw3.h)
+if(STRATA_GLFW_HEADER)
+  target_sources(test_graph PRIVATE script_parse_test.cpp ${PROJECT_SOURCE_DIR}/app/editor/script_parse.cpp)
+  target_include_directories(test_graph PRIVATE ${PROJECT_SOURCE_DIR}/app ${STRATA_GLFW_HEADER})
+endif()
 gtest_discover_tests(test_graph DISCOVERY_MODE PRE_TEST)
 
 # Batch without GL: jobs files, items, shards, manifests, resume.
@@ -38,7 +44,7 @@ target_link_libraries(test_reference PRIVATE strata_test_support GTest::gtest_ma
 gtest_discover_tests(test_reference DISCOVERY_MODE PRE_TEST)
 
 # Volume readers, against fixtures written by ITK and by hand.
-add_executable(test_io volume_io_test.cpp)
+add_executable(test_io volume_io_test.cpp volume_strict_test.cpp dicom_test.cpp)
 target_link_libraries(test_io PRIVATE strata_test_support GTest::gtest_main)
 if(STRATA_WITH_ITK)
   target_include_directories(test_io SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
@@ -48,7 +54,7 @@ endif()
 gtest_discover_tests(test_io DISCOVERY_MODE PRE_TEST)
 
 # The command line as a user meets it: bad input, batch behaviour, compare exit codes.
-add_executable(test_cli cli_test.cpp bad_input_test.cpp batch_cli_test.cpp)
+add_executable(test_cli cli_test.cpp bad_input_test.cpp batch_cli_test.cpp volume_report_test.cpp)
 target_link_libraries(test_cli PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_cli DISCOVERY_MODE PRE_TEST)
 
@@ -76,10 +82,13 @@ if(STRATA_WITH_EDITOR)
   foreach(t DragsLinksFromPinToPinAndRefusesIncompatibleOnes GainSliderDragThenUndoAndRedo
       ViewportShowsTheRenderedVolume MovingAGainRerunsOnlyTheComposite QuittingWithUnsavedChangesAsks
       CrashLeavesRecoveryThatTheNextStartOffers ErrorsShowOnTheirNodesWhileTheRestRenders
-      BoxSelectDeleteMoveAndDropToAdd ScriptMistakesNameTheLine WithoutADisplayItSaysHowToGetOne)
+      BoxSelectDeleteMoveAndDropToAdd ScriptMistakesNameTheLine WithoutADisplayItSaysHowToGetOne
+      SavingKeepsTheUsersText AStepOutOfViewFailsWithItsLineAndWhatIsVisible
+      ThePathPickerChoosesADicomFolder)
     add_test(NAME editor.${t}
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_editor>
         --gtest_filter=Editor.${t})
     set_tests_properties(editor.${t} PROPERTIES RESOURCE_LOCK xvfb)
   endforeach()
 endif()
+add_subdirectory(fuzz)  # fuzz targets: their corpus and regression cases replayed (tests/fuzz)

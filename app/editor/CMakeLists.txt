@@ -2,6 +2,7 @@
 # declarations, a live viewport, and a script player that drives it all with real input events.
 add_library(strata_editor STATIC
   editor_app.cpp
+  editor_app_files.cpp
   editor_window.cpp
   canvas.cpp
   canvas_layout.cpp
@@ -14,6 +15,7 @@ add_library(strata_editor STATIC
   file_browser.cpp
   recovery.cpp
   script.cpp
+  script_parse.cpp
   ui_marks.cpp
   port_style.cpp)
 target_include_directories(strata_editor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
