@@ -116,7 +116,9 @@ RunReport Executor::run(const RunSettings& settings) {
     const bool sameKey = st.valid && st.key == key;
     const bool stochastic = cn.decl->stochastic;
     if (!(sameKey && (!stochastic || st.lastFrame == settings.frame))) {
-      const bool accumulate = stochastic && sameKey;
+      // Frame 0 begins a progressive sequence: it starts the estimate over, even where the
+      // key is the same as last time's (a second render of the same graph in one executor).
+      const bool accumulate = stochastic && sameKey && settings.frame != 0;
       std::map<std::string, std::vector<LinkInput>> inputs;
       for (size_t i = 0; i < cn.inputs.size(); ++i) {
         const InputDecl& in = cn.decl->inputs[i];
