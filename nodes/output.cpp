@@ -116,11 +116,14 @@ class OutputNode : public NodeImpl {
     for (const auto& l : ctx.inputs("layers"))
       names.push_back(l.attrs.isSet("name") ? l.attrs.text("name")
                                             : defaultLayerName(l.type, l.sourceNode, l.sourcePort));
+    // Count on the names as they were: renaming the first of a pair must not leave the
+    // second looking unique.
+    const std::vector<std::string> given = names;
     for (size_t i = 0; i < names.size(); ++i) {
       const auto& l = ctx.inputs("layers")[i];
       if (l.attrs.isSet("name")) continue;
-      if (std::count(names.begin(), names.end(), names[i]) > 1 || names[i] == "R" ||
-          names[i] == "A")
+      if (std::count(given.begin(), given.end(), given[i]) > 1 || given[i] == "R" ||
+          given[i] == "A")
         names[i] = sanitize(l.sourceNode + "_" + l.sourcePort);
     }
     size_t index = 0;
