@@ -4,7 +4,7 @@ strata: 1
 name: head
 nodes:
   head: {type: Volume, path: /usr/share/mricron/templates/ch2.nii.gz}
-  sky: {type: Environment, path: /usr/share/blender/datafiles/studiolights/world/forest.exr, rotate: 90}
+  sky: {type: Environment, path: /usr/share/blender/datafiles/studiolights/world/forest.exr, rotate: -90}
   cam: {type: Camera, width: 512, height: 512, azimuth: 35, elevation: 2, distance: 2.1}
   skin: {type: Surfaces, iso: [40], kd: 0.85, ks: 0.15, shininess: 30, color: [[0.92, 0.64, 0.52]]}
   hit: {type: FirstHit, volume: head, camera: cam, surfaces: skin}

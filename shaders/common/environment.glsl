@@ -21,8 +21,10 @@ vec3 environment(vec3 d) {
   vec3 c = t >= 0.0 ? mix(uEnvHorizon, uEnvZenith, sqrt(t)) : mix(uEnvHorizon, uEnvGround, sqrt(-t));
   return c * uEnvIntensity;
 #else
-  // Blender's equirectangular convention, so the same .exr looks the same in both.
-  float u = atan(d.y, -d.x) / (2.0 * kPi) + 0.5 + uEnvRotation / (2.0 * kPi);
+  // Blender's equirectangular convention (Cycles' direction_to_equirectangular), so the same
+  // .exr lights a scene the same way in both: the map's centre column looks along +X, u
+  // grows towards −Y, row 0 is the zenith; `rotate` turns the map counter-clockwise about +Z.
+  float u = 0.5 - atan(d.y, d.x) / (2.0 * kPi) + uEnvRotation / (2.0 * kPi);
   float v = acos(clamp(d.z, -1.0, 1.0)) / kPi;
   return textureLod(uEnvMap, vec2(u, v), 0.0).rgb * uEnvIntensity;
 #endif

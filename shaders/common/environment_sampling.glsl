@@ -40,9 +40,9 @@ vec3 sampleEnvironment(vec2 u, out float pdf) {
                    cos(kPi * float(j + 1) / float(uEnvGrid.y)), fv);
   float sinT = sqrt(max(0.0, 1.0 - cosT * cosT));
   float uu = (float(i) + fu) / float(uEnvGrid.x);
-  float phi = (uu - 0.5) * 2.0 * kPi - uEnvRotation;  // = atan(d.y, -d.x), as environment()
+  float phi = (0.5 - uu) * 2.0 * kPi + uEnvRotation;  // = atan(d.y, d.x), as environment()
   pdf = texelFetch(uEnvDensity, ivec2(i, j), 0).r;
-  return vec3(-sinT * cos(phi), sinT * sin(phi), cosT);
+  return vec3(sinT * cos(phi), sinT * sin(phi), cosT);
 #else
   pdf = 1.0 / (4.0 * kPi);
   return uniformSphere(u);
@@ -52,7 +52,7 @@ vec3 sampleEnvironment(vec2 u, out float pdf) {
 // The density sampleEnvironment gives direction d.
 float environmentPdf(vec3 d) {
 #if ENV_KIND == 2
-  float u = fract(atan(d.y, -d.x) / (2.0 * kPi) + 0.5 + uEnvRotation / (2.0 * kPi));
+  float u = fract(0.5 - atan(d.y, d.x) / (2.0 * kPi) + uEnvRotation / (2.0 * kPi));
   float v = acos(clamp(d.z, -1.0, 1.0)) / kPi;
   ivec2 cell = ivec2(min(int(u * float(uEnvGrid.x)), uEnvGrid.x - 1),
                      min(int(v * float(uEnvGrid.y)), uEnvGrid.y - 1));
