@@ -4,7 +4,12 @@
 #include <cstdlib>
 #include <iostream>
 
+#include <filesystem>
+#include <optional>
+
 #include "commands.h"
+#include "golden.h"
+#include "io/golden_stats.h"
 #include "io/image_compare.h"
 #include "io/image_io.h"
 
@@ -12,8 +17,8 @@ namespace strata::app {
 
 void addCompareCommand(CLI::App& cli, int& exitCode) {
   struct Opts {
-    std::string a, b, diff, variance;
-    double maxRmse = -1, z = 4.0, maxOutliers = 0.01;
+    std::string a, b, diff, variance, stats;
+    double maxRmse = -1, z = 4.0, maxOutliers = 0.01, falseAlarm = 1e-3, power = 0.9;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd =
@@ -25,7 +30,18 @@ void addCompareCommand(CLI::App& cli, int& exitCode) {
   cmd->add_option(
       "--variance", o->variance,
       "B is a reference mean and this its per-pixel variance (from `strata reference`): "
-      "judge A per pixel by a z-test instead of RMSE");
+      "judge A per pixel by a z-test and each layer's mean by a t-test instead of RMSE");
+  cmd->add_option("--stats", o->stats,
+                  "with --variance: the reference's per-estimate layer means (default: "
+                  "NAME.stats.yaml beside the variance)");
+  cmd->add_option("--false-alarm", o->falseAlarm,
+                  "with --variance: chance that an unbiased A fails a layer-mean test, over all "
+                  "of them (Bonferroni; default 0.001)")
+      ->check(CLI::Range(1e-300, 0.999999));
+  cmd->add_option("--power", o->power,
+                  "with --variance: the power for which the smallest detectable bias is "
+                  "reported (default 0.9)")
+      ->check(CLI::Range(1e-6, 0.999999));
   cmd->add_option("--z", o->z, "with --variance: |z| above this is an outlier (default 4)");
   cmd->add_option("--max-outliers", o->maxOutliers,
                   "with --variance: a layer fails above this fraction of outliers (default 0.01)");
@@ -51,16 +67,33 @@ void addCompareCommand(CLI::App& cli, int& exitCode) {
       }
       if (!o->variance.empty()) {
         const io::Image v = io::readImage(o->variance);
+        const std::string statsPath = o->stats.empty() ? io::statsPathFor(o->variance) : o->stats;
+        std::optional<io::ReferenceStats> stats;
+        if (!o->stats.empty() || std::filesystem::exists(statsPath))
+          stats = io::readReferenceStats(statsPath);
+        GoldenSettings s;
+        s.z = o->z;
+        s.maxOutliers = o->maxOutliers;
+        s.falseAlarm = o->falseAlarm;
+        s.power = o->power;
+        Verdict verdict;
         const auto it = v.attributes.find("strata:estimates");
-        const int estimates = it == v.attributes.end() ? 1 : std::atoi(it->second.c_str());
-        std::printf("\nz-test against the reference mean (%d estimates), |z| > %g is an outlier:\n",
-                    estimates, o->z);
-        std::printf("%-20s %12s %10s %10s\n", "layer", "outliers", "max_z", "mean_z");
-        for (const auto& l : io::compareStatistical(a, b, v, estimates, o->z, o->maxOutliers)) {
-          fail |= !l.pass;
-          std::printf("%-20s %11.3f%% %10.2f %10.3f%s\n", l.layer.c_str(), 100 * l.outlierFraction,
-                      l.maxZ, l.meanZ, l.pass ? "" : "  FAIL");
-        }
+        verdict.estimates = it == v.attributes.end() ? 1 : std::atoi(it->second.c_str());
+        if (stats) s.trim = stats->trim;
+        judgeFile(verdict, o->a, {&a}, b, v, stats ? &*stats : nullptr, s);
+        finishVerdict(verdict, s);
+        std::printf(
+            "\nagainst the reference of %d estimates: per pixel, |z| > %g is an outlier; "
+            "per layer, the mean over covered pixels by a t-test\n",
+            verdict.estimates, o->z);
+        if (!stats)
+          std::printf(
+              "(no %s: the reference has no per-estimate layer means, so only the "
+              "per-pixel test runs; make it again with `strata reference`)\n",
+              statsPath.c_str());
+        std::printf("%s", verdictTable(verdict, s).c_str());
+        for (const auto& line : failureLines(verdict, s)) std::printf("FAIL %s\n", line.c_str());
+        fail |= !verdict.pass;
       }
       for (const auto& l : c.onlyInA) std::printf("%-20s only in %s\n", l.c_str(), o->a.c_str());
       for (const auto& l : c.onlyInB) std::printf("%-20s only in %s\n", l.c_str(), o->b.c_str());

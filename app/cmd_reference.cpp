@@ -1,14 +1,14 @@
 // strata reference GRAPH -o DIR : the statistical golden reference of a graph. Renders
-// --estimates independent estimates (seeds seed, seed+1, ...) at the graph's own sample counts
-// and writes, for every EXR the graph writes, the per-pixel mean (same name) and the variance
-// of one estimate (<name>.var.exr), for `strata compare --variance`.
+// --estimates independent estimates (seeds seed, seed+1, ...; each --frames progressive frames)
+// in one executor and writes, for every EXR the graph writes, the per-pixel mean (same name),
+// the variance of one estimate (<name>.var.exr) and each estimate's layer means
+// (<name>.stats.yaml), for `strata compare --variance` and `strata test`.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "commands.h"
-#include "io/image_io.h"
-#include "nodes.h"
+#include "golden.h"
 #include "session.h"
 
 namespace strata::app {
@@ -17,17 +17,23 @@ void addReferenceCommand(CLI::App& cli, int& exitCode) {
   struct Opts {
     std::string graph, outDir, size;
     uint32_t seed = 1000;
-    int estimates = 16;
+    int estimates = 16, frames = 1;
+    double trim = 0.02;
   };
   auto o = std::make_shared<Opts>();
-  auto* cmd =
-      cli.add_subcommand("reference", "Render a statistical golden reference (mean and variance)");
+  auto* cmd = cli.add_subcommand(
+      "reference", "Render a statistical golden reference (mean, variance, layer means)");
   cmd->add_option("graph", o->graph, "graph file")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->outDir, "folder for the reference files")->required();
   cmd->add_option("--size", o->size, "image size WxH for every Camera");
   cmd->add_option("--seed", o->seed, "first seed (default 1000)");
   cmd->add_option("--estimates", o->estimates, "independent estimates (default 16)")
       ->check(CLI::Range(2, 100000));
+  cmd->add_option("--frames", o->frames, "progressive frames per estimate (default 1)")
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--trim", o->trim,
+                  "fraction cut at each end for the trimmed layer means (default 0.02)")
+      ->check(CLI::Range(0.0, 0.49));
   cmd->callback([o, &exitCode] {
     auto g = loadForRun(o->graph, {{}, o->size});
     if (!g) {
@@ -45,47 +51,18 @@ void addReferenceCommand(CLI::App& cli, int& exitCode) {
     const fs::path scratch = fs::path(o->outDir) / ".estimates";
     fs::create_directories(scratch, ec);
     try {
-      std::map<std::string, std::pair<io::Image, std::vector<double>>>
-          acc;  // file → (mean, sum of squares)
-      for (int i = 0; i < o->estimates; ++i) {
-        Executor exec(session->gpu(), builtinRegistry());
-        exec.setGraph(*g);
-        const RunSettings rs = runSettingsFor(*g, o->seed + i, scratch.string());
-        const RunReport r = exec.run(rs);
-        for (const auto& f : r.files) {
-          if (fs::path(f).extension() != ".exr") continue;
-          io::Image img = io::readImage(f);
-          auto& [mean, sq] = acc[fs::path(f).filename().string()];
-          if (i == 0) {
-            mean = img;
-            std::fill(mean.pixels.begin(), mean.pixels.end(), 0.0f);
-            sq.assign(img.pixels.size(), 0.0);
-          }
-          // Welford's update, in double: stable for any number of estimates.
-          for (size_t k = 0; k < img.pixels.size(); ++k) {
-            const double x = img.pixels[k], m = mean.pixels[k];
-            const double m2 = m + (x - m) / (i + 1);
-            sq[k] += (x - m) * (x - m2);
-            mean.pixels[k] = float(m2);
-          }
-        }
-        std::printf("\restimate %d/%d", i + 1, o->estimates);
-        std::fflush(stdout);
-      }
+      EstimateRenderer r(session->gpu(), scratch.string());
+      const auto refs = buildReference(r, *g, o->seed, o->estimates, o->frames, o->trim,
+                                       scratch.string(), [&](int i) {
+                                         std::printf("\restimate %d/%d", i, o->estimates);
+                                         std::fflush(stdout);
+                                       });
       std::printf("\n");
-      for (auto& [file, ms] : acc) {
-        auto& [mean, sq] = ms;
-        io::Image var = mean;
-        for (size_t k = 0; k < sq.size(); ++k) var.pixels[k] = float(sq[k] / (o->estimates - 1));
-        var.floatChannel.assign(var.channels.size(), true);
-        var.attributes["strata:estimates"] = std::to_string(o->estimates);
-        mean.attributes["strata:estimates"] = std::to_string(o->estimates);
-        mean.floatChannel.assign(mean.channels.size(), true);
-        const fs::path stem = fs::path(file).stem();
-        io::writeImage((fs::path(o->outDir) / file).string(), mean);
-        io::writeImage((fs::path(o->outDir) / (stem.string() + ".var.exr")).string(), var);
-        std::printf("wrote %s and %s.var.exr\n", (fs::path(o->outDir) / file).c_str(),
-                    stem.c_str());
+      for (const auto& [file, res] : refs) {
+        writeReference(o->outDir, file, res);
+        const std::string stem = fs::path(file).stem().string();
+        std::printf("wrote %s, %s.var.exr and %s.stats.yaml\n",
+                    (fs::path(o->outDir) / file).c_str(), stem.c_str(), stem.c_str());
       }
     } catch (const std::exception& e) {
       std::cerr << e.what() << "\n";

@@ -10,6 +10,7 @@ void addCompareCommand(CLI::App& cli, int& exitCode);
 void addBenchCommand(CLI::App& cli, int& exitCode);
 void addNodesCommand(CLI::App& cli, int& exitCode);
 void addReferenceCommand(CLI::App& cli, int& exitCode);
+void addTestCommand(CLI::App& cli, int& exitCode);
 void addEditCommand(CLI::App& cli, int& exitCode);  // only with STRATA_HAVE_EDITOR
 
 }  // namespace strata::app

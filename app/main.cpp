@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   strata::app::addCompareCommand(cli, exitCode);
   strata::app::addBenchCommand(cli, exitCode);
   strata::app::addReferenceCommand(cli, exitCode);
+  strata::app::addTestCommand(cli, exitCode);
   strata::app::addNodesCommand(cli, exitCode);
 #ifdef STRATA_HAVE_EDITOR
   strata::app::addEditCommand(cli, exitCode);

@@ -7,7 +7,8 @@ add_library(strata_core STATIC
   gl/context.cpp gl/objects.cpp gl/shader_library.cpp
   exec/gpu_services.cpp exec/node_impl.cpp exec/executor.cpp exec/accumulator.cpp
   sampling/paper_sampling.cpp
-  io/volume_raw.cpp io/image_compare.cpp)
+  io/volume_raw.cpp io/image_compare.cpp
+  io/golden_stats.cpp io/student_t.cpp)
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_core PUBLIC PkgConfig::EPOXY yaml-cpp glm::glm ZLIB::ZLIB)
 target_compile_definitions(strata_core PUBLIC STRATA_SHADER_DIR="${STRATA_SHADER_DIR}")

@@ -1,15 +1,36 @@
 #!/usr/bin/env bash
-# Re-renders the statistical golden references in tests/golden/ for every graph in graphs/
-# (mean and variance of independent estimates, see tests/golden/settings.cmake). Never run
-# automatically: review what changed (git status tests/golden) before committing.
+# Regenerates every statistical golden reference in tests/golden/ (after a change that moves
+# what the graphs render on purpose): one `strata test --update` over all of them, which
+# prints per layer how far each new reference moved from the old one. A graph in graphs/
+# without a golden test gets one with default settings first. Never run automatically: review
+# what changed (git diff --stat tests/golden; the printed moves) before committing.
+# Usage: bash scripts/update-goldens.sh [tests/golden/NAME.golden.yaml ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-get() { sed -n "s/set($1 \(.*\))/\1/p" tests/golden/settings.cmake; }
-for g in graphs/*.yaml; do
-  name=$(basename "$g" .yaml)
-  rm -rf "tests/golden/$name"
-  ./build/app/strata reference "$g" -o "tests/golden/$name" --size "$(get GOLDEN_SIZE)" \
-    --seed "$(get GOLDEN_REFERENCE_SEED)" --estimates "$(get GOLDEN_ESTIMATES)"
-done
-echo "updated tests/golden/ — review with: git status tests/golden"
+tests=("$@")
+if [ ${#tests[@]} -eq 0 ]; then
+  for g in graphs/*.yaml; do
+    name=$(basename "$g" .yaml)
+    settings="tests/golden/$name.golden.yaml"
+    if [ ! -f "$settings" ]; then
+      cat > "$settings" <<SETTINGS
+# Golden test of $g (strata test; references in $name/ beside this file).
+strata_test: 1
+graph: ../../$g
+size: 64x64
+estimates: 64
+test_estimates: 8
+frames: 1
+seed: 7
+reference_seed: 1000
+false_alarm: 1e-4
+power: 0.9
+SETTINGS
+      echo "new golden test $settings (default settings: review them, add perturbations)"
+    fi
+  done
+  tests=(tests/golden)
+fi
+./build/app/strata test "${tests[@]}" --update -o build/golden-update
+echo "updated tests/golden/ — review with: git status tests/golden; then bash scripts/golden-power.sh"

@@ -11,7 +11,7 @@ add_dependencies(strata_test_support strata)
 # Structural tests: no GL anywhere.
 add_executable(test_graph graph_load_test.cpp graph_compile_test.cpp graph_save_test.cpp
   graph_editor_test.cpp
-  sampling_test.cpp compare_test.cpp)
+  sampling_test.cpp compare_test.cpp golden_stats_test.cpp)
 target_link_libraries(test_graph PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_graph DISCOVERY_MODE PRE_TEST)
 
@@ -42,15 +42,26 @@ add_executable(test_cli cli_test.cpp bad_input_test.cpp)
 target_link_libraries(test_cli PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_cli DISCOVERY_MODE PRE_TEST)
 
-# Golden graph tests: every graph in graphs/ rendered small with a fixed seed, compared layer
-# by layer with tests/golden/ through `strata compare`. Refresh: scripts/update-goldens.sh
+# Golden graph tests through the user command `strata test`: every graph in graphs/ has
+# tests/golden/NAME.golden.yaml and its references in tests/golden/NAME/ (a graph without one
+# fails). Refresh: scripts/update-goldens.sh. Power (release_only: long): the perturbations
+# marked quick in the preview's and the backlit graph's tests must turn their layers red, at
+# two runs each, and the unchanged graphs pass; the full matrix is scripts/golden-power.sh.
 file(GLOB STRATA_GRAPHS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/graphs/*.yaml)
 foreach(graph ${STRATA_GRAPHS})
   get_filename_component(name ${graph} NAME_WE)
   add_test(NAME golden.${name}
-    COMMAND ${CMAKE_COMMAND} -DSTRATA=$<TARGET_FILE:strata> -DGRAPH=${graph} -DNAME=${name}
+    COMMAND ${CMAKE_COMMAND} -DSTRATA=$<TARGET_FILE:strata> -DNAME=${name}
       -DGOLDEN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/golden -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/golden
       -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.cmake)
+endforeach()
+foreach(name preview backlit)
+  add_test(NAME golden_power.${name}
+    COMMAND ${CMAKE_COMMAND} -DSTRATA=$<TARGET_FILE:strata> -DNAME=${name}
+      -DGOLDEN_DIR=${CMAKE_CURRENT_SOURCE_DIR}/golden
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/golden_power "-DEXTRA=--perturb;--quick;--runs;2"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_test.cmake)
+  set_tests_properties(golden_power.${name} PROPERTIES LABELS release_only)
 endforeach()
 
 # The editor in a real window: each test runs under its own Xvfb (xvfb-run, from the project's

@@ -1,0 +1,20 @@
+# Golden test of graphs/fast.yaml (strata test; references in fast/ beside this file, written by
+# scripts/update-goldens.sh). The preview's counts with FastScatter: the same estimates as the preview's test.
+strata_test: 1
+graph: ../../graphs/fast.yaml
+size: 64x64
+estimates: 128          # reference: seeds 1000 and up, averaged per pixel; per-estimate layer statistics
+test_estimates: 24     # a run averages this many estimates (seeds 7 and up)
+frames: 1
+seed: 7
+reference_seed: 1000
+false_alarm: 1e-4      # per graph, Bonferroni over its layer-mean tests
+power: 0.9
+perturbations:
+  - {name: kd -3%, set: ["layers.kd=[0.8245, 0.9]"], fails: [diffuse]}
+  - {name: ks -3%, set: ["layers.ks=[0.1455, 0.1]"], fails: [specular]}
+  - {name: rotate +5deg, set: ["sky.rotate=-85"], fails: [diffuse, specular]}
+  - {name: AO reach +10%, set: ["ao.step_length=4.4"], fails: [ao]}
+  - {name: kt +10%, set: ["layers.kt=[0.88, 0.5]"], fails: [scatter]}
+  - {name: second kd +10%, set: ["layers.kd=[0.85, 0.99]"], fails: [scatter]}
+  - {name: opacity +10%, set: ["tf.opacity=[[0, 0], [0.12, 0], [0.2, 0.044], [0.45, 0.088], [1, 0.165]]"], fails: [scatter]}
