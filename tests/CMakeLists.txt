@@ -18,17 +18,18 @@ gtest_discover_tests(test_graph DISCOVERY_MODE PRE_TEST)
 # GL tests on whatever EGL gives (llvmpipe here).
 add_executable(test_gl executor_cache_test.cpp first_hit_test.cpp furnace_test.cpp
   composite_test.cpp output_test.cpp shader_library_test.cpp layer_stack_test.cpp
-  stability_test.cpp)
+  stability_test.cpp claims_scene_test.cpp claims_passes_test.cpp random_directions_test.cpp)
 target_link_libraries(test_gl PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST)
 
 # GPU estimators against the double-precision CPU reference.
-add_executable(test_reference reference_test.cpp reference/cpu_reference.cpp)
+add_executable(test_reference reference_test.cpp reference_samplers_test.cpp
+  reference/cpu_reference.cpp)
 target_link_libraries(test_reference PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_reference DISCOVERY_MODE PRE_TEST)
 
 # Volume readers, against fixtures written by ITK and by hand.
-add_executable(test_io volume_io_test.cpp)
+add_executable(test_io volume_io_test.cpp raw_voxels_test.cpp)
 target_link_libraries(test_io PRIVATE strata_test_support GTest::gtest_main)
 if(STRATA_WITH_ITK)
   target_include_directories(test_io SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
