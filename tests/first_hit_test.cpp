@@ -152,7 +152,9 @@ TEST(FirstHit, SubPixelJitterMovesTheSample) {
 TEST(FirstHit, EmptySpaceSkippingChangesNothingButTheWork) {
   // Two nested surfaces, dims that are not multiples of the brick size, oblique views: the
   // skipping march takes exactly the samples the plain march takes, so the G-buffers agree
-  // bit for bit.
+  // bit for bit. (llvmpipe guarantees that: both variants' arithmetic compiles identically. A
+  // GPU compiler may fuse or reorder it differently per variant; there, compare within a few
+  // ulps.)
   auto gbuffer = [](bool skip, const std::string& camera) {
     test::TempDir dir;
     Executor exec(test::gpu(), builtinRegistry());

@@ -80,8 +80,11 @@ TEST(Furnace, DiffuseIsKdEverywhere) {
 }
 
 TEST(Furnace, DiffuseScalesWithKdAndNoiseFallsAsOneOverRootN) {
-  const auto [a, sa] = furnace("iso: [0.5], kd: 0.5, ks: 0", 16, 1, 48);
-  const auto [b, sb] = furnace("iso: [0.5], kd: 0.5, ks: 0", 256, 1, 48);
+  // 64² images: some 1100 hit pixels, so each spread is known to 2.1% (1/sqrt(2n)) and their
+  // ratio to 3%: the ±0.5 bound below is 4 of those.
+  const auto [a, sa] = furnace("iso: [0.5], kd: 0.5, ks: 0", 16, 1, 64);
+  const auto [b, sb] = furnace("iso: [0.5], kd: 0.5, ks: 0", 256, 1, 64);
+  ASSERT_GT(a.values.size(), 1000u);
   EXPECT_NEAR(a.mean(), 0.5, 4 * 0.5 * sigma(16) / std::sqrt(double(a.values.size())));
   EXPECT_NEAR(b.mean(), 0.5, 4 * 0.5 * sigma(256) / std::sqrt(double(b.values.size())));
   // 16× the samples: a quarter of the noise.
@@ -147,12 +150,28 @@ TEST_P(FurnaceSamplers, DiffuseIsKdAndSpecularAtMostKs) {
       }
   ASSERT_GT(ld.values.size(), 300u);
   EXPECT_LE(ls.mean(), 0.5 + 4 * ls.stddev() / std::sqrt(double(ls.values.size())));
+  // Where the mirror direction is the normal (the pixels facing the camera, 5×5 around the
+  // image centre: normals within 8° of the view), the lobe lies above the surface, so the
+  // specular reaches ks: exactly for importance sampling (every lobe sample counts, L = 1),
+  // on average within its noise for MIS.
+  if (std::string(sampler) != "paper") {
+    std::vector<double> centre;
+    for (int y = 22; y <= 26; ++y)
+      for (int x = 22; x <= 26; ++x) centre.push_back(s.at(x, y)[0]);
+    Layer c{centre};
+    if (std::string(sampler) == "importance") {
+      for (double v : centre) EXPECT_GE(v, 0.99 * 0.5) << random;
+    } else {
+      EXPECT_GE(c.mean(), 0.99 * 0.5 - 4 * c.stddev() / std::sqrt(double(centre.size()))) << random;
+    }
+  }
   if (std::string(sampler) == "importance") {  // cos θ / pdf is constant: no noise at all
     for (double v : ld.values) ASSERT_NEAR(v, 1.0, 1e-4);
   } else {
     EXPECT_NEAR(ld.mean(), 1.0, 4 * sigma(N) / std::sqrt(double(ld.values.size())));
-    // Stratified (r2) samples are no noisier than independent ones.
-    EXPECT_LT(ld.stddev(), 1.1 * sigma(N));
+    // Stratified (r2) samples are no noisier than independent ones: the spread of ~600 pixels
+    // is known to 2.9% (1/sqrt(2n)), so 15% above the derived σ is 5 of those.
+    EXPECT_LT(ld.stddev(), 1.15 * sigma(N));
   }
 }
 

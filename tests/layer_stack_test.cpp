@@ -159,7 +159,7 @@ TEST(Accumulation, FramesAverageAndResetWhenUpstreamChanges) {
   Graph g = test::graphFromText(
       "strata: 1\nname: acc\nnodes:\n"
       "  vol: {type: Volume, procedural: sphere, dims: [32, 32, 32]}\n"
-      "  cam: {type: Camera, width: 16, height: 16, distance: 1.6}\n"
+      "  cam: {type: Camera, width: 48, height: 48, distance: 1.6}\n"
       "  sky: {type: Environment, kind: uniform}\n"
       "  surf: {type: Surfaces, iso: [0.5], kd: 1, ks: 0}\n"
       "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
@@ -172,6 +172,7 @@ TEST(Accumulation, FramesAverageAndResetWhenUpstreamChanges) {
   RunSettings rs;
   rs.outputDir = dir.path().string();
   double spread1 = 0, spread64 = 0;
+  int hits = 0;
   for (int f = 0; f < 64; ++f) {
     rs.frame = f;
     exec.run(rs);
@@ -185,10 +186,17 @@ TEST(Accumulation, FramesAverageAndResetWhenUpstreamChanges) {
       }
     if (f == 0) spread1 = std::sqrt(s / n);
     if (f == 63) spread64 = std::sqrt(s / n);
+    hits = n;
   }
   EXPECT_EQ(exec.frames("beauty"), 64);
-  EXPECT_EQ(exec.executions("hit"), 1);       // deterministic passes do not re-run per frame
-  EXPECT_NEAR(spread1 / spread64, 8.0, 2.0);  // 64 frames: an eighth of the noise
+  EXPECT_EQ(exec.executions("hit"), 1);  // deterministic passes do not re-run per frame
+  // 64 frames: an eighth of the noise. Each spread is a standard deviation over the ~600 hit
+  // pixels: one sample's estimate 2 cos θ is uniform (kurtosis 1.8), so its spread has a
+  // relative error sqrt(0.8/n)/2; 64 frames' is near normal, sqrt(1/(2n)). Their ratio: about
+  // 3.5% at n = 600; the bound is 4.5 of those.
+  ASSERT_GT(hits, 500);
+  const double relErr = std::sqrt(0.8 / hits / 4 + 0.5 / hits);
+  EXPECT_NEAR(spread1 / spread64, 8.0, 4.5 * relErr * 8.0);
   // An upstream edit starts the estimate over.
   g.find("surf")->setParam("kd", 0.5);
   exec.setGraph(g);
@@ -237,6 +245,9 @@ TEST(Shade, HeadlightPhongOnTheSphereMatchesItsFormula) {
 
 TEST(AmbientOcclusion, EmptySpaceSkippingChangesNothingButTheSampleCount) {
   // Two nested spheres with fine steps, so whole bricks lie between the surfaces and outside.
+  // Bit for bit: llvmpipe evaluates both variants' shared arithmetic identically; a GPU
+  // compiler may contract or reorder it differently per variant, so elsewhere compare within
+  // a rounding error.
   const std::string nodes =
       "  surf: {type: Surfaces, iso: [0.3, 0.7]}\n"
       "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"

@@ -32,10 +32,11 @@ void add(Moments& m, size_t i, const glm::dvec3& x, int k) {  // Welford
 // Per-pixel z of two independent means; returns the number of (pixel, channel) pairs over the
 // Bonferroni-corrected bound, and prints the worst.
 int outliers(const Moments& gpu, int gpuRuns, const Moments& cpu, int cpuRuns, const char* what) {
-  int tested = 0, bad = 0;
+  int tested = 0, bad = 0, pixels = 0;
   double worst = 0, signedSum = 0;
   for (size_t i = 0; i < gpu.mean.size(); ++i) {
     if (!gpu.hit[i]) continue;
+    ++pixels;
     for (int c = 0; c < 3; ++c) {
       const double vg = gpu.var[i][c] / (gpuRuns - 1) / gpuRuns;
       const double vc = cpu.var[i][c] / (cpuRuns - 1) / cpuRuns;
@@ -49,13 +50,14 @@ int outliers(const Moments& gpu, int gpuRuns, const Moments& cpu, int cpuRuns, c
       if (z > 5.0) ++bad;
     }
   }
-  // A bias spread over the image shifts the mean z; unbiased, it is within ~3/sqrt(n) of 0
-  // (channels of one pixel are correlated, hence the margin).
+  // A bias spread over the image shifts the mean z. The channels of one pixel share their
+  // directions (nearly the same z), so the mean's standard error is 1/sqrt(pixels), not
+  // 1/sqrt(values): the bound is 5 of those (it was 5/sqrt(values), under 3 of them).
   const double meanZ = signedSum / std::max(1, tested);
   std::cout << what << ": " << tested << " pixel-channels, worst |z| " << worst << ", " << bad
             << " over 5, mean z " << meanZ << "\n";
   EXPECT_GT(tested, 150);
-  EXPECT_LT(std::fabs(meanZ), 5.0 / std::sqrt(double(tested))) << what;
+  EXPECT_LT(std::fabs(meanZ), 5.0 / std::sqrt(double(pixels))) << what;
   return bad;
 }
 

@@ -1,7 +1,9 @@
-// Numerical sanity at extreme parameters: every output stays finite, whatever the sliders say.
-// (A first part of issue 5's grid: the sampling exponents and thresholds, refraction and total
-// internal reflection, opacity 0 and 1, tiny and huge steps, 1×1 images, NaN and Inf in the
-// volume and the environment.)
+// Numerical sanity at extreme parameters: every output stays finite, whatever the sliders say,
+// and light still arrives where it must: under a sky that is bright in every direction every
+// hit is lit and every pixel of the composite too, AO and attenuation stay fractions, light
+// passes a transparent medium and none passes an opaque one. (Issue 5's grid: the sampling
+// exponents and thresholds, refraction and total internal reflection, opacity 0 and 1, tiny
+// and huge steps, 1×1 images, NaN and Inf in the volume and the environment.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,10 +19,17 @@ using namespace strata;
 
 namespace {
 
-// Renders a stack with every pass; returns how many non-finite values any layer holds.
-int nonFinite(const std::string& volume, const std::string& surfaces, const std::string& env,
-              const std::string& tf, const std::string& passes, int size, const test::TempDir& dir,
-              int height = 0) {
+// What a render of the whole stack shows: non-finite values in any layer; hits whose diffuse is
+// not positive and composite pixels that are black (both only mean something under a sky
+// bright everywhere); AO or attenuation outside [0, 1]; the largest transmission.
+struct Grid {
+  int nonFinite = 0, darkHits = 0, blackPixels = 0, hits = 0, notFractions = 0;
+  double maxTransmission = 0;
+};
+
+Grid render(const std::string& volume, const std::string& surfaces, const std::string& env,
+            const std::string& tf, const std::string& passes, int size, const test::TempDir& dir,
+            int height = 0) {
   Executor exec(test::gpu(), builtinRegistry());
   const std::string yaml =
       "strata: 1\nname: grid\nnodes:\n"
@@ -48,7 +57,7 @@ int nonFinite(const std::string& volume, const std::string& surfaces, const std:
   RunSettings rs;
   rs.graphDir = rs.outputDir = dir.path().string();
   exec.run(rs);
-  int bad = 0;
+  Grid g;
   for (const auto& [node, port] :
        std::vector<std::pair<std::string, std::string>>{{"beauty", "diffuse"},
                                                         {"beauty", "specular"},
@@ -59,9 +68,39 @@ int nonFinite(const std::string& volume, const std::string& surfaces, const std:
                                                         {"glow", "transmission"},
                                                         {"comp", "image"}}) {
     const auto px = test::readBack(*exec.output(node, port));
-    for (float v : px.rgba) bad += !std::isfinite(v);
+    for (float v : px.rgba) g.nonFinite += !std::isfinite(v);
+    for (size_t i = 0; i < px.rgba.size(); i += 4) {
+      const float* p = &px.rgba[i];
+      const bool hit = p[3] > 0;
+      if (node == "beauty" && port == "diffuse" && hit) {
+        ++g.hits;
+        g.darkHits += !(p[0] > 0 && p[1] > 0 && p[2] > 0);
+      }
+      if (node == "comp") g.blackPixels += !(p[0] + p[1] + p[2] > 0);
+      if (node == "ao" || port == "attenuation")
+        for (int c = 0; c < 3; ++c) g.notFractions += !(p[c] >= 0 && p[c] <= 1 + 1e-6f);
+      if (node == "glow")
+        for (int c = 0; c < 3; ++c) g.maxTransmission = std::max(g.maxTransmission, double(p[c]));
+    }
   }
-  return bad;
+  return g;
+}
+
+// Finite everywhere, and (bright: under the gradient sky, positive in every direction) every
+// hit lit and no black pixel.
+void expectSane(const Grid& g, bool bright, const std::string& what) {
+  EXPECT_EQ(g.nonFinite, 0) << what;
+  EXPECT_EQ(g.notFractions, 0) << what;
+  if (bright) {
+    EXPECT_EQ(g.darkHits, 0) << what << " (" << g.hits << " hits)";
+    EXPECT_EQ(g.blackPixels, 0) << what;
+  }
+}
+
+int nonFinite(const std::string& volume, const std::string& surfaces, const std::string& env,
+              const std::string& tf, const std::string& passes, int size, const test::TempDir& dir,
+              int height = 0) {
+  return render(volume, surfaces, env, tf, passes, size, dir, height).nonFinite;
 }
 
 std::string passes(const std::string& beauty = "", const std::string& scatter = "",
@@ -101,8 +140,9 @@ TEST(Stability, LobeExponentsAndThresholds) {
     for (double T : {0.0, 1e-12, 0.5, 1 - 1e-7, 1.0}) {
       const std::string surf =
           "iso: [0.3, 0.6], shininess: " + num(s) + ", q: " + num(s) + ", threshold: " + num(T);
-      EXPECT_EQ(nonFinite(kSphere, surf, kSky, kTf, passes(), 8, dir), 0)
-          << "s " << s << " T " << T;
+      const Grid g = render(kSphere, surf, kSky, kTf, passes(), 8, dir);
+      expectSane(g, true, "s " + num(s) + " T " + num(T));
+      EXPECT_GT(g.hits, 10);
     }
 }
 
@@ -128,17 +168,18 @@ TEST(Stability, LobeExponentsUnderEverySamplerAndRandomSource) {
                                      ", threshold: " + num(T);
             const std::string beauty = std::string(", sampler: ") + sampler + ", random: " + random;
             const std::string others = std::string(", random: ") + random;
-            EXPECT_EQ(nonFinite(kSphere, surf, sky, kTf, passes(beauty, others, others), 8, dir), 0)
-                << sampler << "/" << random << " s " << s << " T " << T << " " << sky;
+            expectSane(
+                render(kSphere, surf, sky, kTf, passes(beauty, others, others), 8, dir),
+                sky == kSky,
+                std::string(sampler) + "/" + random + " s " + num(s) + " T " + num(T) + " " + sky);
           }
 }
 
 TEST(Stability, RefractionAndTotalInternalReflection) {
   test::TempDir dir;
   for (double ior : {1.0, 1.0001, 1.5, 3.0, 0.5, 0.01})
-    EXPECT_EQ(nonFinite(kSphere, "iso: [0.3, 0.6], ior: " + num(ior), kSky, kTf, passes(), 8, dir),
-              0)
-        << ior;
+    expectSane(render(kSphere, "iso: [0.3, 0.6], ior: " + num(ior), kSky, kTf, passes(), 8, dir),
+               true, "ior " + num(ior));
 }
 
 TEST(Stability, OpacityExtremesAndTransmittanceUnderflow) {
@@ -146,19 +187,32 @@ TEST(Stability, OpacityExtremesAndTransmittanceUnderflow) {
   for (const char* tf : {"opacity: [[0, 0], [1, 0]]", "opacity: [[0, 1], [1, 1]]",
                          "opacity: [[0, 0.999999], [1, 0.999999]]",
                          "opacity: [[0, 1], [1, 1]], reference_step: 1e-6",
-                         "opacity: [[0, 0.5], [1, 0.5]], reference_step: 1e6"})
-    EXPECT_EQ(nonFinite(kSphere, "iso: [0.3, 0.6]", kSky, tf, passes(), 8, dir), 0) << tf;
+                         "opacity: [[0, 0.5], [1, 0.5]], reference_step: 1e6"}) {
+    const Grid g = render(kSphere, "iso: [0.3, 0.6]", kSky, tf, passes(), 8, dir);
+    expectSane(g, true, tf);
+    const std::string t = tf;
+    // A transparent medium lets the sky through; an opaque one (opacity 1 per voxel, or per
+    // 1e-6 voxel) lets nothing through: exp(−13.8 per voxel) over the whole box is below 1e-30.
+    if (t == "opacity: [[0, 0], [1, 0]]") {
+      EXPECT_GT(g.maxTransmission, 0.1) << tf;
+    }
+    if (t.find("[0, 1], [1, 1]") != std::string::npos) {
+      EXPECT_LT(g.maxTransmission, 1e-4) << tf;
+    }
+  }
 }
 
 TEST(Stability, StepsTinyAndHugeAndOneByOneImages) {
   test::TempDir dir;
-  EXPECT_EQ(nonFinite(kSphere, "iso: [0.3, 0.6]", kSky, kTf,
-                      passes("", ", step: 0.01", ", step_length: 0.001"), 4, dir),
-            0);
-  EXPECT_EQ(nonFinite(kSphere, "iso: [0.3, 0.6]", kSky, kTf,
-                      passes("", ", step: 64", ", step_length: 10000"), 8, dir),
-            0);
-  EXPECT_EQ(nonFinite(kSphere, "iso: [0.3, 0.6]", kSky, kTf, passes(), 1, dir), 0);
+  expectSane(render(kSphere, "iso: [0.3, 0.6]", kSky, kTf,
+                    passes("", ", step: 0.01", ", step_length: 0.001"), 4, dir),
+             true, "tiny steps");
+  expectSane(render(kSphere, "iso: [0.3, 0.6]", kSky, kTf,
+                    passes("", ", step: 64", ", step_length: 10000"), 8, dir),
+             true, "huge steps");
+  const Grid one = render(kSphere, "iso: [0.3, 0.6]", kSky, kTf, passes(), 1, dir);
+  expectSane(one, true, "1x1");
+  EXPECT_EQ(one.hits, 1);  // the one pixel looks at the sphere
 }
 
 TEST(Stability, IsovaluesAtTheDataRangeEndsAndPlateaus) {
@@ -167,7 +221,7 @@ TEST(Stability, IsovaluesAtTheDataRangeEndsAndPlateaus) {
   // constant volume whose gradient is zero everywhere.
   for (const char* surf :
        {"iso: [0, 0.5], units: normalized", "iso: [1, 0.5], units: normalized", "iso: [0.5, 0.5]"})
-    EXPECT_EQ(nonFinite(kSphere, surf, kSky, kTf, passes(), 8, dir), 0) << surf;
+    expectSane(render(kSphere, surf, kSky, kTf, passes(), 8, dir), true, surf);
   std::vector<float> flat(8 * 8 * 8, 3.0f);
   std::ofstream(dir.file("flat.raw"), std::ios::binary)
       .write(reinterpret_cast<char*>(flat.data()), flat.size() * 4);
@@ -209,7 +263,9 @@ TEST(Stability, NanAndInfInTheVolumeAndTheEnvironment) {
 TEST(Stability, FourThousandPixelWideImages) {
   test::TempDir dir;
   // The whole stack on a 4096 × 2 image: dispatch sizes, texture widths and index math.
-  EXPECT_EQ(nonFinite(kSphere, "iso: [0.3, 0.6]", kSky, kTf, passes(), 4096, dir, 2), 0);
+  const Grid g = render(kSphere, "iso: [0.3, 0.6]", kSky, kTf, passes(), 4096, dir, 2);
+  expectSane(g, true, "4096 x 2");
+  EXPECT_GT(g.hits, 0);
 }
 
 TEST(Stability, AMillionSamplesPerPixelStayFiniteAndOnTheFurnace) {
