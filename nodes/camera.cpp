@@ -44,7 +44,8 @@ NodeDecl cameraDecl() {
   d.params = {
       intParam("width", 512, "image width (pixels)", 1, 16384),
       intParam("height", 512, "image height (pixels)", 1, 16384),
-      floatParam("azimuth", 0.0, "degrees about Z; 0 looks from +Y", -3600, 3600),
+      floatParam("azimuth", 0.0, "degrees about Z, a compass bearing: 0 looks from +Y, 90 from +X",
+                 -3600, 3600),
       floatParam("elevation", 0.0, "degrees above the horizon", -89.9, 89.9),
       floatParam("distance", 2.4, "from the target, world units (the volume's longest side is 1)",
                  1e-4, 1e4),

@@ -74,7 +74,10 @@ NodeDecl environmentDecl() {
                 "map: a lat-long HDR image; uniform: constant radiance; gradient: sky to ground"),
       pathParam("path", "lat-long image (EXR, HDR, ...) for kind: map"),
       sliderRange(floatParam("intensity", 1.0, "radiance scale", 0, 1e6), 0, 8),
-      floatParam("rotate", 0.0, "rotation about the vertical axis (degrees)", -3600, 3600),
+      floatParam("rotate", 0.0,
+                 "degrees about the vertical axis, counter-clockwise seen from above (at 0 the "
+                 "map's centre column lies along +X, as in Blender)",
+                 -3600, 3600),
       colorParam("color", 1.0, "uniform: radiance"),
       colorParam("zenith", std::vector<double>{0.45, 0.6, 0.9}, "gradient: radiance straight up"),
       colorParam("horizon", std::vector<double>{1.0, 0.95, 0.9},
