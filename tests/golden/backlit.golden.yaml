@@ -1,14 +1,14 @@
-# Golden test of graphs/backlit.yaml (strata test; references in backlit/ beside this file, written by
-# scripts/update-goldens.sh). Transmission under the sunset HDR.
+# Golden test of graphs/backlit.yaml (strata test; its references are backlit/ beside this file,
+# written by scripts/update-goldens.sh). Transmission under the sunset HDR.
 strata_test: 1
 graph: ../../graphs/backlit.yaml
 size: 64x64
-estimates: 64          # reference: seeds 1000 and up, averaged per pixel; per-estimate layer statistics
-test_estimates: 16     # a run averages this many estimates (seeds 7 and up)
+estimates: 64        # M: the reference's estimates, seeds from reference_seed
+test_estimates: 16   # R: estimates a run averages, seeds from seed
 frames: 1
 seed: 7
 reference_seed: 1000
-false_alarm: 1e-4      # per graph, Bonferroni over its layer-mean tests
+false_alarm: 1e-4    # per graph, Bonferroni over its layer-mean tests
 power: 0.9
 perturbations:
   - {name: kd -3%, set: ["skin.kd=0.679"], fails: [diffuse]}

@@ -1,14 +1,15 @@
-# Golden test of graphs/fast.yaml (strata test; references in fast/ beside this file, written by
-# scripts/update-goldens.sh). The preview's counts with FastScatter: the same estimates as the preview's test.
+# Golden test of graphs/fast.yaml (strata test; its references are fast/ beside this file, written
+# by scripts/update-goldens.sh). The preview's counts with FastScatter: the same estimates as the
+# preview's test.
 strata_test: 1
 graph: ../../graphs/fast.yaml
 size: 64x64
-estimates: 128          # reference: seeds 1000 and up, averaged per pixel; per-estimate layer statistics
-test_estimates: 24     # a run averages this many estimates (seeds 7 and up)
+estimates: 256       # M: the reference's estimates, seeds from reference_seed
+test_estimates: 64   # R: estimates a run averages, seeds from seed
 frames: 1
 seed: 7
-reference_seed: 1000
-false_alarm: 1e-4      # per graph, Bonferroni over its layer-mean tests
+reference_seed: 100000
+false_alarm: 1e-4    # per graph, Bonferroni over its layer-mean tests
 power: 0.9
 perturbations:
   - {name: kd -3%, set: ["layers.kd=[0.8245, 0.9]"], fails: [diffuse]}

@@ -1,14 +1,15 @@
-# Golden test of graphs/final.yaml (strata test; references in final/ beside this file, written by
-# scripts/update-goldens.sh). Final counts (64 diffuse samples, Scatter 64 x 16): 6 estimates per run suffice, and each costs the Scatter pass.
+# Golden test of graphs/final.yaml (strata test; its references are final/ beside this file,
+# written by scripts/update-goldens.sh). Final counts (64 diffuse samples, Scatter 64 x 16): 6
+# estimates per run suffice, and each costs the Scatter pass.
 strata_test: 1
 graph: ../../graphs/final.yaml
 size: 64x64
-estimates: 64          # reference: seeds 1000 and up, averaged per pixel; per-estimate layer statistics
-test_estimates: 6     # a run averages this many estimates (seeds 7 and up)
+estimates: 64        # M: the reference's estimates, seeds from reference_seed
+test_estimates: 6    # R: estimates a run averages, seeds from seed
 frames: 1
 seed: 7
 reference_seed: 1000
-false_alarm: 1e-4      # per graph, Bonferroni over its layer-mean tests
+false_alarm: 1e-4    # per graph, Bonferroni over its layer-mean tests
 power: 0.9
 perturbations:
   - {name: kd -3%, set: ["layers.kd=[0.8245, 0.9]"], fails: [diffuse]}

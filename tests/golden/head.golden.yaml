@@ -1,14 +1,14 @@
-# Golden test of graphs/head.yaml (strata test; references in head/ beside this file, written by
-# scripts/update-goldens.sh). Skin only, beauty layers.
+# Golden test of graphs/head.yaml (strata test; its references are head/ beside this file, written
+# by scripts/update-goldens.sh). Skin only, beauty layers.
 strata_test: 1
 graph: ../../graphs/head.yaml
 size: 64x64
-estimates: 64          # reference: seeds 1000 and up, averaged per pixel; per-estimate layer statistics
-test_estimates: 8     # a run averages this many estimates (seeds 7 and up)
+estimates: 64        # M: the reference's estimates, seeds from reference_seed
+test_estimates: 8    # R: estimates a run averages, seeds from seed
 frames: 1
 seed: 7
 reference_seed: 1000
-false_alarm: 1e-4      # per graph, Bonferroni over its layer-mean tests
+false_alarm: 1e-4    # per graph, Bonferroni over its layer-mean tests
 power: 0.9
 perturbations:
   - {name: kd -3%, set: ["skin.kd=0.8245"], fails: [diffuse]}

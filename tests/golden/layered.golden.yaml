@@ -1,14 +1,15 @@
-# Golden test of graphs/layered.yaml (strata test; references in layered/ beside this file, written by
-# scripts/update-goldens.sh). Two scattering layers under the courtyard HDR (no sun: the trimmed mean helps little here).
+# Golden test of graphs/layered.yaml (strata test; its references are layered/ beside this file,
+# written by scripts/update-goldens.sh). Two scattering layers under the courtyard HDR (no sun:
+# the trimmed mean helps little here).
 strata_test: 1
 graph: ../../graphs/layered.yaml
 size: 64x64
-estimates: 128          # reference: seeds 1000 and up, averaged per pixel; per-estimate layer statistics
-test_estimates: 16     # a run averages this many estimates (seeds 7 and up)
+estimates: 128       # M: the reference's estimates, seeds from reference_seed
+test_estimates: 16   # R: estimates a run averages, seeds from seed
 frames: 1
 seed: 7
 reference_seed: 1000
-false_alarm: 1e-4      # per graph, Bonferroni over its layer-mean tests
+false_alarm: 1e-4    # per graph, Bonferroni over its layer-mean tests
 power: 0.9
 perturbations:
   - {name: kd -3%, set: ["layers.kd=[0.776, 0.9, 0.9]"], fails: [diffuse]}

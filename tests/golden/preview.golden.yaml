@@ -1,14 +1,17 @@
-# Golden test of graphs/preview.yaml (strata test; references in preview/ beside this file, written by
-# scripts/update-goldens.sh). Its diffuse layer has 8 samples under a sun: one estimate's layer mean spreads by 1.6%, most of it shared by all pixels (the vector texture is one per seed), so more frames hardly help; 24 estimates per run bring a 3% albedo error well inside reach.
+# Golden test of graphs/preview.yaml (strata test; its references are preview/ beside this file,
+# written by scripts/update-goldens.sh). Its diffuse layer has 8 samples under a sun: one
+# estimate's layer mean spreads by 1.6%, most of it shared by all pixels (the vector texture is
+# one per seed), so more frames hardly help; 24 estimates per run bring a 3% albedo error well
+# inside reach.
 strata_test: 1
 graph: ../../graphs/preview.yaml
 size: 64x64
-estimates: 128          # reference: seeds 1000 and up, averaged per pixel; per-estimate layer statistics
-test_estimates: 24     # a run averages this many estimates (seeds 7 and up)
+estimates: 128       # M: the reference's estimates (seeds 1000 and up)
+test_estimates: 24   # R: estimates a run averages (seeds 7 and up)
 frames: 1
 seed: 7
 reference_seed: 1000
-false_alarm: 1e-4      # per graph, Bonferroni over its layer-mean tests
+false_alarm: 1e-4    # per graph, Bonferroni over its layer-mean tests
 power: 0.9
 perturbations:   # strata test --perturb: each must turn its layers red
   - {name: kd -3%, set: ["layers.kd=[0.8245, 0.9]"], fails: [diffuse], quick: true}
