@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   strata::app::addCompareCommand(cli, exitCode);
   strata::app::addBenchCommand(cli, exitCode);
   strata::app::addReferenceCommand(cli, exitCode);
+  strata::app::addTestCommand(cli, exitCode);
   strata::app::addNodesCommand(cli, exitCode);
   strata::app::addBatchCommand(cli, exitCode);
 #ifdef STRATA_HAVE_EDITOR

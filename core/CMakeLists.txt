@@ -10,7 +10,8 @@ add_library(strata_core STATIC
   exec/gpu_services.cpp exec/node_impl.cpp exec/executor.cpp exec/accumulator.cpp
   sampling/paper_sampling.cpp
   io/volume_raw.cpp io/volume_check.cpp io/nifti_header.cpp io/nrrd_header.cpp
-  io/metaimage_header.cpp io/dicom_meta.cpp io/image_compare.cpp)
+  io/metaimage_header.cpp io/dicom_meta.cpp io/image_compare.cpp
+  io/golden_stats.cpp io/student_t.cpp)
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_core PUBLIC PkgConfig::EPOXY yaml-cpp glm::glm ZLIB::ZLIB
   PRIVATE PkgConfig::LIBYAML)

@@ -210,9 +210,12 @@ std::vector<std::string> layerNames(const std::vector<LayerSource>& links) {
   std::vector<std::string> names;
   for (const auto& l : links)
     names.push_back(!l.name.empty() ? l.name : defaultLayerName(l.type, l.node, l.port));
+  // Count on the names as they were: renaming the first of a pair must not leave the second
+  // looking unique.
+  const std::vector<std::string> given = names;
   for (size_t i = 0; i < names.size(); ++i) {
     if (!links[i].name.empty()) continue;
-    if (std::count(names.begin(), names.end(), names[i]) > 1 || names[i] == "R" || names[i] == "A")
+    if (std::count(given.begin(), given.end(), given[i]) > 1 || given[i] == "R" || given[i] == "A")
       names[i] = sanitize(links[i].node + "_" + links[i].port);
   }
   return names;

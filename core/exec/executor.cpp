@@ -123,7 +123,10 @@ RunReport Executor::run(const RunSettings& settings) {
                  ? st.frames == target || (st.frames < target && st.lastFrame == settings.frame)
                  : st.lastFrame == settings.frame;
     if (!keep) {
-      const bool accumulate = stochastic && sameKey && (target == 0 || st.frames < target);
+      // Frame 0 begins a progressive sequence: it starts the estimate over, even where the
+      // key is the same as last time's (a second render of the same graph in one executor).
+      const bool accumulate = stochastic && sameKey && settings.frame != 0 &&
+                              (target == 0 || st.frames < target);
       std::map<std::string, std::vector<LinkInput>> inputs;
       for (size_t i = 0; i < cn.inputs.size(); ++i) {
         const InputDecl& in = cn.decl->inputs[i];
