@@ -5,10 +5,14 @@
 #include "decl_helpers.h"
 #include "exec/accumulator.h"
 #include "exec/node_impl.h"
+#include "extinction_bricks.h"
 #include "graph/diagnostics.h"
 #include "graph/param_view.h"
+#include "light_cache.h"
+#include "sample_counter.h"
 #include "sampling/paper_sampling.h"
 #include "shader_bindings.h"
+#include "spherical_harmonics.h"
 
 namespace strata::nodes {
 
@@ -22,6 +26,7 @@ class ScatterNode : public NodeImpl {
     auto hit = ctx.required<HitResource>("hit");
     auto env = ctx.required<EnvironmentResource>("environment");
     auto tf = ctx.required<TransferResource>("transfer");
+    auto cache = ctx.input<LightCacheResource>("light_cache");
     const SurfacesResource& s = *hit->surfaces;
     const ParamView& p = ctx.params();
     const int from = int(p.integer("from"));
@@ -29,14 +34,28 @@ class ScatterNode : public NodeImpl {
     if (from >= s.count() || to >= s.count())
       ctx.fail("needs surface " + std::to_string(std::max(from, to)) + " but the surface set has " +
                std::to_string(s.count()));
+    if (cache && (cache->volume != hit->volume || cache->transfer != tf ||
+                  cache->environment != env))
+      ctx.fail("its light cache was built from another volume, transfer function or environment "
+               "than the pass reads");
     const int w = hit->camera->width, h = hit->camera->height;
     const bool refraction = s.ior[from] != 1.0f;
+    const std::string sampler = p.text("sampler");
+    const int estimator = sampler == "mis" ? 2 : sampler == "importance" ? 1 : 0;
+    const bool irradiance = mode_ == ScatterMode::Fast && !cache && p.text("way_out") == "irradiance";
+    const bool skip = p.flag("skip_empty");
 
+    // The first four defines keep their order: tests look for that prefix of the shader key.
     gl::Defines defines{{"NUM_SURFACES", std::to_string(s.count())},
                         {"MODE", std::to_string(int(mode_))},
                         {"REFRACTION", refraction ? "1" : "0"}};
     for (auto& d : environmentDefines(*env)) defines.push_back(d);
     for (auto& d : randomDefines(p.text("random"))) defines.push_back(d);
+    defines.push_back({"SAMPLER", std::to_string(estimator)});
+    defines.push_back({"LIGHT_CACHE", cache ? "1" : "0"});
+    defines.push_back({"WAY_OUT", irradiance ? "1" : "0"});
+    defines.push_back({"SKIP_EMPTY", skip ? "1" : "0"});
+    defines.push_back({"BRICK_SIZE", std::to_string(VolumeResource::kBrickSize)});
     auto program = ctx.gpu().shaders().compute("scatter.comp", defines, ctx.id());
     const GLuint prog = program->id();
 
@@ -48,10 +67,22 @@ class ScatterNode : public NodeImpl {
     const float voxel = hit->volume->minVoxelWorld();
     bindVolume(prog, *hit->volume);
     bindEnvironment(prog, *env);
+    if (estimator == 2) bindEnvironmentSampling(prog, *env);
     bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.accumulatedFrames()));
     glBindTextureUnit(kUnitTransfer, tf->lut->id());
     gl::setUniform(prog, "uTransfer", kUnitTransfer);
-    gl::setUniform(prog, "uSigmaScale", 1.0f / (tf->referenceStepVoxels * voxel));
+    gl::setUniform(prog, "uSigmaScale", sigmaScale(*hit->volume, *tf));
+    if (skip) {
+      bricks_.get(hit->volume, tf, ctx.gpu());
+      bricks_.bind(prog, *hit->volume);
+    }
+    if (cache) bindLightCache(prog, *cache);
+    if (irradiance) {
+      const sh::Coeffs& c = envHarmonics_.get(env, ctx.gpu());
+      std::vector<float> flat;
+      for (const auto& k : c) flat.insert(flat.end(), {float(k.x), float(k.y), float(k.z), 0.0f});
+      glProgramUniform4fv(prog, glGetUniformLocation(prog, "uEnvSh"), sh::kCoeffs, flat.data());
+    }
     const glm::vec3 eye = hit->camera->position;
     gl::setUniform(prog, "uEye", eye.x, eye.y, eye.z);
     gl::setUniformArray(prog, "uKt", s.kt);
@@ -76,6 +107,7 @@ class ScatterNode : public NodeImpl {
     frameAtt_ = ctx.gpu().image(w, h, std::move(frameAtt_));
     bindStorage(0, *frameOut_);
     bindStorage(1, *frameAtt_);
+    counter_.reset();
     ctx.gpu().dispatch2D(prog, w, h);
     const bool reset = ctx.accumulatedFrames() == 0;
     auto out = std::make_shared<ImageResource>();
@@ -85,18 +117,37 @@ class ScatterNode : public NodeImpl {
     att->texture = accAtt_.add(ctx.gpu(), *frameAtt_, reset, ctx.id());
     ctx.setOutput(outputName(), out);
     ctx.setOutput("attenuation", att);
-    ctx.reportSamples("frames", accOut_.frames());
-    ctx.reportSamples("primary", primary * accOut_.frames());
-    if (mode_ == ScatterMode::Full) ctx.reportSamples("secondary", secondary);
+    reportSettings(ctx, p, primary, secondary, cache != nullptr, irradiance, skip);
   }
 
  private:
+  // Sample counts, and every setting that decides what the layer converges to, for the EXR's
+  // strata:samples header: "sss.sampler.mis=1 sss.light_cache=1 ...".
+  void reportSettings(ExecContext& ctx, const ParamView& p, int primary, int secondary,
+                      bool cache, bool irradiance, bool skip) {
+    const int64_t frames = accOut_.frames();
+    ctx.reportSamples("frames", frames);
+    ctx.reportSamples("primary", primary * frames);
+    // Transmission with a cache traces nothing at all; Scatter with one, no secondary rays.
+    if (mode_ == ScatterMode::Full && !cache) ctx.reportSamples("secondary", secondary);
+    ctx.reportSamples("sampler." + p.text("sampler"), 1);
+    ctx.reportSamples("random." + p.text("random"), 1);
+    ctx.reportSamples("light_cache", cache ? 1 : 0);
+    if (mode_ == ScatterMode::Fast) ctx.reportSamples("way_out." + std::string(irradiance ? "irradiance" : "mirrored"), 1);
+    ctx.reportSamples("skip_empty", skip ? 1 : 0);
+    const int64_t rays = std::max<int64_t>(1, counter_.read(1));
+    ctx.reportSamples("volume_samples_per_ray", (int64_t(counter_.read(0)) + rays / 2) / rays);
+  }
+
   std::string outputName() const {
     return mode_ == ScatterMode::Transmission ? "transmission" : "scatter";
   }
   ScatterMode mode_;
   std::shared_ptr<gl::Texture> frameOut_, frameAtt_;
   Accumulator accOut_, accAtt_;
+  ExtinctionBricks bricks_;
+  sh::EnvironmentHarmonics envHarmonics_;
+  SampleCounter counter_;
 };
 
 void check(ScatterMode mode, const NodeSpec& n, const ParamView& p, Diagnostics& diags) {
@@ -127,6 +178,30 @@ void checkSurfaceCount(ScatterMode mode, const NodeSpec& n, const ParamView& p,
             ": add an isovalue, or lower 'to'");
 }
 
+// A light cache holds the light of one volume, transfer function and environment: the pass
+// must read the same three nodes, or its way out would be another scene's.
+void checkLightCache(const NodeSpec& n, const NodeDecl::Upstream& upstream, Diagnostics& diags) {
+  const NodeSpec* cache = upstream(n, "light_cache");
+  if (!cache) return;
+  const NodeSpec* hit = upstream(n, "hit");
+  const struct {
+    const char* what;
+    const NodeSpec* pass;
+    const NodeSpec* cached;
+    const char* via;
+  } pairs[] = {
+      {"volume", hit ? upstream(*hit, "volume") : nullptr, upstream(*cache, "volume"), "hit"},
+      {"transfer function", upstream(n, "transfer"), upstream(*cache, "transfer"), "transfer"},
+      {"environment", upstream(n, "environment"), upstream(*cache, "environment"), "environment"},
+  };
+  for (const auto& c : pairs)
+    if (c.pass && c.cached && c.pass != c.cached)
+      diags.error(n.loc, n.id,
+                  "light cache '" + cache->id + "' was built from " + c.what + " '" +
+                      c.cached->id + "', but this pass reads " + c.what + " '" + c.pass->id +
+                      "' (through '" + c.via + "'): link the cache to the same " + c.what);
+}
+
 }  // namespace
 
 NodeDecl scatterFamilyDecl(ScatterMode mode) {
@@ -141,12 +216,37 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
       floatParam("step", 1.0, "march step, in voxels", 1e-3, 64),
       randomParam(),
   };
+  const std::string lightSampling =
+      mode == ScatterMode::Full ? "; mis: the way out also samples the environment by its "
+                                  "luminance, balance heuristic (half the secondary rays each)"
+      : mode == ScatterMode::Transmission
+          ? "; mis: the lobe and the environment by its luminance, balance heuristic (half the "
+            "rays each)"
+          : "; mis: as importance (the way out is one lookup; see way_out)";
+  d.params.push_back(enumParam(
+      "sampler", "paper", {"paper", "importance", "mis"},
+      std::string("paper: the lobe by the sign fold and focusing of eqs. 6–10, self-normalized") +
+          (mode == ScatterMode::Full ? ", the way out by uniform hemisphere directions" : "") +
+          "; importance: the normalized Phong lobe sampled exactly with its density (unbiased, "
+          "no threshold)" +
+          (mode == ScatterMode::Full ? ", cosine-weighted way out" : "") + lightSampling));
+  d.params.push_back(boolParam(
+      "skip_empty", true,
+      "jump over bricks of 8³ voxels with no extinction (and, marching to 'to', no crossing of "
+      "it): same result bit for bit, fewer samples"));
   if (mode != ScatterMode::Transmission) {
     d.params.push_back(intParam("to", 1, "the surface the transmitted ray scatters on", 0, 7));
     d.params.push_back(enumParam("miss", "environment", {"environment", "none"},
                                  "a ray that never meets 'to': the environment seen through the "
                                  "attenuation, or nothing"));
   }
+  if (mode == ScatterMode::Fast)
+    d.params.push_back(enumParam(
+        "way_out", "mirrored", {"mirrored", "irradiance"},
+        "mirrored: the paper's one lookup of the environment in the mirrored direction; "
+        "irradiance: the environment's irradiance about the second surface's normal (order-2 "
+        "spherical harmonics, projected once per environment): noise-free, and the diffuse "
+        "reflection the traced way out estimates"));
   if (mode == ScatterMode::Full)
     d.params.insert(
         d.params.begin() + 1,
@@ -156,6 +256,14 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
       inputPort("hit", {PortType::Hit}, "FirstHit's G-buffer"),
       inputPort("environment", {PortType::Environment}, "the light"),
       inputPort("transfer", {PortType::Transfer}, "attenuation between the surfaces"),
+      inputPort("light_cache", {PortType::LightCache},
+                mode == ScatterMode::Transmission
+                    ? "optional: read the light behind from this cache (the lobe-convolved "
+                      "harmonics at the first hit) instead of tracing it: no rays, no noise, "
+                      "and the cache's blur"
+                    : "optional: read the way out from this cache (its irradiance about the "
+                      "second surface's normal) instead of tracing it",
+                false),
   };
   const std::string out = mode == ScatterMode::Transmission ? "transmission" : "scatter";
   d.outputs = {{out, PortType::Color, "the layer"},
@@ -164,7 +272,10 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
     check(mode, n, p, diags);
   };
   d.checkLinks = [mode](const NodeSpec& n, const ParamView& p, const NodeDecl::Upstream& up,
-                        Diagnostics& diags) { checkSurfaceCount(mode, n, p, up, diags); };
+                        Diagnostics& diags) {
+    checkSurfaceCount(mode, n, p, up, diags);
+    checkLightCache(n, up, diags);
+  };
   d.create = [mode] { return std::make_unique<ScatterNode>(mode); };
   return d;
 }

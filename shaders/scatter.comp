@@ -4,28 +4,57 @@
 //                   `to`, reflects there into the hemisphere (diffuse, k_d of that surface) and
 //                   is traced, attenuated, out of the volume to the environment.
 //   1 FastScatter:  the same first leg; the way out is not traced: the attenuation gathered so
-//                   far is squared and the environment is read in the mirrored direction.
+//                   far is squared and the environment is read in the mirrored direction (or,
+//                   WAY_OUT 1, its irradiance about the second surface's normal, prefiltered).
 //   2 Transmission: the transmitted ray goes through the whole volume, attenuated, and reads
 //                   the environment behind it (backlit translucency).
-// Normalization: layer = k_t · Σ wᵢ Lᵢ / Σ wᵢ over lobe samples, wᵢ = (t·dᵢ)^q (the lobe
-// weighted mean, as for the specular lobe); at the second surface the diffuse estimate is
-// k_d · 2/N Σ L(ωⱼ)(n·ωⱼ) as in IsoBeauty. White furnace without attenuation: k_t·k_d (modes 0, 1).
+//
+// Estimators (SAMPLER) and what each layer converges to; T is the transmittance, n1 the first
+// surface's normal (facing the viewer), a the lobe's axis:
+//   0 paper       lobe: the paper's eqs. 6–10, layer = k_t · Σ wᵢ Lᵢ / Σ wᵢ, wᵢ = (a·dᵢ)^q over
+//                 focused directions (Σ w counts the directions that point back out, which carry
+//                 no light: at most k_t·k_d in the white furnace). Way out: k_d · 2/N Σ L T (n2·ω)
+//                 over uniform hemisphere directions (eq. 6 fold), as IsoBeauty's diffuse.
+//   1 importance  lobe: the normalized Phong lobe p(d) = (q+1)/2π (a·d)^q sampled exactly,
+//                 layer = k_t · E[L [d·n1 < 0]] (unbiased, no threshold). Way out: cosine-
+//                 weighted, k_d · E[L T]. Furnace, a lobe wholly inward: exactly k_t·k_d.
+//   2 mis         the importance lobe; the way out (Scatter) or the read behind (Transmission)
+//                 also samples the environment by its luminance (common/environment_sampling.glsl),
+//                 half the samples each (one sample: a coin), balance heuristic: each sample adds
+//                 f / (n_b p_b + n_e p_e), f the integrand with its traced transmittance.
+//                 Furnace as importance's, in expectation.
+// With a light cache (LIGHT_CACHE), the way out is read from it instead of traced: Scatter and
+// FastScatter take k_d · E(p2, n2)/π from its irradiance, Transmission takes the lobe-convolved
+// cache at the first hit, k_t · Σ_l Λ_l(q) c_lm Y_lm(a), with no rays at all. Converges to the
+// cache's answer (order-2 spherical harmonics on a coarse grid), not the traced one.
 #include "common/volume.glsl"
 #include "common/surfaces.glsl"
 #include "common/sample_source.glsl"
 #include "common/sampling.glsl"
 #include "common/environment.glsl"
 #include "common/transfer.glsl"
+uniform float uIso[NUM_SURFACES];
+#include "common/scatter_march.glsl"
+#if SAMPLER == 2
+#include "common/environment_sampling.glsl"
+#endif
+#if LIGHT_CACHE || WAY_OUT == 1
+#include "common/sh.glsl"
+#endif
+#if LIGHT_CACHE
+#include "common/light_cache.glsl"
+#endif
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 1) uniform sampler2D uPosition;
 layout(binding = 2) uniform sampler2D uNormal;
 layout(rgba32f, binding = 0) uniform writeonly image2D uOut;
 layout(rgba32f, binding = 1) uniform writeonly image2D uAttenuation;
+// Volume samples taken and rays marched, for the samples-per-ray report.
+layout(std430, binding = 0) buffer SampleCount { uint uSamples; uint uRaysCast; };
 
 uniform ivec2 uImageSize;
 uniform vec3 uEye;
-uniform float uIso[NUM_SURFACES];
 uniform float uKt[NUM_SURFACES];
 uniform float uQ[NUM_SURFACES];
 uniform float uAlphaT[NUM_SURFACES];  // eq. 10 focusing weight of the transmission lobe
@@ -33,61 +62,80 @@ uniform float uIor[NUM_SURFACES];
 uniform float uKd[NUM_SURFACES];
 uniform vec3 uAlbedo[NUM_SURFACES];
 uniform int uFrom;
-uniform int uTo;
 uniform int uPrimary;
 uniform int uSecondary;
-uniform float uStep;  // world units
-uniform int uRefine;
 uniform int uMissEnvironment;  // a ray that never meets `to`: 1 reads the environment, 0 gives 0
+#if WAY_OUT == 1
+uniform vec4 uEnvSh[kShCoeffs];  // the environment's order-2 harmonics (RGB)
+#endif
 
 const uint kSaltPrimary = 11u;
 const uint kSaltSecondary = 12u;
 
-// Optical depth from o along d to the box exit, through every surface.
-float depthToExit(vec3 o, vec3 d) {
-  float tn, tf;
-  if (!intersectBox(o, d, tn, tf)) return 0.0;
-  float tau = 0.0;
-  float prevSigma = extinction(sampleVolume(o));
-  for (float t = uStep; ; t += uStep) {
-    float tc = min(t, tf);
-    float sigma = extinction(sampleVolume(o + d * tc));
-    tau += 0.5 * (prevSigma + sigma) * (tc - (t - uStep));
-    prevSigma = sigma;
-    if (tc >= tf || tau > kOpaqueDepth) break;
-  }
-  return tau;
+uint gRays = 0u;
+
+// The one place a pixel's results are written (every early exit comes here too).
+void writeResult(ivec2 px, vec3 layer, float attenuation, float coverage) {
+  imageStore(uOut, px, vec4(layer, coverage));
+  imageStore(uAttenuation, px, vec4(vec3(attenuation), coverage));
+  atomicAdd(uSamples, gMarchSamples);
+  atomicAdd(uRaysCast, gRays);
 }
 
-// March to the crossing of surface `to`; optical depth on the way. False when the ray leaves
-// the volume first (tau then holds the depth to the exit).
-bool marchToSurface(vec3 o, vec3 d, out float tHit, out float tau) {
-  tau = 0.0;
-  tHit = -1.0;
-  float tn, tf;
-  if (!intersectBox(o, d, tn, tf)) return false;
-  float prev = sampleVolume(o);
-  float prevSigma = extinction(prev);
-  float prevT = 0.0;
-  float iso = uIso[uTo];
-  for (float t = uStep; prevT < tf; t += uStep) {
-    float tc = min(t, tf);
-    float s = sampleVolume(o + d * tc);
-    float sigma = extinction(s);
-    if (crosses(prev, s, iso)) {
-      tHit = refineCrossing(o, d, prevT, tc, prev - iso, s - iso, iso, uRefine);
-      float sh = extinction(sampleVolume(o + d * tHit));
-      tau += 0.5 * (prevSigma + sh) * (tHit - prevT);
-      return true;
-    }
-    tau += 0.5 * (prevSigma + sigma) * (tc - prevT);
-    if (tau > kOpaqueDepth) return false;
-    prev = s;
-    prevSigma = sigma;
-    prevT = tc;
-  }
-  return false;
+float transmittanceToExit(vec3 o, vec3 d) {
+  ++gRays;
+  return exp(-depthToExit(o, d));
 }
+
+// The normalized Phong lobe's density about a, per steradian.
+float phongPdf(vec3 a, vec3 d, float q) {
+  float c = dot(a, d);
+  return c > 0.0 ? (q + 1.0) / (2.0 * kPi) * lobeWeight(c, q) : 0.0;
+}
+
+#if MODE == 0
+// The diffuse way out from p2 (normal n2): (k_d/π) ∫ L(ω) T(p2 → exit, ω) (n2·ω) dω without the
+// albedo, by `uSecondary` directions of stream index base.
+vec3 wayOut(ivec2 px, vec3 p2, vec3 n2, int base) {
+  vec3 sum = vec3(0.0);
+  int m = uSecondary, perFrame = uPrimary * uSecondary;
+#if SAMPLER == 0
+  for (int j = 0; j < m; ++j) {
+    vec3 d2 = foldToHemisphere(sphereSample(px, base + j, perFrame, kSaltSecondary), n2);
+    sum += environment(d2) * transmittanceToExit(p2, d2) * max(dot(n2, d2), 0.0);
+  }
+  return sum * (2.0 / float(m));
+#elif SAMPLER == 1
+  for (int j = 0; j < m; ++j) {
+    vec3 d2 = cosineHemisphere(uniform2D(px, base + j, perFrame, kSaltSecondary), n2);
+    sum += environment(d2) * transmittanceToExit(p2, d2);
+  }
+  return sum / float(m);
+#else
+  // n_b cosine and n_e environment samples; one sample picks its technique by a coin (the
+  // first uniform's lower or upper half, rescaled), so both still count half.
+  float nb = m == 1 ? 0.5 : float((m + 1) / 2), ne = m == 1 ? 0.5 : float(m / 2);
+  for (int j = 0; j < m; ++j) {
+    vec2 u = uniform2D(px, base + j, perFrame, kSaltSecondary);
+    bool lobe = m == 1 ? u.x < 0.5 : j < (m + 1) / 2;
+    if (m == 1) u.x = lobe ? 2.0 * u.x : 2.0 * u.x - 1.0;
+    vec3 d2;
+    float pe;
+    if (lobe) {
+      d2 = cosineHemisphere(u, n2);
+      pe = environmentPdf(d2);
+    } else {
+      d2 = sampleEnvironment(u, pe);
+    }
+    float c = dot(n2, d2);
+    if (c <= 0.0) continue;  // below the surface: no light, and nothing to march
+    float pb = c / kPi;
+    sum += environment(d2) * transmittanceToExit(p2, d2) * (pb / (nb * pb + ne * pe));
+  }
+  return sum;
+#endif
+}
+#endif
 
 void main() {
   ivec2 px = ivec2(gl_GlobalInvocationID.xy);
@@ -95,8 +143,7 @@ void main() {
   vec4 P = texelFetch(uPosition, px, 0);
   int first = int(P.w + 0.5);
   if (P.w < 0.0 || first != uFrom) {
-    imageStore(uOut, px, vec4(0.0));
-    imageStore(uAttenuation, px, vec4(0.0));
+    writeResult(px, vec3(0.0), 0.0, 0.0);
     return;
   }
   vec3 n1 = texelFetch(uNormal, px, 0).xyz;
@@ -105,30 +152,68 @@ void main() {
 #if REFRACTION
   axis = refract(-v, n1, 1.0 / uIor[uFrom]);
   if (dot(axis, axis) == 0.0) {  // total internal reflection: nothing is transmitted
-    imageStore(uOut, px, vec4(0.0, 0.0, 0.0, 1.0));
-    imageStore(uAttenuation, px, vec4(0.0, 0.0, 0.0, 1.0));
+    writeResult(px, vec3(0.0), 0.0, 1.0);
     return;
   }
 #endif
+  float q = uQ[uFrom];
+  vec3 o = P.xyz;
 
+#if MODE == 2 && LIGHT_CACHE
+  // The lobe-convolved cache at the first hit: no rays. (The lobe's few outward directions see
+  // the cache's light too, where the traced estimators see none.)
+  vec4 c = lightCacheConvolved(o, axis, shPhongBands(q));
+  writeResult(px, uKt[uFrom] * c.rgb, min(c.a, 1.0), 1.0);
+  return;
+#elif MODE == 2 && SAMPLER == 2
+  // Transmission by MIS: the normalized lobe and the environment, half the samples each.
+  int n = uPrimary;
+  float nl = n == 1 ? 0.5 : float((n + 1) / 2), ne = n == 1 ? 0.5 : float(n / 2);
+  vec3 sum = vec3(0.0);
+  float attenuation = 0.0;
+  for (int i = 0; i < n; ++i) {
+    vec2 u = uniform2D(px, i, n, kSaltPrimary);
+    bool lobe = n == 1 ? u.x < 0.5 : i < (n + 1) / 2;
+    if (n == 1) u.x = lobe ? 2.0 * u.x : 2.0 * u.x - 1.0;
+    vec3 d;
+    float pe;
+    if (lobe) {
+      d = phongLobe(u, axis, q);
+      pe = environmentPdf(d);
+    } else {
+      d = sampleEnvironment(u, pe);
+    }
+    float pl = phongPdf(axis, d, q);
+    if (pl <= 0.0 || dot(d, n1) >= 0.0) continue;  // outside the lobe, or back out
+    float T = transmittanceToExit(o, d);
+    sum += environment(d) * T * (pl / (nl * pl + ne * pe));
+    if (lobe) attenuation += T;
+  }
+  writeResult(px, uKt[uFrom] * sum, attenuation / nl, 1.0);
+  return;
+#else
   vec3 sum = vec3(0.0);
   float attenuation = 0.0;
   float weightSum = 0.0;
   for (int i = 0; i < uPrimary; ++i) {
-    vec3 d1 = focusDirection(foldToHemisphere(sphereSample(px, i, uPrimary, kSaltPrimary), axis), axis, uAlphaT[uFrom]);
-    float w = lobeWeight(dot(axis, d1), uQ[uFrom]);
+#if SAMPLER == 0
+    vec3 d1 = focusDirection(foldToHemisphere(sphereSample(px, i, uPrimary, kSaltPrimary), axis),
+                             axis, uAlphaT[uFrom]);
+    float w = lobeWeight(dot(axis, d1), q);
+#else
+    vec3 d1 = phongLobe(uniform2D(px, i, uPrimary, kSaltPrimary), axis, q);
+    float w = 1.0;
+#endif
     weightSum += w;
     if (dot(d1, n1) >= 0.0 || w == 0.0) continue;  // points back out of the surface
-    // Marching starts on the surface itself: only surface `to` is looked for, so the start
-    // (which sits exactly on `from`) is never mistaken for a crossing, and no path is skipped.
-    vec3 o = P.xyz;
     vec3 L = vec3(0.0);
     float T1;
 #if MODE == 2
-    T1 = exp(-depthToExit(o, d1));
+    T1 = transmittanceToExit(o, d1);
     L = environment(d1) * T1;
 #else
     float t2, tau1;
+    ++gRays;
     if (!marchToSurface(o, d1, t2, tau1)) {
       T1 = exp(-tau1);
       if (uMissEnvironment != 0) L = environment(d1) * T1;
@@ -139,23 +224,27 @@ void main() {
       vec3 n2 = dot(g, g) > 0.0 ? normalize(g) : -d1;
       if (dot(n2, d1) > 0.0) n2 = -n2;  // face the arriving ray
       vec3 albedo = uKd[uTo] * uAlbedo[uTo];
-#if MODE == 1
+#if LIGHT_CACHE
+      L = albedo * lightCacheConvolved(p2, n2, kShCosineBands).rgb * (T1 / kPi);
+#elif MODE == 1 && WAY_OUT == 1
+      vec4 e[kShCoeffs];
+      for (int k = 0; k < kShCoeffs; ++k) e[k] = uEnvSh[k];
+      L = albedo * max(shConvolve(e, n2, kShCosineBands).rgb, vec3(0.0)) * (T1 * T1 / kPi);
+#elif MODE == 1
       L = albedo * environment(reflect(d1, n2)) * T1 * T1;
 #else
-      vec3 Lout = vec3(0.0);
-      for (int j = 0; j < uSecondary; ++j) {
-        vec3 d2 = foldToHemisphere(sphereSample(px, i * uSecondary + j, uPrimary * uSecondary, kSaltSecondary), n2);
-        float tau2 = depthToExit(p2, d2);
-        Lout += environment(d2) * exp(-tau2) * max(dot(n2, d2), 0.0);
-      }
-      L = albedo * Lout * (2.0 / float(uSecondary)) * T1;
+      L = albedo * wayOut(px, p2, n2, i * uSecondary) * T1;
 #endif
     }
 #endif
     sum += w * L;
     attenuation += w * T1;
   }
+#if SAMPLER == 0
   float norm = weightSum > 0.0 ? 1.0 / weightSum : 0.0;
-  imageStore(uOut, px, vec4(uKt[uFrom] * sum * norm, 1.0));
-  imageStore(uAttenuation, px, vec4(vec3(attenuation * norm), 1.0));
+#else
+  float norm = 1.0 / float(uPrimary);
+#endif
+  writeResult(px, uKt[uFrom] * sum * norm, attenuation * norm, 1.0);
+#endif
 }

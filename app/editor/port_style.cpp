@@ -26,6 +26,8 @@ ImU32 portColor(PortType t) {
       return IM_COL32(120, 200, 200, 255);
     case PortType::Position:
       return IM_COL32(200, 160, 120, 255);
+    case PortType::LightCache:
+      return IM_COL32(240, 210, 120, 255);
   }
   return IM_COL32(255, 255, 255, 255);
 }

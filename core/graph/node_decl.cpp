@@ -28,6 +28,8 @@ const char* toString(PortType t) {
       return "Normal";
     case PortType::Position:
       return "Position";
+    case PortType::LightCache:
+      return "LightCache";
   }
   return "?";
 }

@@ -30,6 +30,7 @@ enum class PortType {
   Depth,     // camera-space Z in R
   Normal,    // world-space unit normal in RGB
   Position,  // world-space position in RGB
+  LightCache,  // light arriving through the volume on a coarse grid (LightCache node)
 };
 const char* toString(PortType t);
 bool isImageType(PortType t);
