@@ -27,6 +27,12 @@ add_executable(test_reference reference_test.cpp reference/cpu_reference.cpp)
 target_link_libraries(test_reference PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_reference DISCOVERY_MODE PRE_TEST)
 
+# The scattering layers' estimators, the light cache and their numerical sanity (issue 9).
+add_executable(test_scatter scatter_estimators_test.cpp light_cache_test.cpp
+  stability_scatter_test.cpp reference/cpu_reference.cpp)
+target_link_libraries(test_scatter PRIVATE strata_test_support GTest::gtest_main)
+gtest_discover_tests(test_scatter DISCOVERY_MODE PRE_TEST)
+
 # Volume readers, against fixtures written by ITK and by hand.
 add_executable(test_io volume_io_test.cpp)
 target_link_libraries(test_io PRIVATE strata_test_support GTest::gtest_main)

@@ -27,19 +27,19 @@ uniform sampler3D uBrickExtinction;  // R: the largest extinction in the brick
 uniform ivec3 uBrickDims;
 const float kBrickMargin = 1.0 / 1024.0;  // texture filtering is not exactly convex
 
-// The last step index whose sample stays in the brick of step i's sample, when that brick is
-// clear (and, with `iso` ≥ 0, cannot hold a crossing of it seen from a sample of value prev);
-// else i.
-int lastStepInClearBrick(vec3 o, vec3 d, int i, float iso, float prev) {
+// The last step index whose sample stays in the brick of step i's sample; `clear` when that
+// brick has no extinction and (with `iso` ≥ 0) cannot hold a crossing of it, seen from a
+// sample of value prev. A march asks once per brick: the answer holds to the brick's last step.
+int brickSpan(vec3 o, vec3 d, int i, float iso, float prev, out bool clear) {
   vec3 p = o + d * (float(i) * uStep);
   vec3 cell = toTexture(p) * vec3(uDims) / float(BRICK_SIZE);
   ivec3 b = clamp(ivec3(floor(cell)), ivec3(0), uBrickDims - 1);
-  if (texelFetch(uBrickExtinction, b, 0).r != 0.0) return i;
-  if (iso >= 0.0) {
+  clear = texelFetch(uBrickExtinction, b, 0).r == 0.0;
+  if (clear && iso >= 0.0) {
     vec2 mm = texelFetch(uBricks, b, 0).rg;
     bool below = iso < mm.x - kBrickMargin && prev > iso;
     bool above = iso > mm.y + kBrickMargin && prev < iso;
-    if (!below && !above) return i;
+    clear = below || above;
   }
   vec3 voxel = (uBoxMax - uBoxMin) / vec3(uDims);
   vec3 lo = uBoxMin + vec3(b * BRICK_SIZE) * voxel;
@@ -61,10 +61,16 @@ float depthToExit(vec3 o, vec3 d) {
   float prevSigma = extinction(sampleVolume(o));
   float prevT = 0.0;
   ++gMarchSamples;
+  int known = 0;  // steps up to here lie in a brick already found not clear
   for (int i = 1; i <= steps; ++i) {
 #if SKIP_EMPTY
     // Only from a sample without extinction: the segment into the brick then adds zero too.
-    int last = prevSigma == 0.0 ? min(lastStepInClearBrick(o, d, i, -1.0, 0.0), steps - 1) : i;
+    int last = i;
+    if (i > known && prevSigma == 0.0) {
+      bool clear;
+      int span = brickSpan(o, d, i, -1.0, 0.0, clear);
+      if (clear) last = min(span, steps - 1); else known = span;
+    }
     if (last > i) {
       i = last;
       prevT = min(float(i) * uStep, tf);
@@ -101,9 +107,15 @@ bool marchToSurface(vec3 o, vec3 d, out float tHit, out float tau) {
   float prevSigma = extinction(prev);
   float prevT = 0.0;
   ++gMarchSamples;
+  int known = 0;
   for (int i = 1; i <= steps; ++i) {
 #if SKIP_EMPTY
-    int last = prevSigma == 0.0 ? min(lastStepInClearBrick(o, d, i, iso, prev), steps - 1) : i;
+    int last = i;
+    if (i > known && prevSigma == 0.0) {
+      bool clear;
+      int span = brickSpan(o, d, i, iso, prev, clear);
+      if (clear) last = min(span, steps - 1); else known = span;
+    }
     if (last > i) {
       i = last;
       prevT = min(float(i) * uStep, tf);

@@ -109,18 +109,20 @@ double depthToExit(const ScatterScene& s, const glm::dvec3& o, const glm::dvec3&
   double tf;
   if (!s.volume->exitDistance(o, d, tf)) return 0;
   // Constant extinction: the trapezoid rule the shader uses is exact, so this is σ·length,
-  // stopped where the shader stops (optical depth 30).
+  // stopped where the shader stops (the first step past optical depth 30).
   return std::min(s.sigma * tf, 30.0 + s.sigma * s.step);
 }
 
+// On the shader's grid of steps t_i = i · step from the start (common/scatter_march.glsl).
 bool marchToSurface(const ScatterScene& s, const glm::dvec3& o, const glm::dvec3& d, double& tHit,
                     double& tau) {
   double tf;
   tau = 0;
   if (!s.volume->exitDistance(o, d, tf)) return false;
+  const int steps = int(std::ceil(tf / s.step));
   double prev = s.volume->sample(o), prevT = 0;
-  for (double t = s.step; prevT < tf; t += s.step) {
-    const double tc = std::min(t, tf);
+  for (int i = 1; i <= steps; ++i) {
+    const double tc = std::min(i * s.step, tf);
     const double v = s.volume->sample(o + d * tc);
     const double fa = prev - s.isoTo, fb = v - s.isoTo;
     if (fa != fb && fa * fb <= 0) {
@@ -148,17 +150,68 @@ bool marchToSurface(const ScatterScene& s, const glm::dvec3& o, const glm::dvec3
   return false;
 }
 
+constexpr double kPi = 3.14159265358979323846;
+
+// An orthonormal frame about unit a; any frame will do, the distributions are symmetric.
+glm::dvec3 around(const glm::dvec3& a, double cosTheta, double phi) {
+  const glm::dvec3 t = glm::normalize(std::abs(a.x) < 0.9 ? glm::cross(a, glm::dvec3(1, 0, 0))
+                                                          : glm::cross(a, glm::dvec3(0, 1, 0)));
+  const glm::dvec3 b = glm::cross(a, t);
+  const double sinTheta = std::sqrt(std::max(0.0, 1 - cosTheta * cosTheta));
+  return sinTheta * (std::cos(phi) * t + std::sin(phi) * b) + cosTheta * a;
+}
+
+// (k_d/π) ∫ L T cos over the hemisphere of n2, without k_d, by the scene's estimator.
+glm::dvec3 wayOut(const ScatterScene& s, const glm::dvec3& p2, const glm::dvec3& n2, int m,
+                  sampling::Pcg32& rng) {
+  auto radiance = [&](const glm::dvec3& d) {
+    return s.env(d) * std::exp(-depthToExit(s, p2, d));
+  };
+  glm::dvec3 out(0);
+  if (s.estimator == Estimator::Paper) {
+    for (int j = 0; j < m; ++j) {
+      const glm::dvec3 d2 = foldToHemisphere(sphereSample(rng), n2);
+      out += radiance(d2) * std::max(glm::dot(n2, d2), 0.0);
+    }
+    return out * (2.0 / m);
+  }
+  if (s.estimator == Estimator::Importance) {
+    for (int j = 0; j < m; ++j)
+      out += radiance(around(n2, std::sqrt(1 - rng.uniform()), 2 * kPi * rng.uniform()));
+    return out / double(m);
+  }
+  // MIS: ⌈m/2⌉ cosine and ⌊m/2⌋ sphere samples; one sample takes either with probability ½.
+  const double nb = m == 1 ? 0.5 : (m + 1) / 2, ne = m == 1 ? 0.5 : m / 2;
+  const double pe = 1 / (4 * kPi);
+  for (int j = 0; j < m; ++j) {
+    const bool cosine = m == 1 ? rng.uniform() < 0.5 : j < (m + 1) / 2;
+    const glm::dvec3 d2 = cosine ? around(n2, std::sqrt(1 - rng.uniform()), 2 * kPi * rng.uniform())
+                                 : sphereSample(rng);
+    const double c = glm::dot(n2, d2);
+    if (c <= 0) continue;
+    const double pb = c / kPi;
+    out += radiance(d2) * (pb / (nb * pb + ne * pe));
+  }
+  return out;
+}
+
 }  // namespace
 
 glm::dvec3 scatterEstimate(const ScatterScene& s, const glm::dvec3& p1, const glm::dvec3& n1,
                            const glm::dvec3& v, int primary, int secondary, sampling::Pcg32& rng) {
   const glm::dvec3 axis = -v;
+  const bool paper = s.estimator == Estimator::Paper;
   glm::dvec3 sum(0);
   double wsum = 0;
   for (int i = 0; i < primary; ++i) {
-    const glm::dvec3 d1 =
-        focusDirection(foldToHemisphere(sphereSample(rng), axis), axis, s.first.alphaT);
-    const double w = lobeWeight(glm::dot(axis, d1), s.first.q);
+    glm::dvec3 d1;
+    double w = 1;
+    if (paper) {
+      d1 = focusDirection(foldToHemisphere(sphereSample(rng), axis), axis, s.first.alphaT);
+      w = lobeWeight(glm::dot(axis, d1), s.first.q);
+    } else {  // the normalized Phong lobe: cos θ = u^(1/(q+1))
+      d1 = around(axis, std::pow(1 - rng.uniform(), 1 / (s.first.q + 1)), 2 * kPi * rng.uniform());
+    }
     wsum += w;
     if (glm::dot(d1, n1) >= 0 || w == 0) continue;
     double t2, tau1;
@@ -170,12 +223,7 @@ glm::dvec3 scatterEstimate(const ScatterScene& s, const glm::dvec3& p1, const gl
       const glm::dvec3 g = s.volume->gradient(p2);
       glm::dvec3 n2 = glm::dot(g, g) > 0 ? glm::normalize(g) : -d1;
       if (glm::dot(n2, d1) > 0) n2 = -n2;
-      glm::dvec3 out(0);
-      for (int j = 0; j < secondary; ++j) {
-        const glm::dvec3 d2 = foldToHemisphere(sphereSample(rng), n2);
-        out += s.env(d2) * std::exp(-depthToExit(s, p2, d2)) * std::max(glm::dot(n2, d2), 0.0);
-      }
-      L = s.second.kd * out * (2.0 / secondary) * std::exp(-tau1);
+      L = s.second.kd * wayOut(s, p2, n2, secondary, rng) * std::exp(-tau1);
     }
     sum += w * L;
   }

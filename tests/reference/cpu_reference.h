@@ -44,6 +44,12 @@ glm::dvec3 diffuseEstimate(const glm::dvec3& n, int samples, const Gradient& env
 glm::dvec3 specularEstimate(const glm::dvec3& n, const glm::dvec3& v, int samples,
                             const Gradient& env, const Material& m, sampling::Pcg32& rng);
 
+// Scatter's estimators (shaders/scatter.comp, SAMPLER): the paper's focused, self-normalized
+// lobe with the eq. 6 fold on the way out; the normalized Phong lobe with a cosine-weighted way
+// out; the same lobe with the way out sampled half by the cosine, half by the environment (the
+// gradient sky's sampler is uniform on the sphere), balance heuristic.
+enum class Estimator { Paper, Importance, Mis };
+
 struct ScatterScene {
   const SphereVolume* volume;
   Gradient env;
@@ -52,6 +58,7 @@ struct ScatterScene {
   double step;   // world units
   int refine = 8;
   Material first, second;
+  Estimator estimator = Estimator::Paper;
 };
 glm::dvec3 scatterEstimate(const ScatterScene& s, const glm::dvec3& p1, const glm::dvec3& n1,
                            const glm::dvec3& v, int primary, int secondary, sampling::Pcg32& rng);

@@ -1,0 +1,450 @@
+// The scattering layers' estimators (Scatter, FastScatter, Transmission × sampler paper |
+// importance | mis × every random source, FastScatter's prefiltered way out): the white furnace
+// at the value each derives, MIS and importance against the double-precision CPU reference,
+// MIS against importance under a sun, and empty-space skipping's identity.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <iostream>
+
+#include "exec/executor.h"
+#include "io/image_io.h"
+#include "nodes.h"
+#include "reference/cpu_reference.h"
+#include "sampling/paper_sampling.h"
+#include "spherical_harmonics.h"
+#include "support/test_support.h"
+
+using namespace strata;
+namespace sh = strata::nodes::sh;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Render {
+  test::TempDir dir;
+  Executor exec{test::gpu(), builtinRegistry()};
+  RunReport report;
+  explicit Render(const std::string& yaml, uint32_t seed = 1) {
+    exec.setGraph(test::graphFromText(yaml, dir.path().string()));
+    RunSettings rs;
+    rs.seed = seed;
+    rs.graphDir = rs.outputDir = dir.path().string();
+    report = exec.run(rs);
+  }
+  test::Pixels image(const std::string& node, const std::string& port) {
+    return test::readBack(*exec.output(node, port));
+  }
+};
+
+// Hit pixels' red channel.
+std::vector<double> covered(const test::Pixels& px) {
+  std::vector<double> v;
+  for (size_t i = 0; i < px.rgba.size(); i += 4)
+    if (px.rgba[i + 3] > 0) v.push_back(px.rgba[i]);
+  return v;
+}
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return s / double(v.size());
+}
+double stddev(const std::vector<double>& v) {
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / double(v.size() - 1));
+}
+
+// The furnace scene: the camera at the centre of two concentric spheres (r = 0.35, iso 0.3, and
+// r = 0.45, iso 0.1), no attenuation, a uniform sky of radiance 1. Every camera ray meets the
+// inner sphere along its normal, so the transmission lobe about −v lies wholly beyond it
+// (d·n1 < 0 for every direction within 90° of the axis); every transmitted ray then meets the
+// outer sphere, and every way out from there reaches the sky unattenuated.
+constexpr double kKt = 0.8, kKd = 0.6;
+std::string furnaceScene(const std::string& pass, const std::string& extra,
+                         const std::string& cacheParams = "") {
+  std::string yaml =
+      "strata: 1\nname: furnace\nnodes:\n"
+      "  vol: {type: Volume, procedural: sphere, dims: [64, 64, 64]}\n"
+      "  cam: {type: Camera, width: 32, height: 32, azimuth: 10, elevation: 5, distance: 0.001, "
+      "fov: 80}\n"
+      "  sky: {type: Environment, kind: uniform, color: 1}\n"
+      "  tf: {type: TransferFunction, opacity: [[0, 0], [1, 0]]}\n"
+      "  surf: {type: Surfaces, iso: [0.3, 0.1], kt: 0.8, kd: [1, 0.6], q: 8}\n"
+      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+      "  sc: {type: " +
+      pass + ", hit: hit, environment: sky, transfer: tf" + extra + "}\n";
+  if (!cacheParams.empty())
+    yaml += "  cache: {type: LightCache, volume: vol, transfer: tf, environment: sky" +
+            cacheParams + "}\n";
+  return yaml +
+         "  comp: {type: Composite, layers: [sc]}\n"
+         "  out: {type: Output, image: comp, path: o.exr}\n";
+}
+
+// The light cache's coefficients in the furnace, by the test's own arithmetic: the Fibonacci
+// directions the cache uses (a uniform sky: no environment directions), each weighting 4π/N.
+sh::Coeffs fibonacciFurnace(int n) {
+  sh::Coeffs c{};
+  for (int j = 0; j < n; ++j) {
+    const double z = 1 - (2.0 * j + 1) / n, r = std::sqrt(std::max(0.0, 1 - z * z));
+    const double phi = j * 2.39996322972865;
+    const auto y = sh::basis({r * std::cos(phi), r * std::sin(phi), z});
+    for (int k = 0; k < sh::kCoeffs; ++k) c[k] += glm::dvec3(y[k] * 4 * kPi / n);
+  }
+  return c;
+}
+
+// The largest |Σ_{l≥1} Λ_l Σ_m c_lm Y_lm(a)| over all axes a: by Cauchy–Schwarz and the
+// addition theorem (Σ_m Y_lm² = (2l+1)/4π), at most Σ_l Λ_l |c_l| sqrt((2l+1)/4π).
+double higherBandBound(const sh::Coeffs& c, const glm::dvec3& bands) {
+  double b1 = 0, b2 = 0;
+  for (int k = 1; k < 4; ++k) b1 += c[k].x * c[k].x;
+  for (int k = 4; k < 9; ++k) b2 += c[k].x * c[k].x;
+  return bands.y * std::sqrt(b1 * 3 / (4 * kPi)) + bands.z * std::sqrt(b2 * 5 / (4 * kPi));
+}
+
+}  // namespace
+
+// Scatter, FastScatter, Transmission under every estimator and random source.
+class ScatterFurnace
+    : public ::testing::TestWithParam<std::tuple<const char*, const char*, const char*>> {};
+
+TEST_P(ScatterFurnace, EachEstimatorGivesTheValueItDerives) {
+  const auto [pass, sampler, random] = GetParam();
+  const std::string s = sampler, p = pass;
+  Render r(furnaceScene(pass, std::string(", primary: 8, sampler: ") + sampler + ", random: " +
+                               random + (p == "Scatter" ? ", secondary: 4" : "")));
+  const auto v = covered(r.image("sc", p == "Transmission" ? "transmission" : "scatter"));
+  ASSERT_EQ(v.size(), 32u * 32u);  // every pixel sees the inner sphere
+  for (double x : v) ASSERT_TRUE(std::isfinite(x));
+  // Scatter and FastScatter: k_t · k_d of the outer surface; Transmission: k_t.
+  const double expect = p == "Transmission" ? kKt : kKt * kKd;
+  // Exact (no noise at all) where every sample's weight is the same: the importance lobe with
+  // a cosine-weighted way out (cos/pdf is constant), FastScatter's one lookup, Transmission's
+  // self-normalized or exactly sampled lobe under a constant sky.
+  const bool exact = p == "FastScatter" || (p == "Transmission" && s != "mis") ||
+                     (p == "Scatter" && s == "importance");
+  if (exact) {
+    for (double x : v) ASSERT_NEAR(x, expect, 2e-5 * expect) << pass << " " << sampler;
+  } else {
+    // Unbiased in expectation: the mean over 1024 pixels within 4 standard errors; the paper's
+    // self-normalized lobe is at most k_t·k_d and here, all inward, at it.
+    EXPECT_NEAR(mean(v), expect, 4 * stddev(v) / std::sqrt(double(v.size())))
+        << pass << " " << sampler << " " << random;
+    EXPECT_GT(stddev(v), 0.0);  // the way out (or the MIS read) is noisy here; a stuck 0 is not
+  }
+  std::cout << pass << " / " << sampler << " / " << random << ": mean " << mean(v) << " (expect "
+            << expect << "), std " << stddev(v) << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllEstimators, ScatterFurnace,
+    ::testing::Combine(::testing::Values("Scatter", "FastScatter", "Transmission"),
+                       ::testing::Values("paper", "importance", "mis"),
+                       ::testing::Values("paper", "independent", "r2")));
+
+TEST(ScatterFurnace, FastScatterPrefilteredWayOutIsTheIrradiance) {
+  // The uniform sky's irradiance is π about any normal: E/π = 1, so k_t · k_d, with no noise.
+  for (const char* random : {"paper", "r2"}) {
+    Render r(furnaceScene("FastScatter", std::string(", primary: 4, way_out: irradiance, random: ") +
+                                          random));
+    for (double x : covered(r.image("sc", "scatter"))) ASSERT_NEAR(x, kKt * kKd, 1e-3);
+    EXPECT_NE(r.report.samples.at("sc.way_out.irradiance"), 0);
+  }
+}
+
+TEST(ScatterFurnace, WayOutFromTheLightCacheKeepsTheFurnace) {
+  // No attenuation: the cache holds the sky's own harmonics, by its Fibonacci quadrature. Scatter
+  // and FastScatter read k_d·E/π: k_t·k_d within what the quadrature leaves in bands 1 and 2;
+  // Transmission reads the lobe-convolved light, k_t (the cache does not know which directions
+  // point back out; here none do).
+  const int n = 64;
+  const sh::Coeffs c = fibonacciFurnace(n);
+  const double band0 = c[0].x * sh::basis({0, 0, 1})[0];  // 1 up to rounding
+  ASSERT_NEAR(band0, 1.0, 1e-9);
+  const double cosineSlack = higherBandBound(c, sh::cosineBands() / kPi);
+  const double lobeSlack = higherBandBound(c, sh::phongBands(8));
+  std::cout << "cache furnace slack: cosine " << cosineSlack << ", lobe " << lobeSlack << "\n";
+  for (const char* pass : {"Scatter", "FastScatter", "Transmission"}) {
+    for (const char* sampler : {"paper", "importance"}) {
+      const std::string p = pass;
+      Render r(furnaceScene(pass, std::string(", primary: 4, light_cache: cache, sampler: ") + sampler,
+                         ", resolution: 5, directions: " + std::to_string(n)));
+      const double expect = p == "Transmission" ? kKt : kKt * kKd;
+      const double slack = (p == "Transmission" ? lobeSlack : cosineSlack) * expect + 2e-5;
+      for (double x : covered(r.image("sc", p == "Transmission" ? "transmission" : "scatter")))
+        ASSERT_NEAR(x, expect, slack) << pass << " " << sampler;
+      EXPECT_EQ(r.report.samples.at("sc.light_cache"), 1);
+    }
+  }
+}
+
+namespace {
+
+// GPU estimates against the CPU reference, pixel by pixel (after reference_test.cpp).
+constexpr int kSize = 12, kDims = 32;
+
+struct Moments {
+  std::vector<glm::dvec3> mean, var;
+  std::vector<bool> hit;
+  void add(size_t i, const glm::dvec3& x, int k) {  // Welford
+    const glm::dvec3 d = x - mean[i];
+    mean[i] += d / double(k + 1);
+    var[i] += d * (x - mean[i]);
+  }
+};
+
+// (pixel, channel) pairs beyond |z| = 5 of the two means, and the mean z within its bound.
+int outliers(const Moments& g, int gRuns, const Moments& c, int cRuns, const std::string& what) {
+  int tested = 0, bad = 0;
+  double worst = 0, sum = 0;
+  for (size_t i = 0; i < g.mean.size(); ++i) {
+    if (!g.hit[i]) continue;
+    for (int ch = 0; ch < 3; ++ch) {
+      const double vg = g.var[i][ch] / (gRuns - 1) / gRuns, vc = c.var[i][ch] / (cRuns - 1) / cRuns;
+      const double z = (g.mean[i][ch] - c.mean[i][ch]) / std::sqrt(vg + vc + 1e-12);
+      sum += z;
+      worst = std::max(worst, std::fabs(z));
+      ++tested;
+      if (std::fabs(z) > 5.0) ++bad;
+    }
+  }
+  const double meanZ = sum / std::max(1, tested);
+  std::cout << what << ": " << tested << " pixel-channels, worst |z| " << worst << ", " << bad
+            << " over 5, mean z " << meanZ << "\n";
+  EXPECT_GT(tested, 150);
+  EXPECT_LT(std::fabs(meanZ), 5.0 / std::sqrt(double(tested))) << what;
+  return bad;
+}
+
+void scatterAgainstCpu(const std::string& sampler, reference::Estimator estimator, int secondary) {
+  const double opacity = 0.03;
+  test::TempDir dir;
+  const std::string yaml =
+      "strata: 1\nname: ref\nnodes:\n"
+      "  vol: {type: Volume, procedural: sphere, dims: [32, 32, 32]}\n"
+      "  cam: {type: Camera, width: 12, height: 12, azimuth: 20, elevation: 25, distance: 1.2}\n"
+      "  sky: {type: Environment, kind: gradient}\n"
+      "  surf: {type: Surfaces, iso: [0.3, 0.6], kd: [0.8, 0.7], kt: 0.9, q: 6}\n"
+      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+      "  tf: {type: TransferFunction, opacity: [[0, 0.03], [1, 0.03]]}\n"
+      "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 4, secondary: " +
+      std::to_string(secondary) + ", step: 0.5, sampler: " + sampler +
+      ", random: independent}\n"
+      "  comp: {type: Composite, layers: [sc]}\n"
+      "  out: {type: Output, image: comp, path: o.exr}\n";
+  const Graph graph = test::graphFromText(yaml, dir.path().string());
+  const int runs = 96, cpuRuns = 1500;
+  Moments g{std::vector<glm::dvec3>(kSize * kSize), std::vector<glm::dvec3>(kSize * kSize), {}};
+  std::shared_ptr<const HitResource> hit;
+  for (int r = 0; r < runs; ++r) {
+    Executor exec(test::gpu(), builtinRegistry());
+    exec.setGraph(graph);
+    RunSettings rs;
+    rs.seed = 300 + r;
+    rs.outputDir = dir.path().string();
+    exec.run(rs);
+    const auto px = test::readBack(*exec.output("sc", "scatter"));
+    for (int i = 0; i < kSize * kSize; ++i)
+      g.add(i, glm::dvec3(px.rgba[4 * i], px.rgba[4 * i + 1], px.rgba[4 * i + 2]), r);
+    if (r == 0) hit = std::dynamic_pointer_cast<const HitResource>(exec.output("hit", "hit"));
+  }
+  const auto pos = test::readTexture(*hit->position);
+  const auto nrm = test::readTexture(*hit->normal);
+  reference::SphereVolume vol(kDims);
+  reference::ScatterScene s;
+  s.volume = &vol;
+  s.isoTo = vol.normalizeRaw(0.6);
+  s.sigma = -std::log(1 - opacity) / vol.voxel();
+  s.step = 0.5 * vol.voxel();
+  s.first.kt = 0.9;
+  s.first.q = 6;
+  s.first.alphaT = sampling::focusWeight(6, 0.1);
+  s.second.kd = 0.7;
+  s.estimator = estimator;
+  Moments c = g;
+  sampling::Pcg32 rng(123);
+  for (int i = 0; i < kSize * kSize; ++i) {
+    g.hit.push_back(pos.rgba[4 * i + 3] >= 0);
+    c.mean[i] = c.var[i] = glm::dvec3(0);
+    if (!g.hit[i]) continue;
+    const glm::dvec3 p(pos.rgba[4 * i], pos.rgba[4 * i + 1], pos.rgba[4 * i + 2]);
+    const glm::dvec3 n(nrm.rgba[4 * i], nrm.rgba[4 * i + 1], nrm.rgba[4 * i + 2]);
+    const glm::dvec3 v = glm::normalize(glm::dvec3(hit->camera->position) - p);
+    for (int k = 0; k < cpuRuns; ++k)
+      c.add(i, reference::scatterEstimate(s, p, n, v, 4, secondary, rng), k);
+  }
+  EXPECT_LE(outliers(g, runs, c, cpuRuns, sampler + " x" + std::to_string(secondary)), 2);
+}
+
+}  // namespace
+
+// A wrong MIS weight (a missing ½, p_e in the wrong units, the cosine in the numerator twice)
+// or a lobe density off by (q + 1) moves the per-pixel means by far more than 5 σ.
+TEST(ScatterCpuReference, ImportanceLobeAndCosineWayOut) {
+  scatterAgainstCpu("importance", reference::Estimator::Importance, 2);
+}
+TEST(ScatterCpuReference, MisWayOutTwoSamples) {
+  scatterAgainstCpu("mis", reference::Estimator::Mis, 2);
+}
+TEST(ScatterCpuReference, MisWayOutOneSampleByACoin) {
+  scatterAgainstCpu("mis", reference::Estimator::Mis, 1);
+}
+
+namespace {
+
+// A dim sky and a 3×3-texel sun 20000 times brighter (as furnace_test.cpp's): nearly all the
+// light comes from a direction the cosine lobe rarely draws.
+std::string writeSun(const test::TempDir& dir, float sun = 4000.0f, float sky = 0.1f) {
+  io::Image img;
+  img.width = 128;
+  img.height = 64;
+  img.channels = {"R", "G", "B"};
+  img.floatChannel = {true, true, true};
+  img.pixels.resize(size_t(img.width) * img.height * 3);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const bool s = std::abs(x - 40) <= 1 && std::abs(y - 20) <= 1;
+      float* p = &img.pixels[(size_t(y) * img.width + x) * 3];
+      p[0] = p[1] = p[2] = s ? sun : sky;
+    }
+  const std::string path = dir.file("sun.exr");
+  io::writeImage(path, img);
+  return path;
+}
+
+// The default transfer function attenuates nearly everywhere; `air` leaves all but the core
+// (normalized value ≥ 0.55, inside the second surface's neighbourhood) clear, for skipping.
+std::string sunScene(const std::string& map, const std::string& pass, const std::string& extra,
+                     bool air = false) {
+  return "strata: 1\nname: sun\nnodes:\n"
+         "  vol: {type: Volume, procedural: sphere, dims: [" +
+         std::string(air ? "64, 64, 64" : "32, 32, 32") +
+         "]}\n"
+         "  cam: {type: Camera, width: 24, height: 24, azimuth: 30, elevation: 10, distance: "
+         "1.3}\n"
+         "  sky: {type: Environment, path: " +
+         map + "}\n" +
+         (air ? "  tf: {type: TransferFunction, opacity: [[0, 0], [0.55, 0], [0.6, 0.05], [1, "
+                "0.05]]}\n"
+              : "  tf: {type: TransferFunction, opacity: [[0, 0], [0.2, 0], [0.3, 0.02], [1, "
+                "0.02]]}\n") +
+         "  surf: {type: Surfaces, iso: [0.3, 0.6], kt: 0.8, kd: [0.8, 0.7], q: 4}\n"
+         "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+         "  sc: {type: " +
+         pass + ", hit: hit, environment: sky, transfer: tf" + extra +
+         "}\n"
+         "  comp: {type: Composite, layers: [sc]}\n"
+         "  out: {type: Output, image: comp, path: o.exr}\n";
+}
+
+// Per-pixel mean and variance over independent estimates (seeds).
+struct PerPixel {
+  std::vector<double> sum, sumSq;
+  int n = 0;
+  void add(const test::Pixels& px) {
+    sum.resize(px.rgba.size() / 4);
+    sumSq.resize(sum.size());
+    for (size_t i = 0; i < sum.size(); ++i) {
+      sum[i] += px.rgba[4 * i];
+      sumSq[i] += double(px.rgba[4 * i]) * px.rgba[4 * i];
+    }
+    ++n;
+  }
+  double imageMean() const {
+    double s = 0;
+    for (double x : sum) s += x / n;
+    return s / double(sum.size());
+  }
+  // The image mean's standard error, from the per-pixel variances (pixels independent).
+  double imageMeanError() const {
+    double v = 0;
+    for (size_t i = 0; i < sum.size(); ++i) v += (sumSq[i] - sum[i] * sum[i] / n) / (n - 1);
+    return std::sqrt(v / n) / double(sum.size());
+  }
+  double rmsNoise() const {  // one estimate's per-pixel standard deviation, RMS over pixels
+    double v = 0;
+    for (size_t i = 0; i < sum.size(); ++i) v += (sumSq[i] - sum[i] * sum[i] / n) / (n - 1);
+    return std::sqrt(v / double(sum.size()));
+  }
+};
+
+}  // namespace
+
+TEST(ScatterUnderASun, MisAgreesWithImportanceAndIsQuieter) {
+  // Same lobe, two unbiased ways out: their image means over seeds agree within the error of
+  // the means, and MIS's per-pixel noise is lower, since it draws the sun on purpose. (Rays
+  // that miss the second surface give nothing: the sun seen straight through would be noise
+  // both share.)
+  test::TempDir dir;
+  const std::string map = writeSun(dir);
+  PerPixel imp, mis;
+  for (int k = 0; k < 12; ++k)
+    for (const char* s : {"importance", "mis"}) {
+      Render r(sunScene(map, "Scatter",
+                        std::string(", primary: 2, secondary: 4, random: independent, miss: "
+                                    "none, sampler: ") +
+                            s),
+               uint32_t(50 + k));
+      (std::string(s) == "mis" ? mis : imp).add(r.image("sc", "scatter"));
+    }
+  const double d = mis.imageMean() - imp.imageMean();
+  const double se = std::hypot(mis.imageMeanError(), imp.imageMeanError());
+  std::cout << "sun: image mean importance " << imp.imageMean() << ", mis " << mis.imageMean()
+            << " (± " << se << "); per-pixel noise " << imp.rmsNoise() << " vs " << mis.rmsNoise()
+            << "\n";
+  EXPECT_LT(std::fabs(d), 4 * se);
+  EXPECT_GT(mis.imageMean(), 0.0);
+  EXPECT_LT(mis.rmsNoise(), 0.5 * imp.rmsNoise());
+}
+
+TEST(ScatterUnderASun, TransmissionMisAgreesWithImportanceAndIsQuieter) {
+  test::TempDir dir;
+  const std::string map = writeSun(dir);
+  PerPixel imp, mis;
+  for (int k = 0; k < 12; ++k)
+    for (const char* s : {"importance", "mis"}) {
+      Render r(sunScene(map, "Transmission",
+                        std::string(", primary: 4, random: independent, sampler: ") + s),
+               uint32_t(70 + k));
+      (std::string(s) == "mis" ? mis : imp).add(r.image("sc", "transmission"));
+    }
+  const double se = std::hypot(mis.imageMeanError(), imp.imageMeanError());
+  std::cout << "sun, transmission: importance " << imp.imageMean() << ", mis " << mis.imageMean()
+            << " (± " << se << "); per-pixel noise " << imp.rmsNoise() << " vs " << mis.rmsNoise()
+            << "\n";
+  EXPECT_LT(std::fabs(mis.imageMean() - imp.imageMean()), 4 * se);
+  EXPECT_LT(mis.rmsNoise(), imp.rmsNoise());
+}
+
+// Skipping bricks without extinction must not change a single bit: the same samples where it
+// matters, on the same integer step grid. (llvmpipe guarantees the identical arithmetic; see
+// common/scatter_march.glsl.) It must also actually skip: fewer samples per ray.
+TEST(ScatterSkipping, SameResultBitForBitAndFewerSamples) {
+  test::TempDir dir;
+  const std::string map = writeSun(dir, 50.0f, 0.5f);
+  for (const char* pass : {"Scatter", "FastScatter", "Transmission"})
+    for (const char* sampler : {"paper", "mis"}) {
+      const std::string p = pass;
+      const std::string port = p == "Transmission" ? "transmission" : "scatter";
+      const std::string common = std::string(", primary: 3, sampler: ") + sampler +
+                                 (p == "Scatter" ? ", secondary: 2" : "") + ", skip_empty: ";
+      Render off(sunScene(map, pass, common + "false", true), 5);
+      Render on(sunScene(map, pass, common + "true", true), 5);
+      for (const char* port2 : {port.c_str(), "attenuation"}) {
+        const auto a = off.image("sc", port2), b = on.image("sc", port2);
+        ASSERT_EQ(a.rgba.size(), b.rgba.size());
+        EXPECT_EQ(std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)), 0)
+            << pass << " " << sampler << " " << port2;
+      }
+      const int64_t withSkip = on.report.samples.at("sc.volume_samples_per_ray");
+      const int64_t without = off.report.samples.at("sc.volume_samples_per_ray");
+      std::cout << pass << " / " << sampler << ": samples per ray " << without << " -> "
+                << withSkip << "\n";
+      EXPECT_LT(withSkip, without) << pass << " " << sampler;
+    }
+}
