@@ -159,6 +159,10 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
                 "tradeoff: a curve per estimator x random source of each pass, all against an "
                 "unbiased reference (importance sampling, independent random numbers)");
   cmd->add_option("--only", o->t.only, "tradeoff: sweep only this pass (node id)");
+  cmd->add_flag("--light-cache", o->t.lightCache,
+                "tradeoff: beside each curve of a pass that can read a LightCache, the same "
+                "reading its way out from one (built from the pass's inputs; its build time "
+                "counted in every point)");
   cmd->add_option("--max-count", o->t.maxCount, "tradeoff: largest sample count (default 64)")
       ->check(CLI::Range(1, 1 << 16));
   cmd->add_option("--seeds", o->t.seeds, "tradeoff: estimates per count (default 4)")

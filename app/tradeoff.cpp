@@ -27,10 +27,33 @@ struct Subject {
   bool composite = false;
   std::vector<std::pair<std::string, std::string>> sets;  // param → value on `node` (samplers)
   std::string variant;                                    // "importance/r2", for the name
+  std::string cache;  // with --light-cache: the LightCache node added for `node`, else ""
 };
+
+// The LightCache node a --light-cache curve adds for pass `n`: built from what the pass reads
+// (the volume through its hit's FirstHit), and linked to the pass's light_cache input.
+std::string lightCacheId(const std::string& pass) { return pass + "_light_cache"; }
+
+void addLightCache(Graph& g, const std::string& passId) {
+  NodeSpec* pass = g.find(passId);
+  const InputSpec* hitIn = pass->input("hit");
+  const NodeSpec* hit = hitIn && !hitIn->links.empty() ? g.find(hitIn->links[0].from.node) : nullptr;
+  NodeSpec cache;
+  cache.id = lightCacheId(passId);
+  cache.type = "LightCache";
+  auto link = [&](const std::string& input, const InputSpec* from) {
+    if (from && !from->links.empty()) cache.inputRef(input).links = {from->links[0]};
+  };
+  link("volume", hit ? hit->input("volume") : nullptr);
+  link("transfer", pass->input("transfer"));
+  link("environment", pass->input("environment"));
+  pass->inputRef("light_cache").links = {Connection{LinkRef{cache.id, "cache", {}}, {}}};
+  g.nodes.push_back(std::move(cache));
+}
 
 void applySets(Graph& g, const Subject& s) {
   for (const auto& [param, value] : s.sets) g.find(s.node)->setParam(param, value);
+  if (!s.cache.empty() && !g.find(s.cache)) addLightCache(g, s.node);
 }
 
 struct Row {
@@ -46,10 +69,15 @@ void setCounts(Graph& g, const Registry& reg, const std::vector<std::string>& pa
   }
 }
 
+// GPU time of each light cache's last build (by node id): the executor keeps a cache across
+// seeds and counts, and every point still pays for it in full.
+using BuildTimes = std::map<std::string, double>;
+
 // Runs the subject `frames` times (progressive accumulation) with `seed`; returns its image
-// and the GPU time of the passes it swept plus the composite, summed over frames.
+// and the GPU time of the passes it swept plus the composite, summed over frames (plus its
+// light cache's build, once).
 std::vector<float> render(Executor& ex, const Graph& g, const Subject& s, uint32_t seed, int frames,
-                          double& gpuMs) {
+                          double& gpuMs, BuildTimes& cacheBuildMs) {
   CompileOptions opts;
   opts.roots = {s.node};
   opts.requireOutput = false;
@@ -62,11 +90,14 @@ std::vector<float> render(Executor& ex, const Graph& g, const Subject& s, uint32
   for (int f = 0; f < frames; ++f) {
     rs.frame = f;
     const RunReport r = ex.run(rs);
-    for (const auto& t : r.nodes)
+    for (const auto& t : r.nodes) {
+      if (t.executed && !s.cache.empty() && t.id == s.cache) cacheBuildMs[s.cache] = t.gpuMs;
       if (t.executed &&
           (std::find(s.passes.begin(), s.passes.end(), t.id) != s.passes.end() || t.id == s.node))
         gpuMs += t.gpuMs;
+    }
   }
+  if (!s.cache.empty() && g.find(s.cache)) gpuMs += cacheBuildMs[s.cache];
   auto img = std::dynamic_pointer_cast<const ImageResource>(ex.output(s.node, s.port));
   if (!img) throw Error("'" + s.node + "." + s.port + "' gave no image");
   return img->texture->readRgba();
@@ -130,12 +161,21 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
               }
             variants = next;
           }
+      // With --light-cache, a pass that can read one (and does not already) gets a twin of
+      // each curve that does.
+      const InputDecl* cacheIn = cn.decl->input("light_cache");
+      const InputSpec* linked = n.input("light_cache");
+      const bool twin = o.lightCache && cacheIn && !(linked && !linked->links.empty());
       for (const auto& out : cn.decl->outputs) {
         if (out.type != PortType::Color && out.type != PortType::Scalar) continue;
         for (const auto& v : variants) {
           std::string label;
           for (const auto& [k, c] : v) label += (label.empty() ? "" : "/") + c;
-          subjects.push_back({n.id, out.name, {n.id}, false, v, label});
+          subjects.push_back({n.id, out.name, {n.id}, false, v, label, ""});
+          if (twin)
+            subjects.push_back({n.id, out.name, {n.id}, false, v,
+                                label + (label.empty() ? "" : "/") + "light cache",
+                                lightCacheId(n.id)});
         }
       }
     }
@@ -154,7 +194,7 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
     return 1;
   }
   if (const NodeSpec* c = graph.find(shownComposite); c && c->type == "Composite" && o.only.empty())
-    subjects.push_back({c->id, "image", stochastic, true, {}, ""});
+    subjects.push_back({c->id, "image", stochastic, true, {}, "", ""});
 
   io::Image refFile;
   if (!o.reference.empty()) refFile = io::readImage(o.reference);
@@ -167,6 +207,7 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
   const bool tty = isatty(fileno(stderr));
   std::vector<Row> rows;
   Executor ex(session.gpu(), reg);
+  BuildTimes builds;
   try {
     for (const auto& s : subjects) {
       const std::string name =
@@ -177,7 +218,7 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
         applySets(warm, s);
         setCounts(warm, reg, s.passes, 1);
         double ms = 0;
-        for (int k = 0; k < o.seeds; ++k) render(ex, warm, s, uint32_t(1 + k), 1, ms);
+        for (int k = 0; k < o.seeds; ++k) render(ex, warm, s, uint32_t(1 + k), 1, ms, builds);
       }
       std::vector<float> ref;
       if (!o.reference.empty()) {
@@ -185,6 +226,8 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
         auto tex = std::dynamic_pointer_cast<const ImageResource>(ex.output(s.node, s.port));
         ref = referenceFromFile(refFile, s, s.composite, tex->width(), tex->height());
       } else {
+        // The traced estimator, without the subject's light cache: the reference is what the
+        // cache approximates.
         Graph refGraph = g;
         setCounts(refGraph, reg, s.passes, refCount);
         // Samplers are all measured against an unbiased one, so the paper's bias shows:
@@ -198,7 +241,7 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
         std::fprintf(stderr, "%s%-32s reference: %d samples x %d frames%s", tty ? "\r" : "",
                      name.c_str(), refCount, o.referenceFrames, tty ? " ..." : "\n");
         double ms = 0;
-        ref = render(ex, refGraph, s, 9973, o.referenceFrames, ms);
+        ref = render(ex, refGraph, s, 9973, o.referenceFrames, ms, builds);
       }
       std::vector<char> hit(ref.size() / 4);
       size_t hits = 0;
@@ -216,7 +259,7 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
             std::fprintf(stderr, "%s%-32s count %5d, seed %d/%d  [%d/%d]%s", tty ? "\r" : "",
                          name.c_str(), c, k + 1, o.seeds, done, total, tty ? "   " : "\n");
           double ms = 0;
-          const auto img = render(ex, gc, s, uint32_t(1 + k), 1, ms);
+          const auto img = render(ex, gc, s, uint32_t(1 + k), 1, ms, builds);
           times.push_back(ms);
           double e = 0, r = 0;
           for (size_t i = 0; i < hit.size(); ++i) {

@@ -18,6 +18,10 @@ struct TradeoffOptions {
   int referenceFrames = 8;  // frames accumulated for it
   std::string only;         // one pass's node id: sweep only it
   bool samplers = false;    // every estimator × random source of passes that offer them
+  // A twin of every curve of a pass with a light_cache input that reads its way out from a
+  // LightCache built from the pass's own volume, transfer function and environment (default
+  // settings); the cache's build time is counted in full in every point.
+  bool lightCache = false;
 };
 
 int runTradeoff(const Graph& g, GpuSession& session, const TradeoffOptions& o);

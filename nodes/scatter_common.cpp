@@ -40,8 +40,11 @@ class ScatterNode : public NodeImpl {
                "than the pass reads");
     const int w = hit->camera->width, h = hit->camera->height;
     const bool refraction = s.ior[from] != 1.0f;
-    const std::string sampler = p.text("sampler");
+    const std::string sampler = mode_ == ScatterMode::Fast ? "paper" : p.text("sampler");
     const int estimator = sampler == "mis" ? 2 : sampler == "importance" ? 1 : 0;
+    const bool phong = p.text("lobe") == "phong";
+    if (mode_ == ScatterMode::Transmission && estimator == 2 && !phong)
+      ctx.fail("sampler: mis needs lobe: phong");  // the declaration's check says why
     const bool irradiance = mode_ == ScatterMode::Fast && !cache && p.text("way_out") == "irradiance";
     const bool skip = p.flag("skip_empty");
 
@@ -51,6 +54,7 @@ class ScatterNode : public NodeImpl {
                         {"REFRACTION", refraction ? "1" : "0"}};
     for (auto& d : environmentDefines(*env)) defines.push_back(d);
     for (auto& d : randomDefines(p.text("random"))) defines.push_back(d);
+    defines.push_back({"LOBE", phong ? "1" : "0"});
     defines.push_back({"SAMPLER", std::to_string(estimator)});
     defines.push_back({"LIGHT_CACHE", cache ? "1" : "0"});
     defines.push_back({"WAY_OUT", irradiance ? "1" : "0"});
@@ -130,7 +134,8 @@ class ScatterNode : public NodeImpl {
     ctx.reportSamples("primary", primary * frames);
     // Transmission with a cache traces nothing at all; Scatter with one, no secondary rays.
     if (mode_ == ScatterMode::Full && !cache) ctx.reportSamples("secondary", secondary);
-    ctx.reportSamples("sampler." + p.text("sampler"), 1);
+    ctx.reportSamples("lobe." + p.text("lobe"), 1);
+    if (mode_ != ScatterMode::Fast) ctx.reportSamples("sampler." + p.text("sampler"), 1);
     ctx.reportSamples("random." + p.text("random"), 1);
     ctx.reportSamples("light_cache", cache ? 1 : 0);
     if (mode_ == ScatterMode::Fast) ctx.reportSamples("way_out." + std::string(irradiance ? "irradiance" : "mirrored"), 1);
@@ -154,6 +159,10 @@ void check(ScatterMode mode, const NodeSpec& n, const ParamView& p, Diagnostics&
   if (mode != ScatterMode::Transmission && p.integer("to") == p.integer("from"))
     diags.error(n.loc, n.id,
                 "'to' must name another surface than 'from' (the layer lies between two)");
+  if (mode == ScatterMode::Transmission && p.text("sampler") == "mis" && p.text("lobe") != "phong")
+    diags.error(n.param("sampler") ? n.param("sampler")->loc : n.loc, n.id,
+                "sampler: mis weighs the lobe's density against the environment's, and only "
+                "lobe: phong has a density in closed form: set lobe: phong, or sampler: paper");
 }
 
 // The surface set this pass reads, through hit → FirstHit → surfaces.
@@ -216,20 +225,24 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
       floatParam("step", 1.0, "march step, in voxels", 1e-3, 64),
       randomParam(),
   };
-  const std::string lightSampling =
-      mode == ScatterMode::Full ? "; mis: the way out also samples the environment by its "
-                                  "luminance, balance heuristic (half the secondary rays each)"
-      : mode == ScatterMode::Transmission
-          ? "; mis: the lobe and the environment by its luminance, balance heuristic (half the "
-            "rays each)"
-          : "; mis: as importance (the way out is one lookup; see way_out)";
   d.params.push_back(enumParam(
-      "sampler", "paper", {"paper", "importance", "mis"},
-      std::string("paper: the lobe by the sign fold and focusing of eqs. 6–10, self-normalized") +
-          (mode == ScatterMode::Full ? ", the way out by uniform hemisphere directions" : "") +
-          "; importance: the normalized Phong lobe sampled exactly with its density (unbiased, "
-          "no threshold)" +
-          (mode == ScatterMode::Full ? ", cosine-weighted way out" : "") + lightSampling));
+      "lobe", "paper", {"paper", "phong"},
+      "the transmission lobe, and so what the layer converges to. paper: the sign fold and "
+      "focusing of eqs. 6–10, self-normalized (its lobe is the weight times the focusing "
+      "density, narrower than (t·d)^q); phong: the normalized Phong lobe (q+1)/2π (t·d)^q, "
+      "sampled exactly with its density (unbiased, no threshold)"));
+  if (mode == ScatterMode::Full)
+    d.params.push_back(enumParam(
+        "sampler", "paper", {"paper", "importance", "mis"},
+        "the way out from the second surface (unbiased each, the same target): paper: uniform "
+        "hemisphere directions (eq. 6 fold); importance: cosine-weighted; mis: half cosine, "
+        "half the environment by its luminance, balance heuristic"));
+  if (mode == ScatterMode::Transmission)
+    d.params.push_back(enumParam(
+        "sampler", "paper", {"paper", "mis"},
+        "the read of the environment behind: paper: the lobe's own directions; mis: half the "
+        "rays from the lobe, half from the environment by its luminance, balance heuristic "
+        "(needs lobe: phong)"));
   d.params.push_back(boolParam(
       "skip_empty", false,
       "jump over bricks of 8³ voxels with no extinction (and, marching to 'to', no crossing of "

@@ -9,20 +9,25 @@
 //   2 Transmission: the transmitted ray goes through the whole volume, attenuated, and reads
 //                   the environment behind it (backlit translucency).
 //
-// Estimators (SAMPLER) and what each layer converges to; T is the transmittance, n1 the first
-// surface's normal (facing the viewer), a the lobe's axis:
-//   0 paper       lobe: the paper's eqs. 6–10, layer = k_t · Σ wᵢ Lᵢ / Σ wᵢ, wᵢ = (a·dᵢ)^q over
-//                 focused directions (Σ w counts the directions that point back out, which carry
-//                 no light: at most k_t·k_d in the white furnace). Way out: k_d · 2/N Σ L T (n2·ω)
-//                 over uniform hemisphere directions (eq. 6 fold), as IsoBeauty's diffuse.
-//   1 importance  lobe: the normalized Phong lobe p(d) = (q+1)/2π (a·d)^q sampled exactly,
-//                 layer = k_t · E[L [d·n1 < 0]] (unbiased, no threshold). Way out: cosine-
-//                 weighted, k_d · E[L T]. Furnace, a lobe wholly inward: exactly k_t·k_d.
-//   2 mis         the importance lobe; the way out (Scatter) or the read behind (Transmission)
-//                 also samples the environment by its luminance (common/environment_sampling.glsl),
-//                 half the samples each (one sample: a coin), balance heuristic: each sample adds
-//                 f / (n_b p_b + n_e p_e), f the integrand with its traced transmittance.
-//                 Furnace as importance's, in expectation.
+// The transmission lobe (LOBE), what the layer converges to; n1 is the first surface's normal
+// (facing the viewer), a the lobe's axis, T the transmittance:
+//   0 paper  the paper's eqs. 6–10: uniform directions folded about a (eq. 6) and focused
+//            (eq. 7), layer = k_t · Σ wᵢ Lᵢ / Σ wᵢ, wᵢ = (a·dᵢ)^q. Its lobe is the weight times
+//            the focusing density, narrower than (a·d)^q. Σ w counts the directions that point
+//            back out, which carry no light: at most k_t·k_d in the white furnace.
+//   1 phong  the normalized Phong lobe p(d) = (q+1)/2π (a·d)^q sampled exactly with its
+//            density, layer = k_t · E[L [d·n1 < 0]] (unbiased, no threshold). Furnace, a lobe
+//            wholly inward: k_t·k_d (Scatter, FastScatter), k_t (Transmission).
+// How the light is gathered after the first leg (SAMPLER; unbiased each, same target):
+//   Scatter's way out from the second surface, (k_d/π) ∫ L T (n2·ω) dω:
+//   0 paper       uniform hemisphere directions (eq. 6 fold): k_d · 2/N Σ L T (n2·ω)
+//   1 importance  cosine-weighted directions: k_d · 1/N Σ L T
+//   2 mis         half cosine, half the environment by its luminance
+//                 (common/environment_sampling.glsl; one sample: a coin), balance heuristic:
+//                 each sample adds k_d · f / (n_b p_b + n_e p_e), f = L T (n2·ω)/π with the
+//                 sample's traced transmittance. Furnace: k_d in expectation.
+//   Transmission's read behind, SAMPLER 2 (with LOBE 1): half the rays from the lobe, half from
+//   the environment, balance heuristic on k_t p(d) L T [d·n1 < 0]; furnace k_t in expectation.
 // With a light cache (LIGHT_CACHE), the way out is read from it instead of traced: Scatter and
 // FastScatter take k_d · E(p2, n2)/π from its irradiance, Transmission takes the lobe-convolved
 // cache at the first hit, k_t · Σ_l Λ_l(q) c_lm Y_lm(a), with no rays at all. Converges to the
@@ -196,7 +201,7 @@ void main() {
   float attenuation = 0.0;
   float weightSum = 0.0;
   for (int i = 0; i < uPrimary; ++i) {
-#if SAMPLER == 0
+#if LOBE == 0
     vec3 d1 = focusDirection(foldToHemisphere(sphereSample(px, i, uPrimary, kSaltPrimary), axis),
                              axis, uAlphaT[uFrom]);
     float w = lobeWeight(dot(axis, d1), q);
@@ -240,7 +245,7 @@ void main() {
     sum += w * L;
     attenuation += w * T1;
   }
-#if SAMPLER == 0
+#if LOBE == 0
   float norm = weightSum > 0.0 ? 1.0 / weightSum : 0.0;
 #else
   float norm = 1.0 / float(uPrimary);

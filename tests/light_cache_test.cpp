@@ -239,7 +239,7 @@ TEST(LightCache, EverySettingIsInTheExrHeader) {
   const std::string samples = exr.attributes.at("strata:samples");
   for (const char* k :
        {"cache.resolution=6", "cache.directions=32", "cache.step_millivoxels=1000",
-        "cache.skip_empty=1", "sc.sampler.mis=1", "sc.light_cache=1", "sc.random.paper=1",
+        "cache.skip_empty=1", "sc.sampler.mis=1", "sc.lobe.paper=1", "sc.light_cache=1", "sc.random.paper=1",
         "sc.primary=2", "glow.light_cache=1", "sc.skip_empty=0"})
     EXPECT_NE(samples.find(k), std::string::npos) << k << " in " << samples;
   // With the cache there are no secondary rays to count.

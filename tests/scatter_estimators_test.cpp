@@ -109,43 +109,58 @@ double higherBandBound(const sh::Coeffs& c, const glm::dvec3& bands) {
 
 }  // namespace
 
-// Scatter, FastScatter, Transmission under every estimator and random source.
+// Scatter, FastScatter, Transmission under every lobe, estimator and random source.
+struct FurnaceCase {
+  const char* pass;
+  const char* params;  // lobe and sampler
+};
 class ScatterFurnace
-    : public ::testing::TestWithParam<std::tuple<const char*, const char*, const char*>> {};
+    : public ::testing::TestWithParam<std::tuple<FurnaceCase, const char*>> {};
 
 TEST_P(ScatterFurnace, EachEstimatorGivesTheValueItDerives) {
-  const auto [pass, sampler, random] = GetParam();
-  const std::string s = sampler, p = pass;
-  Render r(furnaceScene(pass, std::string(", primary: 8, sampler: ") + sampler + ", random: " +
-                               random + (p == "Scatter" ? ", secondary: 4" : "")));
+  const auto [c, random] = GetParam();
+  const std::string p = c.pass, params = c.params;
+  Render r(furnaceScene(c.pass, std::string(", primary: 8, ") + params + ", random: " + random +
+                                    (p == "Scatter" ? ", secondary: 4" : "")));
   const auto v = covered(r.image("sc", p == "Transmission" ? "transmission" : "scatter"));
   ASSERT_EQ(v.size(), 32u * 32u);  // every pixel sees the inner sphere
   for (double x : v) ASSERT_TRUE(std::isfinite(x));
   // Scatter and FastScatter: k_t · k_d of the outer surface; Transmission: k_t.
   const double expect = p == "Transmission" ? kKt : kKt * kKd;
-  // Exact (no noise at all) where every sample's weight is the same: the importance lobe with
-  // a cosine-weighted way out (cos/pdf is constant), FastScatter's one lookup, Transmission's
-  // self-normalized or exactly sampled lobe under a constant sky.
-  const bool exact = p == "FastScatter" || (p == "Transmission" && s != "mis") ||
-                     (p == "Scatter" && s == "importance");
+  // Exact (no noise at all) where every sample weighs the same: a cosine-weighted way out
+  // (cos/pdf is constant) under either lobe (the paper's self-normalizes to the same k_d),
+  // FastScatter's one lookup, Transmission's lobe alone under a constant sky.
+  const bool mis = params.find("sampler: mis") != std::string::npos;
+  const bool exact = p == "FastScatter" || (p == "Transmission" && !mis) ||
+                     params.find("sampler: importance") != std::string::npos;
   if (exact) {
-    for (double x : v) ASSERT_NEAR(x, expect, 2e-5 * expect) << pass << " " << sampler;
+    for (double x : v) ASSERT_NEAR(x, expect, 2e-5 * expect) << p << " " << params;
   } else {
     // Unbiased in expectation: the mean over 1024 pixels within 4 standard errors; the paper's
     // self-normalized lobe is at most k_t·k_d and here, all inward, at it.
     EXPECT_NEAR(mean(v), expect, 4 * stddev(v) / std::sqrt(double(v.size())))
-        << pass << " " << sampler << " " << random;
+        << p << " " << params << " " << random;
     EXPECT_GT(stddev(v), 0.0);  // the way out (or the MIS read) is noisy here; a stuck 0 is not
   }
-  std::cout << pass << " / " << sampler << " / " << random << ": mean " << mean(v) << " (expect "
+  std::cout << p << " / " << params << " / " << random << ": mean " << mean(v) << " (expect "
             << expect << "), std " << stddev(v) << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(
     AllEstimators, ScatterFurnace,
-    ::testing::Combine(::testing::Values("Scatter", "FastScatter", "Transmission"),
-                       ::testing::Values("paper", "importance", "mis"),
-                       ::testing::Values("paper", "independent", "r2")));
+    ::testing::Combine(
+        ::testing::Values(FurnaceCase{"Scatter", "lobe: paper, sampler: paper"},
+                          FurnaceCase{"Scatter", "lobe: paper, sampler: importance"},
+                          FurnaceCase{"Scatter", "lobe: paper, sampler: mis"},
+                          FurnaceCase{"Scatter", "lobe: phong, sampler: paper"},
+                          FurnaceCase{"Scatter", "lobe: phong, sampler: importance"},
+                          FurnaceCase{"Scatter", "lobe: phong, sampler: mis"},
+                          FurnaceCase{"FastScatter", "lobe: paper"},
+                          FurnaceCase{"FastScatter", "lobe: phong"},
+                          FurnaceCase{"Transmission", "lobe: paper, sampler: paper"},
+                          FurnaceCase{"Transmission", "lobe: phong, sampler: paper"},
+                          FurnaceCase{"Transmission", "lobe: phong, sampler: mis"}),
+        ::testing::Values("paper", "independent", "r2")));
 
 TEST(ScatterFurnace, FastScatterPrefilteredWayOutIsTheIrradiance) {
   // The uniform sky's irradiance is π about any normal: E/π = 1, so k_t · k_d, with no noise.
@@ -170,14 +185,14 @@ TEST(ScatterFurnace, WayOutFromTheLightCacheKeepsTheFurnace) {
   const double lobeSlack = higherBandBound(c, sh::phongBands(8));
   std::cout << "cache furnace slack: cosine " << cosineSlack << ", lobe " << lobeSlack << "\n";
   for (const char* pass : {"Scatter", "FastScatter", "Transmission"}) {
-    for (const char* sampler : {"paper", "importance"}) {
+    for (const char* lobe : {"paper", "phong"}) {
       const std::string p = pass;
-      Render r(furnaceScene(pass, std::string(", primary: 4, light_cache: cache, sampler: ") + sampler,
+      Render r(furnaceScene(pass, std::string(", primary: 4, light_cache: cache, lobe: ") + lobe,
                          ", resolution: 5, directions: " + std::to_string(n)));
       const double expect = p == "Transmission" ? kKt : kKt * kKd;
       const double slack = (p == "Transmission" ? lobeSlack : cosineSlack) * expect + 2e-5;
       for (double x : covered(r.image("sc", p == "Transmission" ? "transmission" : "scatter")))
-        ASSERT_NEAR(x, expect, slack) << pass << " " << sampler;
+        ASSERT_NEAR(x, expect, slack) << pass << " " << lobe;
       EXPECT_EQ(r.report.samples.at("sc.light_cache"), 1);
     }
   }
@@ -221,7 +236,8 @@ int outliers(const Moments& g, int gRuns, const Moments& c, int cRuns, const std
   return bad;
 }
 
-void scatterAgainstCpu(const std::string& sampler, reference::Estimator estimator, int secondary) {
+void scatterAgainstCpu(const std::string& lobe, const std::string& sampler,
+                       reference::WayOut wayOut, int secondary) {
   const double opacity = 0.03;
   test::TempDir dir;
   const std::string yaml =
@@ -233,7 +249,7 @@ void scatterAgainstCpu(const std::string& sampler, reference::Estimator estimato
       "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
       "  tf: {type: TransferFunction, opacity: [[0, 0.03], [1, 0.03]]}\n"
       "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 4, secondary: " +
-      std::to_string(secondary) + ", step: 0.5, sampler: " + sampler +
+      std::to_string(secondary) + ", step: 0.5, lobe: " + lobe + ", sampler: " + sampler +
       ", random: independent}\n"
       "  comp: {type: Composite, layers: [sc]}\n"
       "  out: {type: Output, image: comp, path: o.exr}\n";
@@ -265,7 +281,8 @@ void scatterAgainstCpu(const std::string& sampler, reference::Estimator estimato
   s.first.q = 6;
   s.first.alphaT = sampling::focusWeight(6, 0.1);
   s.second.kd = 0.7;
-  s.estimator = estimator;
+  s.phongLobe = lobe == "phong";
+  s.wayOut = wayOut;
   Moments c = g;
   sampling::Pcg32 rng(123);
   for (int i = 0; i < kSize * kSize; ++i) {
@@ -278,28 +295,29 @@ void scatterAgainstCpu(const std::string& sampler, reference::Estimator estimato
     for (int k = 0; k < cpuRuns; ++k)
       c.add(i, reference::scatterEstimate(s, p, n, v, 4, secondary, rng), k);
   }
-  EXPECT_LE(outliers(g, runs, c, cpuRuns, sampler + " x" + std::to_string(secondary)), 2);
+  EXPECT_LE(outliers(g, runs, c, cpuRuns, lobe + " / " + sampler + " x" + std::to_string(secondary)),
+            2);
 }
 
 }  // namespace
 
 // A wrong MIS weight (a missing ½, p_e in the wrong units, the cosine in the numerator twice)
 // or a lobe density off by (q + 1) moves the per-pixel means by far more than 5 σ.
-TEST(ScatterCpuReference, ImportanceLobeAndCosineWayOut) {
-  scatterAgainstCpu("importance", reference::Estimator::Importance, 2);
+TEST(ScatterCpuReference, PhongLobeAndCosineWayOut) {
+  scatterAgainstCpu("phong", "importance", reference::WayOut::Cosine, 2);
 }
-TEST(ScatterCpuReference, MisWayOutTwoSamples) {
-  scatterAgainstCpu("mis", reference::Estimator::Mis, 2);
+TEST(ScatterCpuReference, PhongLobeAndMisWayOutTwoSamples) {
+  scatterAgainstCpu("phong", "mis", reference::WayOut::Mis, 2);
 }
-TEST(ScatterCpuReference, MisWayOutOneSampleByACoin) {
-  scatterAgainstCpu("mis", reference::Estimator::Mis, 1);
+TEST(ScatterCpuReference, PaperLobeAndMisWayOutOneSampleByACoin) {
+  scatterAgainstCpu("paper", "mis", reference::WayOut::Mis, 1);
 }
 
 namespace {
 
-// A dim sky and a 3×3-texel sun 20000 times brighter (as furnace_test.cpp's): nearly all the
-// light comes from a direction the cosine lobe rarely draws.
-std::string writeSun(const test::TempDir& dir, float sun = 4000.0f, float sky = 0.1f) {
+// A dim sky and a sun of (2r + 1)² texels: with r = 1 and 40000 times the sky (as
+// furnace_test.cpp's), nearly all the light comes from a direction the cosine lobe rarely draws.
+std::string writeSun(const test::TempDir& dir, float sun = 4000.0f, float sky = 0.1f, int r = 1) {
   io::Image img;
   img.width = 128;
   img.height = 64;
@@ -308,7 +326,7 @@ std::string writeSun(const test::TempDir& dir, float sun = 4000.0f, float sky = 
   img.pixels.resize(size_t(img.width) * img.height * 3);
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
-      const bool s = std::abs(x - 40) <= 1 && std::abs(y - 20) <= 1;
+      const bool s = std::abs(x - 40) <= r && std::abs(y - 20) <= r;
       float* p = &img.pixels[(size_t(y) * img.width + x) * 3];
       p[0] = p[1] = p[2] = s ? sun : sky;
     }
@@ -379,9 +397,11 @@ TEST(ScatterUnderASun, MisAgreesWithImportanceAndIsQuieter) {
   // Same lobe, two unbiased ways out: their image means over seeds agree within the error of
   // the means, and MIS's per-pixel noise is lower, since it draws the sun on purpose. (Rays
   // that miss the second surface give nothing: the sun seen straight through would be noise
-  // both share.)
+  // both share.) A wide sun (9 × 9 texels, 25°, 2000 times the sky) that the cosine lobe still
+  // finds often enough for its mean over 12 seeds to mean something; the small one of the
+  // other tests would leave importance sampling's mean to a handful of rare hits.
   test::TempDir dir;
-  const std::string map = writeSun(dir);
+  const std::string map = writeSun(dir, 200.0f, 0.1f, 4);
   PerPixel imp, mis;
   for (int k = 0; k < 12; ++k)
     for (const char* s : {"importance", "mis"}) {
@@ -407,9 +427,10 @@ TEST(ScatterUnderASun, TransmissionMisAgreesWithImportanceAndIsQuieter) {
   const std::string map = writeSun(dir);
   PerPixel imp, mis;
   for (int k = 0; k < 12; ++k)
-    for (const char* s : {"importance", "mis"}) {
+    for (const char* s : {"paper", "mis"}) {
       Render r(sunScene(map, "Transmission",
-                        std::string(", primary: 4, random: independent, sampler: ") + s),
+                        std::string(", primary: 4, random: independent, lobe: phong, sampler: ") +
+                            s),
                uint32_t(70 + k));
       (std::string(s) == "mis" ? mis : imp).add(r.image("sc", "transmission"));
     }
@@ -427,12 +448,18 @@ TEST(ScatterUnderASun, TransmissionMisAgreesWithImportanceAndIsQuieter) {
 TEST(ScatterSkipping, SameResultBitForBitAndFewerSamples) {
   test::TempDir dir;
   const std::string map = writeSun(dir, 50.0f, 0.5f);
-  for (const char* pass : {"Scatter", "FastScatter", "Transmission"})
-    for (const char* sampler : {"paper", "mis"}) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"Scatter", "lobe: paper, sampler: paper, secondary: 2"},
+      {"Scatter", "lobe: phong, sampler: mis, secondary: 2"},
+      {"FastScatter", "lobe: paper"},
+      {"FastScatter", "lobe: phong"},
+      {"Transmission", "lobe: paper, sampler: paper"},
+      {"Transmission", "lobe: phong, sampler: mis"},
+  };
+  for (const auto& [pass, sampler] : cases) {
       const std::string p = pass;
       const std::string port = p == "Transmission" ? "transmission" : "scatter";
-      const std::string common = std::string(", primary: 3, sampler: ") + sampler +
-                                 (p == "Scatter" ? ", secondary: 2" : "") + ", skip_empty: ";
+      const std::string common = std::string(", primary: 3, ") + sampler + ", skip_empty: ";
       Render off(sunScene(map, pass, common + "false", true), 5);
       Render on(sunScene(map, pass, common + "true", true), 5);
       for (const char* port2 : {port.c_str(), "attenuation"}) {

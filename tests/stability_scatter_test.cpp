@@ -22,8 +22,22 @@ struct Layers {
 
 // The camera looks straight down (elevation 89) on a shell of attenuation: the transmission
 // lobe points down through it, to the nadir.
-Layers render(const std::string& env, const std::string& pass, const std::string& cache,
+struct Estimator {
+  std::string scatter, fast, transmission;  // each pass's parameters
+};
+const Estimator kEstimators[] = {
+    {", lobe: paper, sampler: paper", ", lobe: paper", ", lobe: paper, sampler: paper"},
+    {", lobe: phong, sampler: importance", ", lobe: phong, way_out: irradiance",
+     ", lobe: phong, sampler: paper"},
+    {", lobe: phong, sampler: mis", ", lobe: phong", ", lobe: phong, sampler: mis"},
+    {", lobe: paper, sampler: mis", ", lobe: paper, way_out: irradiance",
+     ", lobe: paper, sampler: paper"},
+};
+const Estimator& kMis = kEstimators[2];
+
+Layers render(const std::string& env, const Estimator& e, const std::string& cache,
               const test::TempDir& dir) {
+  const std::string link = cache.empty() ? "" : ", light_cache: cache";
   Executor exec(test::gpu(), builtinRegistry());
   const std::string yaml =
       "strata: 1\nname: grid\nnodes:\n"
@@ -40,12 +54,13 @@ Layers render(const std::string& env, const std::string& pass, const std::string
                            cache + "}\n") +
       "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 2, secondary: "
       "2" +
-      pass +
+      e.scatter + link +
       "}\n"
       "  fast: {type: FastScatter, hit: hit, environment: sky, transfer: tf, primary: 2" +
-      pass +
+      e.fast + link +
       "}\n"
-      "  glow: {type: Transmission, hit: hit, environment: sky, transfer: tf, primary: 4" + pass +
+      "  glow: {type: Transmission, hit: hit, environment: sky, transfer: tf, primary: 4" +
+      e.transmission + link +
       "}\n"
       "  comp: {type: Composite, layers: [sc, fast, glow]}\n"
       "  out: {type: Output, image: comp, path: o.exr}\n";
@@ -90,8 +105,6 @@ std::string writeMap(const test::TempDir& dir, const std::string& name, float va
   return path;
 }
 
-const char* kSamplers[] = {"paper", "importance", "mis"};
-
 }  // namespace
 
 TEST(StabilityScatter, LightCacheAtTheEndsOfItsRanges) {
@@ -100,12 +113,11 @@ TEST(StabilityScatter, LightCacheAtTheEndsOfItsRanges) {
        {", resolution: 2, directions: 16", ", resolution: 64, directions: 16, step: 16",
         ", resolution: 2, directions: 4096, step: 0.25", ", resolution: 3, directions: 16, "
                                                          "skip_empty: false"})
-    for (const char* sampler : kSamplers) {
-      const Layers l = render("kind: gradient",
-                              std::string(", light_cache: cache, sampler: ") + sampler, cache, dir);
-      EXPECT_EQ(l.nonFinite, 0) << cache << " " << sampler;
-      EXPECT_GT(l.transmissionSum, 0.0) << cache << " " << sampler;
-      EXPECT_GT(l.scatterSum, 0.0) << cache << " " << sampler;
+    for (const Estimator& e : kEstimators) {
+      const Layers l = render("kind: gradient", e, cache, dir);
+      EXPECT_EQ(l.nonFinite, 0) << cache << " " << e.scatter;
+      EXPECT_GT(l.transmissionSum, 0.0) << cache << " " << e.scatter;
+      EXPECT_GT(l.scatterSum, 0.0) << cache << " " << e.scatter;
     }
 }
 
@@ -116,13 +128,14 @@ TEST(StabilityScatter, EnvironmentBlackButForOneTexel) {
   // shell below (the lobe points down); the paper's and importance's may miss it.
   test::TempDir dir;
   const std::string map = writeMap(dir, "one.exr", 1.0f, 0.0f, 31);
-  for (const char* sampler : kSamplers) {
-    const Layers l = render("path: " + map, std::string(", sampler: ") + sampler, "", dir);
-    EXPECT_EQ(l.nonFinite, 0) << sampler;
-    if (std::string(sampler) == "mis") EXPECT_GT(l.transmissionSum, 0.0);
+  for (const Estimator& e : kEstimators) {
+    const Layers l = render("path: " + map, e, "", dir);
+    EXPECT_EQ(l.nonFinite, 0) << e.scatter;
+    if (&e == &kMis) {
+      EXPECT_GT(l.transmissionSum, 0.0);
+    }
   }
-  const Layers cached = render("path: " + map, ", light_cache: cache, sampler: mis",
-                               ", resolution: 8, directions: 64", dir);
+  const Layers cached = render("path: " + map, kMis, ", resolution: 8, directions: 64", dir);
   EXPECT_EQ(cached.nonFinite, 0);
   EXPECT_GT(cached.transmissionSum, 0.0);
 }
@@ -133,14 +146,13 @@ TEST(StabilityScatter, ASunOfAMillion) {
   test::TempDir dir;
   for (int row : {29, 15}) {
     const std::string map = writeMap(dir, "sun" + std::to_string(row) + ".exr", 1e6f, 0.05f, row, 3);
-    for (const char* sampler : kSamplers) {
-      const Layers l = render("path: " + map, std::string(", sampler: ") + sampler, "", dir);
-      EXPECT_EQ(l.nonFinite, 0) << sampler << " row " << row;
-      EXPECT_GT(l.transmissionSum, 0.0) << sampler;
-      EXPECT_GT(l.scatterSum, 0.0) << sampler;
+    for (const Estimator& e : kEstimators) {
+      const Layers l = render("path: " + map, e, "", dir);
+      EXPECT_EQ(l.nonFinite, 0) << e.scatter << " row " << row;
+      EXPECT_GT(l.transmissionSum, 0.0) << e.scatter;
+      EXPECT_GT(l.scatterSum, 0.0) << e.scatter;
     }
-    const Layers cached = render("path: " + map, ", light_cache: cache, sampler: mis",
-                                 ", resolution: 6, directions: 32", dir);
+    const Layers cached = render("path: " + map, kMis, ", resolution: 6, directions: 32", dir);
     EXPECT_EQ(cached.nonFinite, 0) << "row " << row;
     EXPECT_GT(cached.transmissionSum, 0.0);
     // FastScatter's prefiltered way out under the same sun (only FastScatter has way_out).

@@ -168,14 +168,14 @@ glm::dvec3 wayOut(const ScatterScene& s, const glm::dvec3& p2, const glm::dvec3&
     return s.env(d) * std::exp(-depthToExit(s, p2, d));
   };
   glm::dvec3 out(0);
-  if (s.estimator == Estimator::Paper) {
+  if (s.wayOut == WayOut::Paper) {
     for (int j = 0; j < m; ++j) {
       const glm::dvec3 d2 = foldToHemisphere(sphereSample(rng), n2);
       out += radiance(d2) * std::max(glm::dot(n2, d2), 0.0);
     }
     return out * (2.0 / m);
   }
-  if (s.estimator == Estimator::Importance) {
+  if (s.wayOut == WayOut::Cosine) {
     for (int j = 0; j < m; ++j)
       out += radiance(around(n2, std::sqrt(1 - rng.uniform()), 2 * kPi * rng.uniform()));
     return out / double(m);
@@ -200,7 +200,7 @@ glm::dvec3 wayOut(const ScatterScene& s, const glm::dvec3& p2, const glm::dvec3&
 glm::dvec3 scatterEstimate(const ScatterScene& s, const glm::dvec3& p1, const glm::dvec3& n1,
                            const glm::dvec3& v, int primary, int secondary, sampling::Pcg32& rng) {
   const glm::dvec3 axis = -v;
-  const bool paper = s.estimator == Estimator::Paper;
+  const bool paper = !s.phongLobe;
   glm::dvec3 sum(0);
   double wsum = 0;
   for (int i = 0; i < primary; ++i) {

@@ -44,11 +44,11 @@ glm::dvec3 diffuseEstimate(const glm::dvec3& n, int samples, const Gradient& env
 glm::dvec3 specularEstimate(const glm::dvec3& n, const glm::dvec3& v, int samples,
                             const Gradient& env, const Material& m, sampling::Pcg32& rng);
 
-// Scatter's estimators (shaders/scatter.comp, SAMPLER): the paper's focused, self-normalized
-// lobe with the eq. 6 fold on the way out; the normalized Phong lobe with a cosine-weighted way
-// out; the same lobe with the way out sampled half by the cosine, half by the environment (the
-// gradient sky's sampler is uniform on the sphere), balance heuristic.
-enum class Estimator { Paper, Importance, Mis };
+// Scatter's estimators (shaders/scatter.comp): the lobe (LOBE: the paper's focused,
+// self-normalized one, or the normalized Phong lobe sampled exactly) and the way out (SAMPLER:
+// the eq. 6 fold; cosine-weighted; half cosine, half the environment, balance heuristic — the
+// gradient sky's environment sampler is uniform on the sphere).
+enum class WayOut { Paper, Cosine, Mis };
 
 struct ScatterScene {
   const SphereVolume* volume;
@@ -58,7 +58,8 @@ struct ScatterScene {
   double step;   // world units
   int refine = 8;
   Material first, second;
-  Estimator estimator = Estimator::Paper;
+  bool phongLobe = false;
+  WayOut wayOut = WayOut::Paper;
 };
 glm::dvec3 scatterEstimate(const ScatterScene& s, const glm::dvec3& p1, const glm::dvec3& n1,
                            const glm::dvec3& v, int primary, int secondary, sampling::Pcg32& rng);
