@@ -172,6 +172,48 @@ TEST(ScatterFurnace, FastScatterPrefilteredWayOutIsTheIrradiance) {
   }
 }
 
+TEST(ScatterFurnace, FastScatterIrradianceIsTheSkysOrderTwoIrradiance) {
+  // The furnace scene under the gradient sky, a straight lobe (q = 10⁶): each pixel's ray goes
+  // radially out to the outer sphere, whose normal there (facing the ray) points back to the
+  // centre, n2 = −d. The layer is k_t k_d E(n2)/π with E the order-2 irradiance of the sky,
+  // Σ_l Λ_l Σ_m c_lm Y_lm(n2) — band 1 carries the zenith-to-ground gradient, so a wrong Λ_1
+  // or a flipped axis shows.
+  std::string yaml = furnaceScene("FastScatter", ", primary: 1, way_out: irradiance");
+  yaml.replace(yaml.find("kind: uniform, color: 1"), 23, "kind: gradient");
+  yaml.replace(yaml.find("q: 8"), 4, "q: 1e6");
+  Render r(yaml);
+  const auto img = r.image("sc", "scatter");
+  auto hit = std::dynamic_pointer_cast<const HitResource>(r.exec.output("hit", "hit"));
+  const auto pos = test::readTexture(*hit->position);
+  // The sky's harmonics by the test's own quadrature (reference::Gradient is the node's sky).
+  const reference::Gradient sky;
+  sh::Coeffs c{};
+  for (int j = 0; j < 256; ++j)
+    for (int i = 0; i < 512; ++i) {
+      const glm::dvec3 d = sh::latLongDirection(i, j, 512, 256);
+      const auto y = sh::basis(d);
+      for (int k = 0; k < sh::kCoeffs; ++k) c[k] += sky(d) * (y[k] * sh::latLongSolidAngle(j, 512, 256));
+    }
+  double worst = 0;
+  int n = 0;
+  for (size_t i = 0; i < img.rgba.size(); i += 4) {
+    if (img.rgba[i + 3] <= 0) continue;
+    const glm::dvec3 d = glm::normalize(glm::dvec3(pos.rgba[i], pos.rgba[i + 1], pos.rgba[i + 2]) -
+                                        glm::dvec3(hit->camera->position));
+    const glm::dvec3 e = kKt * kKd * sh::convolve(c, -d, sh::cosineBands()) / kPi;
+    for (int ch = 0; ch < 3; ++ch) {
+      worst = std::max(worst, std::fabs(img.rgba[i + ch] - e[ch]) / e[ch]);
+      ++n;
+    }
+  }
+  std::cout << "prefiltered way out against the sky's own harmonics: " << n
+            << " pixel-channels, worst relative error " << worst << "\n";
+  EXPECT_GT(n, 3000);
+  // The GPU's projection (a 256 × 128 grid of environment()) and the normals (central
+  // differences, within 0.3°) leave a few parts in a thousand.
+  EXPECT_LT(worst, 5e-3);
+}
+
 TEST(ScatterFurnace, WayOutFromTheLightCacheKeepsTheFurnace) {
   // No attenuation: the cache holds the sky's own harmonics, by its Fibonacci quadrature. Scatter
   // and FastScatter read k_d·E/π: k_t·k_d within what the quadrature leaves in bands 1 and 2;

@@ -1,0 +1,34 @@
+# final.yaml's scene and layers with the scattering estimators that reach its Scatter error
+# soonest (issue 9; measured by scripts/bench-scatter.sh, README "Scatter at a tenth of its
+# cost"): the paper's lobe, so the layer converges to final.yaml's; the way out read from a
+# light cache built once for the volume, transfer function and environment; R2 numbers.
+strata: 1
+name: final-fast
+nodes:
+  head: {type: Volume, path: /usr/share/mricron/templates/ch2.nii.gz}
+  tf: {type: TransferFunction, opacity: [[0, 0], [0.12, 0], [0.2, 0.04], [0.45, 0.08], [1, 0.15]]}
+  sky: {type: Environment, path: /usr/share/blender/datafiles/studiolights/world/forest.exr, rotate: 90}
+  cam: {type: Camera, width: 512, height: 512, azimuth: 35, elevation: 2, distance: 2.1}
+  layers: {type: Surfaces, iso: [40, 80], kd: [0.85, 0.9], ks: [0.15, 0.1], shininess: [30, 10], kt: [0.8, 0.5], q: [8, 4], color: [[0.92, 0.64, 0.52], [0.95, 0.55, 0.5]]}
+  hit: {type: FirstHit, volume: head, camera: cam, surfaces: layers}
+  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 64, specular_samples: 128}
+  ao: {type: AmbientOcclusion, hit: hit, rays: 128, steps: 20, step_length: 2}
+  sss_cache: {type: LightCache, volume: head, transfer: tf, environment: sky, resolution: 16, directions: 64, step: 2}
+  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, light_cache: sss_cache, primary: 8, random: r2}
+  comp:
+    type: Composite
+    background: environment
+    environment: sky
+    camera: cam
+    layers:
+      - {input: beauty.diffuse, gain: 0.6}
+      - {input: ao, mode: multiply}
+      - {input: beauty.specular, gain: 0.6}
+      - {input: sss, gain: 0.8}
+  out:
+    type: Output
+    image: comp
+    path: final-fast.exr
+    png: final-fast.png
+    exposure: -1
+    layers: [beauty.diffuse, beauty.specular, ao, sss, sss.attenuation, hit.depth, hit.normal]
