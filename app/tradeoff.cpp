@@ -32,12 +32,15 @@ struct Subject {
 
 // The LightCache node a --light-cache curve adds for pass `n`: built from what the pass reads
 // (the volume through its hit's FirstHit), and linked to the pass's light_cache input.
-std::string lightCacheId(const std::string& pass) { return pass + "_light_cache"; }
+std::string lightCacheId(const std::string& pass) {
+  return pass + "_light_cache";
+}
 
 void addLightCache(Graph& g, const std::string& passId) {
   NodeSpec* pass = g.find(passId);
   const InputSpec* hitIn = pass->input("hit");
-  const NodeSpec* hit = hitIn && !hitIn->links.empty() ? g.find(hitIn->links[0].from.node) : nullptr;
+  const NodeSpec* hit =
+      hitIn && !hitIn->links.empty() ? g.find(hitIn->links[0].from.node) : nullptr;
   NodeSpec cache;
   cache.id = lightCacheId(passId);
   cache.type = "LightCache";
@@ -173,7 +176,11 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
           for (const auto& [k, c] : v) label += (label.empty() ? "" : "/") + c;
           subjects.push_back({n.id, out.name, {n.id}, false, v, label, ""});
           if (twin)
-            subjects.push_back({n.id, out.name, {n.id}, false, v,
+            subjects.push_back({n.id,
+                                out.name,
+                                {n.id},
+                                false,
+                                v,
                                 label + (label.empty() ? "" : "/") + "light cache",
                                 lightCacheId(n.id)});
         }

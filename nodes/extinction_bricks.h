@@ -25,8 +25,7 @@ class ExtinctionBricks {
  public:
   // The grid (R32F, the volume's brick dims) for this volume and transfer function.
   const gl::Texture& get(const std::shared_ptr<const VolumeResource>& volume,
-                         const std::shared_ptr<const TransferResource>& transfer,
-                         GpuServices& gpu);
+                         const std::shared_ptr<const TransferResource>& transfer, GpuServices& gpu);
   // Binds it with the volume's min–max bricks for common/scatter_march.glsl's skipping.
   void bind(GLuint program, const VolumeResource& volume) const;
   int builds() const { return builds_; }

@@ -113,8 +113,10 @@ NodeDecl lightCacheDecl() {
       "Scatter, FastScatter and Transmission read their way out from it (light_cache input); "
       "their progressive frames then converge to the cache's answer, not the traced one.";
   d.params = {
-      intParam("resolution", 24, "grid points along the box's longest side (the others in "
-                                 "proportion)", 2, 64),
+      intParam("resolution", 24,
+               "grid points along the box's longest side (the others in "
+               "proportion)",
+               2, 64),
       intParam("directions", 128,
                "directions per grid point (with a map, half follow the environment's light)", 16,
                4096),

@@ -34,10 +34,11 @@ class ScatterNode : public NodeImpl {
     if (from >= s.count() || to >= s.count())
       ctx.fail("needs surface " + std::to_string(std::max(from, to)) + " but the surface set has " +
                std::to_string(s.count()));
-    if (cache && (cache->volume != hit->volume || cache->transfer != tf ||
-                  cache->environment != env))
-      ctx.fail("its light cache was built from another volume, transfer function or environment "
-               "than the pass reads");
+    if (cache &&
+        (cache->volume != hit->volume || cache->transfer != tf || cache->environment != env))
+      ctx.fail(
+          "its light cache was built from another volume, transfer function or environment "
+          "than the pass reads");
     const int w = hit->camera->width, h = hit->camera->height;
     const bool refraction = s.ior[from] != 1.0f;
     const std::string sampler = mode_ == ScatterMode::Fast ? "paper" : p.text("sampler");
@@ -45,7 +46,8 @@ class ScatterNode : public NodeImpl {
     const bool phong = p.text("lobe") == "phong";
     if (mode_ == ScatterMode::Transmission && estimator == 2 && !phong)
       ctx.fail("sampler: mis needs lobe: phong");  // the declaration's check says why
-    const bool irradiance = mode_ == ScatterMode::Fast && !cache && p.text("way_out") == "irradiance";
+    const bool irradiance =
+        mode_ == ScatterMode::Fast && !cache && p.text("way_out") == "irradiance";
     const bool skip = p.flag("skip_empty");
 
     // The first four defines keep their order: tests look for that prefix of the shader key.
@@ -127,8 +129,8 @@ class ScatterNode : public NodeImpl {
  private:
   // Sample counts, and every setting that decides what the layer converges to, for the EXR's
   // strata:samples header: "sss.sampler.mis=1 sss.light_cache=1 ...".
-  void reportSettings(ExecContext& ctx, const ParamView& p, int primary, int secondary,
-                      bool cache, bool irradiance, bool skip) {
+  void reportSettings(ExecContext& ctx, const ParamView& p, int primary, int secondary, bool cache,
+                      bool irradiance, bool skip) {
     const int64_t frames = accOut_.frames();
     ctx.reportSamples("frames", frames);
     ctx.reportSamples("primary", primary * frames);
@@ -138,7 +140,8 @@ class ScatterNode : public NodeImpl {
     if (mode_ != ScatterMode::Fast) ctx.reportSamples("sampler." + p.text("sampler"), 1);
     ctx.reportSamples("random." + p.text("random"), 1);
     ctx.reportSamples("light_cache", cache ? 1 : 0);
-    if (mode_ == ScatterMode::Fast) ctx.reportSamples("way_out." + std::string(irradiance ? "irradiance" : "mirrored"), 1);
+    if (mode_ == ScatterMode::Fast)
+      ctx.reportSamples("way_out." + std::string(irradiance ? "irradiance" : "mirrored"), 1);
     ctx.reportSamples("skip_empty", skip ? 1 : 0);
     const int64_t rays = std::max<int64_t>(1, counter_.read(1));
     ctx.reportSamples("volume_samples_per_ray", (int64_t(counter_.read(0)) + rays / 2) / rays);
@@ -206,9 +209,9 @@ void checkLightCache(const NodeSpec& n, const NodeDecl::Upstream& upstream, Diag
   for (const auto& c : pairs)
     if (c.pass && c.cached && c.pass != c.cached)
       diags.error(n.loc, n.id,
-                  "light cache '" + cache->id + "' was built from " + c.what + " '" +
-                      c.cached->id + "', but this pass reads " + c.what + " '" + c.pass->id +
-                      "' (through '" + c.via + "'): link the cache to the same " + c.what);
+                  "light cache '" + cache->id + "' was built from " + c.what + " '" + c.cached->id +
+                      "', but this pass reads " + c.what + " '" + c.pass->id + "' (through '" +
+                      c.via + "'): link the cache to the same " + c.what);
 }
 
 }  // namespace

@@ -22,9 +22,13 @@ std::array<double, kCoeffs> basis(const glm::dvec3& d) {
           0.546274215296040 * (d.x * d.x - d.y * d.y)};
 }
 
-glm::dvec3 cosineBands() { return {kPi, 2 * kPi / 3, kPi / 4}; }
+glm::dvec3 cosineBands() {
+  return {kPi, 2 * kPi / 3, kPi / 4};
+}
 
-glm::dvec3 phongBands(double q) { return {1.0, (q + 1) / (q + 2), q / (q + 3)}; }
+glm::dvec3 phongBands(double q) {
+  return {1.0, (q + 1) / (q + 2), q / (q + 3)};
+}
 
 glm::dvec3 convolve(const Coeffs& c, const glm::dvec3& axis, const glm::dvec3& bands) {
   const auto y = basis(axis);

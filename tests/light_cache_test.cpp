@@ -112,8 +112,8 @@ Errors compare(int resolution, int directions) {
   exec.run(rs);
   const auto img = test::readBack(*exec.output("glow", "transmission"));
   auto hit = std::dynamic_pointer_cast<const HitResource>(exec.output("hit", "hit"));
-  auto cache = std::dynamic_pointer_cast<const nodes::LightCacheResource>(
-      exec.output("cache", "cache"));
+  auto cache =
+      std::dynamic_pointer_cast<const nodes::LightCacheResource>(exec.output("cache", "cache"));
   const auto pos = test::readTexture(*hit->position);
   reference::SphereVolume vol(kDims);
   Ball ball;
@@ -150,9 +150,9 @@ Errors compare(int resolution, int directions) {
   }
   e.meanAbs /= std::max(1, e.pixels);
   std::cout << "cache resolution " << resolution << " (" << cache->dims.x << "^3), " << directions
-            << " directions: " << e.pixels << " pixels, worst error " << e.worst
-            << ", mean error " << e.meanAbs << ", largest bound " << e.worstBound << ", "
-            << e.overBound << " over their bound\n";
+            << " directions: " << e.pixels << " pixels, worst error " << e.worst << ", mean error "
+            << e.meanAbs << ", largest bound " << e.worstBound << ", " << e.overBound
+            << " over their bound\n";
   return e;
 }
 
@@ -239,8 +239,8 @@ TEST(LightCache, EverySettingIsInTheExrHeader) {
   const std::string samples = exr.attributes.at("strata:samples");
   for (const char* k :
        {"cache.resolution=6", "cache.directions=32", "cache.step_millivoxels=1000",
-        "cache.skip_empty=1", "sc.sampler.mis=1", "sc.lobe.paper=1", "sc.light_cache=1", "sc.random.paper=1",
-        "sc.primary=2", "glow.light_cache=1", "sc.skip_empty=0"})
+        "cache.skip_empty=1", "sc.sampler.mis=1", "sc.lobe.paper=1", "sc.light_cache=1",
+        "sc.random.paper=1", "sc.primary=2", "glow.light_cache=1", "sc.skip_empty=0"})
     EXPECT_NE(samples.find(k), std::string::npos) << k << " in " << samples;
   // With the cache there are no secondary rays to count.
   EXPECT_EQ(samples.find("sc.secondary="), std::string::npos) << samples;
@@ -295,11 +295,10 @@ TEST(LightCache, ACacheOfAnotherSceneIsAClearErrorNamingTheNode) {
 TEST(LightCache, ResolutionsOutsideTheDeclaredRangeAreClearErrors) {
   for (const char* bad : {"resolution: 1", "resolution: 65", "directions: 8", "step: 0.1"}) {
     const std::string key = std::string(bad).substr(0, std::string(bad).find(':'));
-    const std::string yaml =
-        replaced(kCachedStack, key == "step" ? "directions: 32}" : (key + ": " +
-                                                                    (key == "resolution" ? "6"
-                                                                                         : "32")),
-                 key == "step" ? "directions: 32, step: 0.1}" : bad);
+    const std::string yaml = replaced(
+        kCachedStack,
+        key == "step" ? "directions: 32}" : (key + ": " + (key == "resolution" ? "6" : "32")),
+        key == "step" ? "directions: 32, step: 0.1}" : bad);
     const std::string err = compileErrors(yaml);
     EXPECT_NE(err.find("node 'cache'"), std::string::npos) << err;
     EXPECT_NE(err.find("parameter '" + key + "'"), std::string::npos) << err;

@@ -114,8 +114,7 @@ struct FurnaceCase {
   const char* pass;
   const char* params;  // lobe and sampler
 };
-class ScatterFurnace
-    : public ::testing::TestWithParam<std::tuple<FurnaceCase, const char*>> {};
+class ScatterFurnace : public ::testing::TestWithParam<std::tuple<FurnaceCase, const char*>> {};
 
 TEST_P(ScatterFurnace, EachEstimatorGivesTheValueItDerives) {
   const auto [c, random] = GetParam();
@@ -148,25 +147,24 @@ TEST_P(ScatterFurnace, EachEstimatorGivesTheValueItDerives) {
 
 INSTANTIATE_TEST_SUITE_P(
     AllEstimators, ScatterFurnace,
-    ::testing::Combine(
-        ::testing::Values(FurnaceCase{"Scatter", "lobe: paper, sampler: paper"},
-                          FurnaceCase{"Scatter", "lobe: paper, sampler: importance"},
-                          FurnaceCase{"Scatter", "lobe: paper, sampler: mis"},
-                          FurnaceCase{"Scatter", "lobe: phong, sampler: paper"},
-                          FurnaceCase{"Scatter", "lobe: phong, sampler: importance"},
-                          FurnaceCase{"Scatter", "lobe: phong, sampler: mis"},
-                          FurnaceCase{"FastScatter", "lobe: paper"},
-                          FurnaceCase{"FastScatter", "lobe: phong"},
-                          FurnaceCase{"Transmission", "lobe: paper, sampler: paper"},
-                          FurnaceCase{"Transmission", "lobe: phong, sampler: paper"},
-                          FurnaceCase{"Transmission", "lobe: phong, sampler: mis"}),
-        ::testing::Values("paper", "independent", "r2")));
+    ::testing::Combine(::testing::Values(FurnaceCase{"Scatter", "lobe: paper, sampler: paper"},
+                                         FurnaceCase{"Scatter", "lobe: paper, sampler: importance"},
+                                         FurnaceCase{"Scatter", "lobe: paper, sampler: mis"},
+                                         FurnaceCase{"Scatter", "lobe: phong, sampler: paper"},
+                                         FurnaceCase{"Scatter", "lobe: phong, sampler: importance"},
+                                         FurnaceCase{"Scatter", "lobe: phong, sampler: mis"},
+                                         FurnaceCase{"FastScatter", "lobe: paper"},
+                                         FurnaceCase{"FastScatter", "lobe: phong"},
+                                         FurnaceCase{"Transmission", "lobe: paper, sampler: paper"},
+                                         FurnaceCase{"Transmission", "lobe: phong, sampler: paper"},
+                                         FurnaceCase{"Transmission", "lobe: phong, sampler: mis"}),
+                       ::testing::Values("paper", "independent", "r2")));
 
 TEST(ScatterFurnace, FastScatterPrefilteredWayOutIsTheIrradiance) {
   // The uniform sky's irradiance is π about any normal: E/π = 1, so k_t · k_d, with no noise.
   for (const char* random : {"paper", "r2"}) {
-    Render r(furnaceScene("FastScatter", std::string(", primary: 4, way_out: irradiance, random: ") +
-                                          random));
+    Render r(furnaceScene("FastScatter",
+                          std::string(", primary: 4, way_out: irradiance, random: ") + random));
     for (double x : covered(r.image("sc", "scatter"))) ASSERT_NEAR(x, kKt * kKd, 1e-3);
     EXPECT_NE(r.report.samples.at("sc.way_out.irradiance"), 0);
   }
@@ -192,7 +190,8 @@ TEST(ScatterFurnace, FastScatterIrradianceIsTheSkysOrderTwoIrradiance) {
     for (int i = 0; i < 512; ++i) {
       const glm::dvec3 d = sh::latLongDirection(i, j, 512, 256);
       const auto y = sh::basis(d);
-      for (int k = 0; k < sh::kCoeffs; ++k) c[k] += sky(d) * (y[k] * sh::latLongSolidAngle(j, 512, 256));
+      for (int k = 0; k < sh::kCoeffs; ++k)
+        c[k] += sky(d) * (y[k] * sh::latLongSolidAngle(j, 512, 256));
     }
   double worst = 0;
   int n = 0;
@@ -230,7 +229,7 @@ TEST(ScatterFurnace, WayOutFromTheLightCacheKeepsTheFurnace) {
     for (const char* lobe : {"paper", "phong"}) {
       const std::string p = pass;
       Render r(furnaceScene(pass, std::string(", primary: 4, light_cache: cache, lobe: ") + lobe,
-                         ", resolution: 5, directions: " + std::to_string(n)));
+                            ", resolution: 5, directions: " + std::to_string(n)));
       const double expect = p == "Transmission" ? kKt : kKt * kKd;
       const double slack = (p == "Transmission" ? lobeSlack : cosineSlack) * expect + 2e-5;
       for (double x : covered(r.image("sc", p == "Transmission" ? "transmission" : "scatter")))
@@ -337,8 +336,8 @@ void scatterAgainstCpu(const std::string& lobe, const std::string& sampler,
     for (int k = 0; k < cpuRuns; ++k)
       c.add(i, reference::scatterEstimate(s, p, n, v, 4, secondary, rng), k);
   }
-  EXPECT_LE(outliers(g, runs, c, cpuRuns, lobe + " / " + sampler + " x" + std::to_string(secondary)),
-            2);
+  EXPECT_LE(
+      outliers(g, runs, c, cpuRuns, lobe + " / " + sampler + " x" + std::to_string(secondary)), 2);
 }
 
 }  // namespace
@@ -470,10 +469,10 @@ TEST(ScatterUnderASun, TransmissionMisAgreesWithImportanceAndIsQuieter) {
   PerPixel imp, mis;
   for (int k = 0; k < 12; ++k)
     for (const char* s : {"paper", "mis"}) {
-      Render r(sunScene(map, "Transmission",
-                        std::string(", primary: 4, random: independent, lobe: phong, sampler: ") +
-                            s),
-               uint32_t(70 + k));
+      Render r(
+          sunScene(map, "Transmission",
+                   std::string(", primary: 4, random: independent, lobe: phong, sampler: ") + s),
+          uint32_t(70 + k));
       (std::string(s) == "mis" ? mis : imp).add(r.image("sc", "transmission"));
     }
   const double se = std::hypot(mis.imageMeanError(), imp.imageMeanError());
@@ -499,21 +498,21 @@ TEST(ScatterSkipping, SameResultBitForBitAndFewerSamples) {
       {"Transmission", "lobe: phong, sampler: mis"},
   };
   for (const auto& [pass, sampler] : cases) {
-      const std::string p = pass;
-      const std::string port = p == "Transmission" ? "transmission" : "scatter";
-      const std::string common = std::string(", primary: 3, ") + sampler + ", skip_empty: ";
-      Render off(sunScene(map, pass, common + "false", true), 5);
-      Render on(sunScene(map, pass, common + "true", true), 5);
-      for (const char* port2 : {port.c_str(), "attenuation"}) {
-        const auto a = off.image("sc", port2), b = on.image("sc", port2);
-        ASSERT_EQ(a.rgba.size(), b.rgba.size());
-        EXPECT_EQ(std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)), 0)
-            << pass << " " << sampler << " " << port2;
-      }
-      const int64_t withSkip = on.report.samples.at("sc.volume_samples_per_ray");
-      const int64_t without = off.report.samples.at("sc.volume_samples_per_ray");
-      std::cout << pass << " / " << sampler << ": samples per ray " << without << " -> "
-                << withSkip << "\n";
-      EXPECT_LT(withSkip, without) << pass << " " << sampler;
+    const std::string p = pass;
+    const std::string port = p == "Transmission" ? "transmission" : "scatter";
+    const std::string common = std::string(", primary: 3, ") + sampler + ", skip_empty: ";
+    Render off(sunScene(map, pass, common + "false", true), 5);
+    Render on(sunScene(map, pass, common + "true", true), 5);
+    for (const char* port2 : {port.c_str(), "attenuation"}) {
+      const auto a = off.image("sc", port2), b = on.image("sc", port2);
+      ASSERT_EQ(a.rgba.size(), b.rgba.size());
+      EXPECT_EQ(std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(float)), 0)
+          << pass << " " << sampler << " " << port2;
     }
+    const int64_t withSkip = on.report.samples.at("sc.volume_samples_per_ray");
+    const int64_t without = off.report.samples.at("sc.volume_samples_per_ray");
+    std::cout << pass << " / " << sampler << ": samples per ray " << without << " -> " << withSkip
+              << "\n";
+    EXPECT_LT(withSkip, without) << pass << " " << sampler;
+  }
 }

@@ -69,13 +69,13 @@ Layers render(const std::string& env, const Estimator& e, const std::string& cac
   rs.graphDir = rs.outputDir = dir.path().string();
   exec.run(rs);
   Layers l;
-  for (const auto& [node, port] : std::vector<std::pair<std::string, std::string>>{
-           {"sc", "scatter"},
-           {"sc", "attenuation"},
-           {"fast", "scatter"},
-           {"glow", "transmission"},
-           {"glow", "attenuation"},
-           {"comp", "image"}}) {
+  for (const auto& [node, port] :
+       std::vector<std::pair<std::string, std::string>>{{"sc", "scatter"},
+                                                        {"sc", "attenuation"},
+                                                        {"fast", "scatter"},
+                                                        {"glow", "transmission"},
+                                                        {"glow", "attenuation"},
+                                                        {"comp", "image"}}) {
     const auto px = test::readBack(*exec.output(node, port));
     for (size_t i = 0; i < px.rgba.size(); ++i) {
       l.nonFinite += !std::isfinite(px.rgba[i]);
@@ -111,8 +111,9 @@ TEST(StabilityScatter, LightCacheAtTheEndsOfItsRanges) {
   test::TempDir dir;
   for (const char* cache :
        {", resolution: 2, directions: 16", ", resolution: 64, directions: 16, step: 16",
-        ", resolution: 2, directions: 4096, step: 0.25", ", resolution: 3, directions: 16, "
-                                                         "skip_empty: false"})
+        ", resolution: 2, directions: 4096, step: 0.25",
+        ", resolution: 3, directions: 16, "
+        "skip_empty: false"})
     for (const Estimator& e : kEstimators) {
       const Layers l = render("kind: gradient", e, cache, dir);
       EXPECT_EQ(l.nonFinite, 0) << cache << " " << e.scatter;
@@ -145,7 +146,8 @@ TEST(StabilityScatter, ASunOfAMillion) {
   // estimator, the prefiltered FastScatter and the cache: finite everywhere, and light arrives.
   test::TempDir dir;
   for (int row : {29, 15}) {
-    const std::string map = writeMap(dir, "sun" + std::to_string(row) + ".exr", 1e6f, 0.05f, row, 3);
+    const std::string map =
+        writeMap(dir, "sun" + std::to_string(row) + ".exr", 1e6f, 0.05f, row, 3);
     for (const Estimator& e : kEstimators) {
       const Layers l = render("path: " + map, e, "", dir);
       EXPECT_EQ(l.nonFinite, 0) << e.scatter << " row " << row;

@@ -30,7 +30,8 @@ enum class PortType {
   Depth,     // camera-space Z in R
   Normal,    // world-space unit normal in RGB
   Position,  // world-space position in RGB
-  LightCache,  // light arriving through the volume on a coarse grid (LightCache node)
+  // light arriving through the volume on a coarse grid (the LightCache node)
+  LightCache,
 };
 const char* toString(PortType t);
 bool isImageType(PortType t);

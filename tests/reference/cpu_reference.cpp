@@ -164,9 +164,7 @@ glm::dvec3 around(const glm::dvec3& a, double cosTheta, double phi) {
 // (k_d/π) ∫ L T cos over the hemisphere of n2, without k_d, by the scene's estimator.
 glm::dvec3 wayOut(const ScatterScene& s, const glm::dvec3& p2, const glm::dvec3& n2, int m,
                   sampling::Pcg32& rng) {
-  auto radiance = [&](const glm::dvec3& d) {
-    return s.env(d) * std::exp(-depthToExit(s, p2, d));
-  };
+  auto radiance = [&](const glm::dvec3& d) { return s.env(d) * std::exp(-depthToExit(s, p2, d)); };
   glm::dvec3 out(0);
   if (s.wayOut == WayOut::Paper) {
     for (int j = 0; j < m; ++j) {
