@@ -3,6 +3,6 @@ add_library(strata_nodes STATIC
   volume.cpp transfer_function.cpp environment.cpp environment_sampling.cpp camera.cpp surfaces.cpp
   first_hit.cpp iso_beauty.cpp shade.cpp ambient_occlusion.cpp scatter_common.cpp scatter.cpp
   fast_scatter.cpp transmission.cpp composite.cpp output.cpp
-  light_cache.cpp extinction_bricks.cpp spherical_harmonics.cpp)
+  light_cache.cpp extinction_bricks.cpp spherical_harmonics.cpp paper_lobe.cpp)
 target_include_directories(strata_nodes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_nodes PUBLIC strata_core strata_io)

@@ -9,6 +9,7 @@
 #include "graph/diagnostics.h"
 #include "graph/param_view.h"
 #include "light_cache.h"
+#include "paper_lobe.h"
 #include "sample_counter.h"
 #include "sampling/paper_sampling.h"
 #include "shader_bindings.h"
@@ -44,8 +45,6 @@ class ScatterNode : public NodeImpl {
     const std::string sampler = mode_ == ScatterMode::Fast ? "paper" : p.text("sampler");
     const int estimator = sampler == "mis" ? 2 : sampler == "importance" ? 1 : 0;
     const bool phong = p.text("lobe") == "phong";
-    if (mode_ == ScatterMode::Transmission && estimator == 2 && !phong)
-      ctx.fail("sampler: mis needs lobe: phong");  // the declaration's check says why
     const bool irradiance =
         mode_ == ScatterMode::Fast && !cache && p.text("way_out") == "irradiance";
     const bool skip = p.flag("skip_empty");
@@ -73,7 +72,13 @@ class ScatterNode : public NodeImpl {
     const float voxel = hit->volume->minVoxelWorld();
     bindVolume(prog, *hit->volume);
     bindEnvironment(prog, *env);
-    if (estimator == 2) bindEnvironmentSampling(prog, *env);
+    if (estimator == 2) {
+      bindEnvironmentSampling(prog, *env);
+      std::vector<float> z;
+      for (int k = 0; k < s.count(); ++k)
+        z.push_back(float(focusedLobeNormalization(s.q[k], alphaT[k])));
+      gl::setUniformArray(prog, "uLobeNorm", z);
+    }
     bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.accumulatedFrames()));
     glBindTextureUnit(kUnitTransfer, tf->lut->id());
     gl::setUniform(prog, "uTransfer", kUnitTransfer);
@@ -162,10 +167,6 @@ void check(ScatterMode mode, const NodeSpec& n, const ParamView& p, Diagnostics&
   if (mode != ScatterMode::Transmission && p.integer("to") == p.integer("from"))
     diags.error(n.loc, n.id,
                 "'to' must name another surface than 'from' (the layer lies between two)");
-  if (mode == ScatterMode::Transmission && p.text("sampler") == "mis" && p.text("lobe") != "phong")
-    diags.error(n.param("sampler") ? n.param("sampler")->loc : n.loc, n.id,
-                "sampler: mis weighs the lobe's density against the environment's, and only "
-                "lobe: phong has a density in closed form: set lobe: phong, or sampler: paper");
 }
 
 // The surface set this pass reads, through hit → FirstHit → surfaces.
@@ -239,13 +240,14 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
         "sampler", "paper", {"paper", "importance", "mis"},
         "the way out from the second surface (unbiased each, the same target): paper: uniform "
         "hemisphere directions (eq. 6 fold); importance: cosine-weighted; mis: half cosine, "
-        "half the environment by its luminance, balance heuristic"));
+        "half the environment by its luminance, balance heuristic; and the rays that miss 'to' "
+        "and see the sky straight through by MIS with max(1, primary/2) environment "
+        "directions"));
   if (mode == ScatterMode::Transmission)
     d.params.push_back(enumParam(
         "sampler", "paper", {"paper", "mis"},
         "the read of the environment behind: paper: the lobe's own directions; mis: half the "
-        "rays from the lobe, half from the environment by its luminance, balance heuristic "
-        "(needs lobe: phong)"));
+        "rays from the lobe, half from the environment by its luminance, balance heuristic"));
   d.params.push_back(boolParam(
       "skip_empty", false,
       "jump over bricks of 8³ voxels with no extinction (and, marching to 'to', no crossing of "

@@ -26,8 +26,11 @@
 //                 (common/environment_sampling.glsl; one sample: a coin), balance heuristic:
 //                 each sample adds k_d · f / (n_b p_b + n_e p_e), f = L T (n2·ω)/π with the
 //                 sample's traced transmittance. Furnace: k_d in expectation.
-//   Transmission's read behind, SAMPLER 2 (with LOBE 1): half the rays from the lobe, half from
-//   the environment, balance heuristic on k_t p(d) L T [d·n1 < 0]; furnace k_t in expectation.
+//   Scatter, SAMPLER 2, also the rays that never meet `to` and see the sky straight through:
+//   that part, k_t ∫ g L T [miss], by MIS of the lobe samples with max(1, P/2) environment
+//   directions, g the normalized lobe (for the paper's, w p_f / Z: common/paper_lobe.glsl).
+//   Transmission's read behind, SAMPLER 2: half the rays from the lobe, half from the
+//   environment, balance heuristic on k_t g L T [d·n1 < 0]; furnace k_t in expectation.
 // With a light cache (LIGHT_CACHE), the way out is read from it instead of traced: Scatter and
 // FastScatter take k_d · E(p2, n2)/π from its irradiance, Transmission takes the lobe-convolved
 // cache at the first hit, k_t · Σ_l Λ_l(q) c_lm Y_lm(a), with no rays at all. Converges to the
@@ -42,6 +45,7 @@ uniform float uIso[NUM_SURFACES];
 #include "common/scatter_march.glsl"
 #if SAMPLER == 2
 #include "common/environment_sampling.glsl"
+#include "common/paper_lobe.glsl"
 #endif
 #if LIGHT_CACHE || WAY_OUT == 1
 #include "common/sh.glsl"
@@ -76,6 +80,7 @@ uniform vec4 uEnvSh[kShCoeffs];  // the environment's order-2 harmonics (RGB)
 
 const uint kSaltPrimary = 11u;
 const uint kSaltSecondary = 12u;
+const uint kSaltMiss = 13u;
 
 uint gRays = 0u;
 
@@ -97,6 +102,33 @@ float phongPdf(vec3 a, vec3 d, float q) {
   float c = dot(a, d);
   return c > 0.0 ? (q + 1.0) / (2.0 * kPi) * lobeWeight(c, q) : 0.0;
 }
+
+#if SAMPLER == 2
+uniform float uLobeNorm[NUM_SURFACES];  // Z = E[w] over the paper's focused directions
+
+// At direction d: the lobe g the layer integrates against (normalized) and the density p of
+// the directions the lobe technique draws (the same for the Phong lobe; the focusing density
+// for the paper's, whose lobe is g = w p_f / Z).
+void lobeDensities(vec3 a, vec3 d, float q, out float g, out float p) {
+#if LOBE == 0
+  float c = dot(a, d);
+  p = focusDensity(c, uAlphaT[uFrom]);
+  g = lobeWeight(c, q) * p / uLobeNorm[uFrom];
+#else
+  p = phongPdf(a, d, q);
+  g = p;
+#endif
+}
+
+// A direction of the lobe technique from two uniforms.
+vec3 lobeSample(vec2 u, vec3 a, float q) {
+#if LOBE == 0
+  return focusDirection(foldToHemisphere(uniformSphere(u), a), a, uAlphaT[uFrom]);
+#else
+  return phongLobe(u, a, q);
+#endif
+}
+#endif
 
 #if MODE == 0
 // The diffuse way out from p2 (normal n2): (k_d/π) ∫ L(ω) T(p2 → exit, ω) (n2·ω) dω without the
@@ -171,11 +203,13 @@ void main() {
   writeResult(px, uKt[uFrom] * c.rgb, min(c.a, 1.0), 1.0);
   return;
 #elif MODE == 2 && SAMPLER == 2
-  // Transmission by MIS: the normalized lobe and the environment, half the samples each.
+  // Transmission by MIS: the lobe and the environment, half the samples each; each sample
+  // adds g L T / (n_l p + n_e p_e) (lobeDensities). Unbiased for the lobe's limit, also the
+  // paper's (its self-normalization is replaced by the exact Z).
   int n = uPrimary;
   float nl = n == 1 ? 0.5 : float((n + 1) / 2), ne = n == 1 ? 0.5 : float(n / 2);
   vec3 sum = vec3(0.0);
-  float attenuation = 0.0;
+  float attenuation = 0.0, attWeight = 0.0;
   for (int i = 0; i < n; ++i) {
     vec2 u = uniform2D(px, i, n, kSaltPrimary);
     bool lobe = n == 1 ? u.x < 0.5 : i < (n + 1) / 2;
@@ -183,23 +217,33 @@ void main() {
     vec3 d;
     float pe;
     if (lobe) {
-      d = phongLobe(u, axis, q);
+      d = lobeSample(u, axis, q);
       pe = environmentPdf(d);
     } else {
       d = sampleEnvironment(u, pe);
     }
-    float pl = phongPdf(axis, d, q);
-    if (pl <= 0.0 || dot(d, n1) >= 0.0) continue;  // outside the lobe, or back out
+    float g, pl;
+    lobeDensities(axis, d, q, g, pl);
+    float w = lobeWeight(dot(axis, d), q);
+    if (lobe) attWeight += w;
+    if (g <= 0.0 || dot(d, n1) >= 0.0) continue;  // outside the lobe, or back out
     float T = transmittanceToExit(o, d);
-    sum += environment(d) * T * (pl / (nl * pl + ne * pe));
-    if (lobe) attenuation += T;
+    sum += environment(d) * T * (g / (nl * pl + ne * pe));
+    if (lobe) attenuation += w * T;
   }
-  writeResult(px, uKt[uFrom] * sum, attenuation / nl, 1.0);
+  writeResult(px, uKt[uFrom] * sum, attWeight > 0.0 ? attenuation / attWeight : 0.0, 1.0);
   return;
 #else
-  vec3 sum = vec3(0.0);
+  vec3 sum = vec3(0.0), sumMiss = vec3(0.0);
   float attenuation = 0.0;
   float weightSum = 0.0;
+#if MODE == 0 && SAMPLER == 2
+  // The rays that never meet `to` see the sky, and a sun, straight through: that part of the
+  // lobe's integral is taken by MIS of every lobe sample with max(1, P/2) extra directions
+  // from the environment (which need no way out: one that meets `to` adds nothing here).
+  int missSamples = max(1, uPrimary / 2);
+  float nl = float(uPrimary), ne = float(missSamples);
+#endif
   for (int i = 0; i < uPrimary; ++i) {
 #if LOBE == 0
     vec3 d1 = focusDirection(foldToHemisphere(sphereSample(px, i, uPrimary, kSaltPrimary), axis),
@@ -221,7 +265,16 @@ void main() {
     ++gRays;
     if (!marchToSurface(o, d1, t2, tau1)) {
       T1 = exp(-tau1);
+#if MODE == 0 && SAMPLER == 2
+      // The sky seen straight through: its MIS share (the environment's own samples below).
+      if (uMissEnvironment != 0) {
+        float g, pl;
+        lobeDensities(axis, d1, q, g, pl);
+        sumMiss += environment(d1) * T1 * (g / (nl * pl + ne * environmentPdf(d1)));
+      }
+#else
       if (uMissEnvironment != 0) L = environment(d1) * T1;
+#endif
     } else {
       T1 = exp(-tau1);
       vec3 p2 = o + d1 * t2;
@@ -250,6 +303,20 @@ void main() {
 #else
   float norm = 1.0 / float(uPrimary);
 #endif
-  writeResult(px, uKt[uFrom] * sum * norm, attenuation * norm, 1.0);
+#if MODE == 0 && SAMPLER == 2
+  if (uMissEnvironment != 0)
+    for (int j = 0; j < missSamples; ++j) {
+      float pe;
+      vec3 d = sampleEnvironment(uniform2D(px, j, missSamples, kSaltMiss), pe);
+      float g, pl;
+      lobeDensities(axis, d, q, g, pl);
+      if (g <= 0.0 || dot(d, n1) >= 0.0) continue;
+      float t2, tau;
+      ++gRays;
+      if (marchToSurface(o, d, t2, tau)) continue;  // meets `to`: the lobe samples count it
+      sumMiss += environment(d) * exp(-tau) * (g / (nl * pl + ne * pe));
+    }
+#endif
+  writeResult(px, uKt[uFrom] * (sum * norm + sumMiss), attenuation * norm, 1.0);
 #endif
 }

@@ -11,6 +11,7 @@
 #include "exec/executor.h"
 #include "io/image_io.h"
 #include "nodes.h"
+#include "paper_lobe.h"
 #include "reference/cpu_reference.h"
 #include "sampling/paper_sampling.h"
 #include "spherical_harmonics.h"
@@ -109,6 +110,48 @@ double higherBandBound(const sh::Coeffs& c, const glm::dvec3& bands) {
 
 }  // namespace
 
+// The paper's focused lobe as a density: it integrates to 1, and it is the density of the
+// directions eqs. 6–7 actually draw (a histogram over cos θ bins of a million focused samples);
+// Z is the mean weight of those samples. A wrong root, a missing t² or α would fail all three.
+TEST(PaperLobe, FocusDensityIsTheFocusingsOwnAndZIsItsMeanWeight) {
+  sampling::Pcg32 rng(5);
+  for (double q : {4.0, 8.0, 40.0}) {
+    const double alpha = sampling::focusWeight(q, 0.1);
+    double integral = 0;
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) {
+      const double t = (i + 0.5) / n * kPi / 2;
+      integral += nodes::focusDensity(std::cos(t), alpha) * std::sin(t) * 2 * kPi * (kPi / 2 / n);
+    }
+    EXPECT_NEAR(integral, 1.0, 1e-3) << q;
+    // The focused directions fill the cone sin θ ≤ α/(1 − α) (α < ½) or the hemisphere.
+    const double c0 = alpha >= 0.5 ? 0.0 : std::cos(std::asin(alpha / (1 - alpha)));
+    const int m = 1000000, bins = 10;
+    std::vector<double> count(bins, 0);
+    double wsum = 0;
+    for (int k = 0; k < m; ++k) {
+      const glm::dvec3 d = sampling::focusDirection(
+          sampling::foldToHemisphere(sampling::uniformSphere(rng.uniform(), rng.uniform()),
+                                     glm::dvec3(0, 0, 1)),
+          glm::dvec3(0, 0, 1), alpha);
+      wsum += sampling::lobeWeight(d.z, q);
+      const int b = std::min(bins - 1, int((d.z - c0) / (1 - c0) * bins));
+      if (b >= 0) count[b] += 1;
+    }
+    for (int b = 0; b < bins; ++b) {
+      double expect = 0;  // ∫ p_f dω over the bin, 2π ∫ p_f dcos
+      const int k = 2000;
+      for (int i = 0; i < k; ++i) {
+        const double c = c0 + (1 - c0) * (b + (i + 0.5) / k) / bins;
+        expect += nodes::focusDensity(c, alpha) * 2 * kPi * (1 - c0) / bins / k;
+      }
+      const double got = count[b] / m;
+      EXPECT_NEAR(got, expect, 4 * std::sqrt(expect / m) + 2e-4) << "q " << q << " bin " << b;
+    }
+    EXPECT_NEAR(nodes::focusedLobeNormalization(q, alpha), wsum / m, 4e-3) << q;
+  }
+}
+
 // Scatter, FastScatter, Transmission under every lobe, estimator and random source.
 struct FurnaceCase {
   const char* pass;
@@ -156,6 +199,7 @@ INSTANTIATE_TEST_SUITE_P(
                                          FurnaceCase{"FastScatter", "lobe: paper"},
                                          FurnaceCase{"FastScatter", "lobe: phong"},
                                          FurnaceCase{"Transmission", "lobe: paper, sampler: paper"},
+                                         FurnaceCase{"Transmission", "lobe: paper, sampler: mis"},
                                          FurnaceCase{"Transmission", "lobe: phong, sampler: paper"},
                                          FurnaceCase{"Transmission", "lobe: phong, sampler: mis"}),
                        ::testing::Values("paper", "independent", "r2")));
@@ -324,6 +368,7 @@ void scatterAgainstCpu(const std::string& lobe, const std::string& sampler,
   s.second.kd = 0.7;
   s.phongLobe = lobe == "phong";
   s.wayOut = wayOut;
+  s.lobeNorm = nodes::focusedLobeNormalization(6, s.first.alphaT);
   Moments c = g;
   sampling::Pcg32 rng(123);
   for (int i = 0; i < kSize * kSize; ++i) {

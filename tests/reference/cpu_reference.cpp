@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "paper_lobe.h"
 #include "sampling/paper_sampling.h"
 
 namespace strata::reference {
@@ -199,23 +200,44 @@ glm::dvec3 scatterEstimate(const ScatterScene& s, const glm::dvec3& p1, const gl
                            const glm::dvec3& v, int primary, int secondary, sampling::Pcg32& rng) {
   const glm::dvec3 axis = -v;
   const bool paper = !s.phongLobe;
-  glm::dvec3 sum(0);
+  const double q = s.first.q, alpha = s.first.alphaT;
+  // MIS of the rays that miss `to` (WayOut::Mis): the lobe g and its technique's density p.
+  const bool mis = s.wayOut == WayOut::Mis;
+  const int missSamples = std::max(1, primary / 2);
+  const double nl = primary, ne = missSamples, pe = 1 / (4 * kPi);
+  const double z = s.lobeNorm;
+  auto densities = [&](const glm::dvec3& d, double& g, double& p) {
+    const double c = glm::dot(axis, d);
+    if (paper) {
+      p = nodes::focusDensity(c, alpha);
+      g = lobeWeight(c, q) * p / z;
+    } else {
+      p = g = c > 0 ? (q + 1) / (2 * kPi) * lobeWeight(c, q) : 0;
+    }
+  };
+  glm::dvec3 sum(0), sumMiss(0);
   double wsum = 0;
   for (int i = 0; i < primary; ++i) {
     glm::dvec3 d1;
     double w = 1;
     if (paper) {
-      d1 = focusDirection(foldToHemisphere(sphereSample(rng), axis), axis, s.first.alphaT);
-      w = lobeWeight(glm::dot(axis, d1), s.first.q);
+      d1 = focusDirection(foldToHemisphere(sphereSample(rng), axis), axis, alpha);
+      w = lobeWeight(glm::dot(axis, d1), q);
     } else {  // the normalized Phong lobe: cos θ = u^(1/(q+1))
-      d1 = around(axis, std::pow(1 - rng.uniform(), 1 / (s.first.q + 1)), 2 * kPi * rng.uniform());
+      d1 = around(axis, std::pow(1 - rng.uniform(), 1 / (q + 1)), 2 * kPi * rng.uniform());
     }
     wsum += w;
     if (glm::dot(d1, n1) >= 0 || w == 0) continue;
     double t2, tau1;
     glm::dvec3 L(0);
     if (!marchToSurface(s, p1, d1, t2, tau1)) {
-      L = s.env(d1) * std::exp(-tau1);
+      if (mis) {
+        double g, p;
+        densities(d1, g, p);
+        sumMiss += s.env(d1) * std::exp(-tau1) * (g / (nl * p + ne * pe));
+      } else {
+        L = s.env(d1) * std::exp(-tau1);
+      }
     } else {
       const glm::dvec3 p2 = p1 + d1 * t2;
       const glm::dvec3 g = s.volume->gradient(p2);
@@ -225,7 +247,17 @@ glm::dvec3 scatterEstimate(const ScatterScene& s, const glm::dvec3& p1, const gl
     }
     sum += w * L;
   }
-  return wsum > 0 ? s.first.kt * sum / wsum : glm::dvec3(0);
+  if (mis)
+    for (int j = 0; j < missSamples; ++j) {
+      const glm::dvec3 d = sphereSample(rng);  // the gradient sky's sampler: uniform
+      double g, p;
+      densities(d, g, p);
+      if (g <= 0 || glm::dot(d, n1) >= 0) continue;
+      double t2, tau;
+      if (marchToSurface(s, p1, d, t2, tau)) continue;
+      sumMiss += s.env(d) * std::exp(-tau) * (g / (nl * p + ne * pe));
+    }
+  return s.first.kt * ((wsum > 0 ? sum / wsum : glm::dvec3(0)) + sumMiss);
 }
 
 }  // namespace strata::reference

@@ -47,7 +47,8 @@ glm::dvec3 specularEstimate(const glm::dvec3& n, const glm::dvec3& v, int sample
 // Scatter's estimators (shaders/scatter.comp): the lobe (LOBE: the paper's focused,
 // self-normalized one, or the normalized Phong lobe sampled exactly) and the way out (SAMPLER:
 // the eq. 6 fold; cosine-weighted; half cosine, half the environment, balance heuristic — the
-// gradient sky's environment sampler is uniform on the sphere).
+// gradient sky's environment sampler is uniform on the sphere). With WayOut::Mis the rays that
+// miss the second surface are combined by MIS with environment directions, as the shader does.
 enum class WayOut { Paper, Cosine, Mis };
 
 struct ScatterScene {
@@ -59,6 +60,7 @@ struct ScatterScene {
   int refine = 8;
   Material first, second;
   bool phongLobe = false;
+  double lobeNorm = 1;  // the paper lobe's Z (nodes/paper_lobe.h), for WayOut::Mis
   WayOut wayOut = WayOut::Paper;
 };
 glm::dvec3 scatterEstimate(const ScatterScene& s, const glm::dvec3& p1, const glm::dvec3& n1,
