@@ -1,7 +1,9 @@
-# final.yaml's scene and layers with the scattering estimators that reach its Scatter error
+# final.yaml's scene and layers with the scattering estimator that reaches its Scatter error
 # soonest (issue 9; measured by scripts/bench-scatter.sh, README "Scatter at a tenth of its
-# cost"): the paper's lobe, so the layer converges to final.yaml's; the way out read from a
-# light cache built once for the volume, transfer function and environment; R2 numbers.
+# cost"): the paper's lobe, so the layer converges to final.yaml's image; MIS of the light with
+# the lobe and the cosine — on the way out, and for the rays that see the sky straight through
+# the skin, where the forest's sun made final.yaml's fireflies; R2 numbers; 16 primary rays with
+# one secondary each instead of 64 x 16.
 strata: 1
 name: final-fast
 nodes:
@@ -13,8 +15,7 @@ nodes:
   hit: {type: FirstHit, volume: head, camera: cam, surfaces: layers}
   beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 64, specular_samples: 128}
   ao: {type: AmbientOcclusion, hit: hit, rays: 128, steps: 20, step_length: 2}
-  sss_cache: {type: LightCache, volume: head, transfer: tf, environment: sky, resolution: 16, directions: 64, step: 2}
-  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, light_cache: sss_cache, primary: 8, random: r2}
+  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 16, secondary: 1, sampler: mis, random: r2}
   comp:
     type: Composite
     background: environment

@@ -117,10 +117,12 @@ NodeDecl lightCacheDecl() {
                "grid points along the box's longest side (the others in "
                "proportion)",
                2, 64),
-      intParam("directions", 128,
+      intParam("directions", 64,
                "directions per grid point (with a map, half follow the environment's light)", 16,
                4096),
-      floatParam("step", 1.0, "march step to the exit, in voxels", 0.25, 16),
+      floatParam("step", 2.0, "march step to the exit, in voxels (its error is part of the "
+                              "cache's, measured by scripts/bench-scatter.sh)",
+                 0.25, 16),
       boolParam("skip_empty", true,
                 "jump over bricks of 8³ voxels the transfer function gives no extinction (same "
                 "result, fewer samples)"),

@@ -146,30 +146,39 @@ def scene(label, graph, size_px, unresample):
              "--size", size_arg] + sets(CHEAP))
         print(f"  ({time.time() - t0:.0f} s)", flush=True)
     ref = exrs(refdir)[0]
-    # final-fast.yaml's settings for the Scatter layer and its cache (the MRI graph carries them).
+    # final-fast.yaml's settings for the Scatter layer (and its cache, when it has one).
     ff = open("graphs/final-fast.yaml").read()
     sss_line = re.search(r"\n\s*sss: \{([^\n]*)\}", ff).group(1)
-    cache_line = re.search(r"\n\s*sss_cache: \{([^\n]*)\}", ff).group(1)
+    cache_m = re.search(r"\n\s*sss_cache: \{([^\n]*)\}", ff)
     def params(line, node, skip=("type", "hit", "environment", "transfer", "volume",
                                  "light_cache")):
         return [f"{node}.{k.strip()}={v.strip()}" for k, v in
                 (kv.split(":", 1) for kv in line.split(", ")) if k.strip() not in skip]
-    fast_sets = params(sss_line, "sss") + params(cache_line, "sss_cache")
+    fast_sets = params(sss_line, "sss") + (params(cache_m.group(1), "sss_cache") if cache_m else [])
+    fast_graphs = (cached_warm, cached) if cache_m else (plain_warm, plain)
     mis = lambda p, m, skip: [f"sss.primary={p}", f"sss.secondary={m}", "sss.sampler=mis",
                               "sss.random=r2", f"sss.skip_empty={skip}"]
-    cache = lambda p, skip: [f"sss.primary={p}", "sss.random=r2", f"sss.skip_empty={skip}",
-                             f"sss_cache.skip_empty={skip}"] + [
-        s for s in params(cache_line, "sss_cache") if "skip_empty" not in s]
+    # The light cache at its defaults (resolution 16, 64 directions, a 2-voxel march), the
+    # miss rays by MIS as the traced variant's; "step 1" measures what the coarser march costs.
+    cache = lambda p, skip, extra=(): [f"sss.primary={p}", "sss.random=r2", "sss.sampler=mis",
+                                       f"sss.skip_empty={skip}",
+                                       f"sss_cache.skip_empty={skip}"] + list(extra)
     families = [
         ("paper (final.yaml)", [("64/16", plain_warm, plain, [])]),
         ("paper, skipping", [("64/16", plain_warm, plain, ["sss.skip_empty=true"])]),
         ("MIS", [(f"{p}/{m}", plain_warm, plain, mis(p, m, "false"))
-                 for p, m in ((4, 2), (8, 2), (16, 2))]),
+                 for p, m in ((4, 1), (8, 1), (16, 1), (32, 1))]),
+        ("MIS, 2 secondary", [(f"{p}/{m}", plain_warm, plain, mis(p, m, "false"))
+                              for p, m in ((8, 2), (16, 2))]),
         ("MIS, skipping", [(f"{p}/{m}", plain_warm, plain, mis(p, m, "true"))
-                           for p, m in ((8, 2),)]),
-        ("light cache", [(f"{p}", cached_warm, cached, cache(p, "false")) for p in (4, 8, 16)]),
-        ("light cache, skipping", [(f"{p}", cached_warm, cached, cache(p, "true")) for p in (8,)]),
-        ("final-fast.yaml", [("as shipped", cached_warm, cached, fast_sets)]),
+                           for p, m in ((16, 1),)]),
+        ("light cache", [(f"{p}", cached_warm, cached, cache(p, "false")) for p in (8, 16, 32)]),
+        ("light cache, skipping", [(f"{p}", cached_warm, cached, cache(p, "true"))
+                                   for p in (16,)]),
+        ("light cache, step 1", [(f"{p}", cached_warm, cached, cache(p, "false",
+                                                                     ["sss_cache.step=1"]))
+                                 for p in (16,)]),
+        ("final-fast.yaml", [("as shipped", fast_graphs[0], fast_graphs[1], fast_sets)]),
     ]
     rows = []
     for fam, points in families:
