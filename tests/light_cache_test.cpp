@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
 
 #include "exec/executor.h"
@@ -238,7 +239,7 @@ TEST(LightCache, EverySettingIsInTheExrHeader) {
   const io::Image exr = io::readImage(dir.file("o.exr"));
   const std::string samples = exr.attributes.at("strata:samples");
   for (const char* k :
-       {"cache.resolution=6", "cache.directions=32", "cache.step_millivoxels=1000",
+       {"cache.resolution=6", "cache.directions=32", "cache.step_millivoxels=2000",
         "cache.skip_empty=1", "sc.sampler.mis=1", "sc.lobe.paper=1", "sc.light_cache=1",
         "sc.random.paper=1", "sc.primary=2", "glow.light_cache=1", "sc.skip_empty=0"})
     EXPECT_NE(samples.find(k), std::string::npos) << k << " in " << samples;
@@ -311,4 +312,30 @@ TEST(LightCache, ResolutionsOutsideTheDeclaredRangeAreClearErrors) {
   EXPECT_EQ(test::runStrata("validate " + dir.file("g.yaml"), &out), 1);
   EXPECT_NE(out.find("node 'cache'"), std::string::npos) << out;
   EXPECT_NE(out.find("resolution"), std::string::npos) << out;
+}
+
+TEST(LightCache, TradeoffShowsTheCachedCurvesBesideTheTraced) {
+  // bench --tradeoff --light-cache: every curve of a scattering pass gets a twin that reads a
+  // LightCache built from the pass's own inputs, measured against the same traced reference.
+  test::TempDir dir;
+  const std::string graph = dir.file("s.yaml");
+  test::writeText(graph, replaced(replaced(kCachedStack, ", light_cache: cache,", ","),
+                                  ", light_cache: cache}", "}"));
+  std::string out;
+  ASSERT_EQ(test::runStrata("bench " + graph +
+                                " --tradeoff --only glow --light-cache --max-count 2 --seeds 2 -o " +
+                                dir.file("t"),
+                            &out),
+            0)
+      << out;
+  std::ifstream csv(dir.file("t/tradeoff.csv"));
+  std::string line, all;
+  int cached = 0, traced = 0;
+  while (std::getline(csv, line)) {
+    all += line + "\n";
+    if (line.rfind("glow.transmission [light cache],", 0) == 0) ++cached;
+    if (line.rfind("glow.transmission,", 0) == 0) ++traced;
+  }
+  EXPECT_EQ(cached, 2) << all;  // counts 1 and 2
+  EXPECT_EQ(traced, 2) << all;
 }
