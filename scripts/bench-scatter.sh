@@ -16,8 +16,10 @@
 # to its points) and writes results.csv, table.md and tradeoff.png (gnuplot) to --out.
 #
 # Usage: bash scripts/bench-scatter.sh [--size 512] [--ct-size 256] [--frames 16] [--seeds 4]
-#                                      [--out out/bench-scatter] [--quick]
+#                                      [--out out/bench-scatter] [--ct-data FILE] [--quick]
 #   --quick: 64x64 both, 16 frames, 2 seeds — checks the script in minutes.
+#   --ct-data: the CT head's raw file, where scripts/bench/ct_final.yaml's relative path does
+#   not reach it (a worktree elsewhere than beside ../shared).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/app/strata ] || { echo "build first (README: Quick start)"; exit 1; }
@@ -44,7 +46,7 @@ os.makedirs(out, exist_ok=True)
 # The other passes of final.yaml cost time but are not measured here.
 CHEAP = ["beauty.diffuse_samples=1", "beauty.specular_samples=1", "ao.rays=1", "ao.steps=1"]
 
-def derive(src, dst, warm=False, cache=False, unresample=False):
+def derive(src, dst, warm=False, cache=False, unresample=False, volume=None):
     """A copy of graph `src` with absolute paths, the Scatter layer in its EXR, optionally an
     8x8 camera (the warm-up), a LightCache for sss (as final-fast.yaml has) and the volume at
     its own resolution."""
@@ -57,6 +59,9 @@ def derive(src, dst, warm=False, cache=False, unresample=False):
     text = "\n".join(re.sub(r"(\bpath: )([^,}\s]+)", absolute, l)
                      if re.search(r"type: (Volume|Environment)", l) else l
                      for l in text.splitlines())
+    if volume:
+        text = "\n".join(re.sub(r"(\bpath: )([^,}\s]+)", lambda m: m.group(1) + volume, l)
+                         if "type: Volume" in l else l for l in text.splitlines())
     if unresample:
         text = re.sub(r", resample: \[[^\]]*\]", "", text)
     if warm:
@@ -126,17 +131,17 @@ def fit(points):
     b2 = max(0.0, my - c * mx)
     return b2, max(c, 1e-30)
 
-def scene(label, graph, size_px, unresample):
+def scene(label, graph, size_px, unresample, volume=None):
     print(f"\n== {label}: {graph} at {size_px}x{size_px}", flush=True)
     size_arg = f"{size_px}x{size_px}"
     g = os.path.join(out, "graphs")
     os.makedirs(g, exist_ok=True)
     tag = re.sub(r"\W", "_", label)
-    plain = derive(graph, f"{g}/{tag}.yaml", unresample=unresample)
-    plain_warm = derive(graph, f"{g}/{tag}_warm.yaml", warm=True, unresample=unresample)
-    cached = derive(graph, f"{g}/{tag}_cache.yaml", cache=True, unresample=unresample)
+    plain = derive(graph, f"{g}/{tag}.yaml", unresample=unresample, volume=volume)
+    plain_warm = derive(graph, f"{g}/{tag}_warm.yaml", warm=True, unresample=unresample, volume=volume)
+    cached = derive(graph, f"{g}/{tag}_cache.yaml", cache=True, unresample=unresample, volume=volume)
     cached_warm = derive(graph, f"{g}/{tag}_cache_warm.yaml", warm=True, cache=True,
-                         unresample=unresample)
+                         unresample=unresample, volume=volume)
     refdir = os.path.join(out, "reference", tag)
     exrs = lambda d: [os.path.join(d, x) for x in os.listdir(d) if x.endswith(".exr")]
     if not os.path.isdir(refdir) or not exrs(refdir) or "--rerender" in args:
@@ -188,19 +193,24 @@ def scene(label, graph, size_px, unresample):
             print(f"  {fam:24s} {count:>10s}  {t:10.1f} ms  RMSE {e:.4g}", flush=True)
     paper_t, paper_e = rows[0][3], rows[0][4]
     table = [f"\n{label} ({size_px}x{size_px}; reference: final.yaml's Scatter, {frames} frames; "
-             f"{seeds} seeds per point; GPU ms of Scatter + light cache build)\n",
-             "| variant | rays (primary/secondary) | GPU ms | RMSE | time / paper's | "
-             "time at the paper's error | RMSE in the paper's time |",
-             "| --- | --- | ---: | ---: | ---: | ---: | ---: |"]
+             f"{seeds} seeds per point; GPU ms of Scatter plus the light cache's build)\n",
+             "| variant | rays (primary/secondary) | GPU ms | time / paper's | RMSE |",
+             "| --- | --- | ---: | ---: | ---: |"]
     fams = {}
-    for r in rows:
-        fams.setdefault(r[1], []).append((r[3], r[4]))
     for label_, fam, count, t, e in rows:
-        b2, c = fit(fams[fam])
+        fams.setdefault(fam, []).append((t, e))
+        table.append(f"| {fam} | {count} | {t:.0f} | {t / paper_t:.3f} | {e:.4f} |")
+    table += ["", "From err² = bias² + c/time fitted to each variant's points (one point: "
+              "bias 0, the Monte Carlo law):", "",
+              "| variant | bias | time at the paper's error | speed-up | RMSE in the paper's time |",
+              "| --- | ---: | ---: | ---: | ---: |"]
+    for fam, pts in fams.items():
+        b2, c = fit(pts)
         at_err = c / (paper_e ** 2 - b2) if paper_e ** 2 > b2 else float("inf")
         at_time = math.sqrt(b2 + c / paper_t)
-        table.append(f"| {fam} | {count} | {t:.0f} | {e:.4f} | {t / paper_t:.3f} | "
-                     f"{'never (bias)' if math.isinf(at_err) else f'{at_err:.0f} ms'} | "
+        table.append(f"| {fam} | {math.sqrt(b2):.4f} | "
+                     f"{'never' if math.isinf(at_err) else f'{at_err:.0f} ms'} | "
+                     f"{'-' if math.isinf(at_err) else f'{paper_t / at_err:.1f}x'} | "
                      f"{at_time:.4f} |")
     ff_t, ff_e = rows[-1][3], rows[-1][4]
     verdict = ("meets" if ff_t <= paper_t / 10 and ff_e <= paper_e else "misses")
@@ -213,13 +223,14 @@ r, t = scene("MRI head", "graphs/final.yaml", size, False)
 all_rows += r
 tables.append(t)
 ct = "scripts/bench/ct_final.yaml"
-ct_data = os.path.normpath(os.path.join(root, "../shared/data/ct/cthead_256x256x113_uint16_be.raw.gz"))
+ct_rel = re.search(r"path: ([^,}\s]+)", open(ct).read()).group(1)
+ct_data = os.path.abspath(opt("--ct-data", os.path.join(os.path.dirname(ct), ct_rel)))
 if os.path.exists(ct_data):
-    r, t = scene("CT head", ct, ct_size, True)
+    r, t = scene("CT head", ct, ct_size, True, ct_data)
     all_rows += r
     tables.append(t)
 else:
-    tables.append(f"\n(CT head: {ct_data} not found, skipped)")
+    tables.append(f"\n(CT head: {ct_data} not found, skipped; --ct-data FILE)")
 
 with open(os.path.join(out, "results.csv"), "w", newline="") as f:
     w = csv.writer(f)
