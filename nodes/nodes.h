@@ -22,6 +22,7 @@ NodeDecl ambientOcclusionDecl();
 NodeDecl scatterDecl();
 NodeDecl fastScatterDecl();
 NodeDecl transmissionDecl();
+NodeDecl lightCacheDecl();
 NodeDecl compositeDecl();
 NodeDecl outputDecl();
 

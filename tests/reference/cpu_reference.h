@@ -44,6 +44,13 @@ glm::dvec3 diffuseEstimate(const glm::dvec3& n, int samples, const Gradient& env
 glm::dvec3 specularEstimate(const glm::dvec3& n, const glm::dvec3& v, int samples,
                             const Gradient& env, const Material& m, sampling::Pcg32& rng);
 
+// Scatter's estimators (shaders/scatter.comp): the lobe (LOBE: the paper's focused,
+// self-normalized one, or the normalized Phong lobe sampled exactly) and the way out (SAMPLER:
+// the eq. 6 fold; cosine-weighted; half cosine, half the environment, balance heuristic — the
+// gradient sky's environment sampler is uniform on the sphere). With WayOut::Mis the rays that
+// miss the second surface are combined by MIS with environment directions, as the shader does.
+enum class WayOut { Paper, Cosine, Mis };
+
 struct ScatterScene {
   const SphereVolume* volume;
   Gradient env;
@@ -52,6 +59,9 @@ struct ScatterScene {
   double step;   // world units
   int refine = 8;
   Material first, second;
+  bool phongLobe = false;
+  double lobeNorm = 1;  // the paper lobe's Z (nodes/paper_lobe.h), for WayOut::Mis
+  WayOut wayOut = WayOut::Paper;
 };
 glm::dvec3 scatterEstimate(const ScatterScene& s, const glm::dvec3& p1, const glm::dvec3& n1,
                            const glm::dvec3& v, int primary, int secondary, sampling::Pcg32& rng);
