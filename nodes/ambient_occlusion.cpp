@@ -11,7 +11,7 @@ namespace strata::nodes {
 namespace {
 
 class AmbientOcclusionNode : public NodeImpl {
-  std::shared_ptr<gl::Texture> frame_;
+  std::shared_ptr<gl::Texture> frame_, frameVariance_;
   Accumulator acc_;
   SampleCounter counter_;
 
@@ -42,14 +42,20 @@ class AmbientOcclusionNode : public NodeImpl {
       glProgramUniform3i(prog, glGetUniformLocation(prog, "uBrickDims"), b.x, b.y, b.z);
     }
     frame_ = ctx.gpu().image(w, h, std::move(frame_));
+    frameVariance_ = ctx.gpu().image(w, h, std::move(frameVariance_));
     bindStorage(0, *frame_);
+    bindStorage(1, *frameVariance_);
     counter_.reset();
     ctx.gpu().dispatch2D(prog, w, h);
     const int64_t rays = std::max<int64_t>(1, counter_.read(1));  // from hit pixels only
     ctx.reportSamples("volume_samples_per_ray", (int64_t(counter_.read(0)) + rays / 2) / rays);
     auto out = std::make_shared<ImageResource>();
     out->type = PortType::Scalar;
-    out->texture = acc_.add(ctx.gpu(), *frame_, ctx.accumulatedFrames() == 0, ctx.id());
+    const Estimate e =
+        acc_.add(ctx.gpu(), *frame_, frameVariance_.get(), ctx.history("ao"), hit, ctx.id());
+    out->texture = e.mean;
+    out->variance = e.variance;
+    out->hit = hit;
     ctx.setOutput("ao", out);
     ctx.reportSamples("frames", acc_.frames());
     ctx.reportSamples("rays", p.integer("rays") * acc_.frames());
@@ -80,7 +86,8 @@ NodeDecl ambientOcclusionDecl() {
                 "costs more than the samples saved (measured 2x slower on llvmpipe)"),
   };
   d.inputs = {inputPort("hit", {PortType::Hit}, "FirstHit's G-buffer")};
-  d.outputs = {{"ao", PortType::Scalar, "unoccluded fraction, 0..1"}};
+  // Occlusion at a surface point does not depend on where it is seen from.
+  d.outputs = {{"ao", PortType::Scalar, "unoccluded fraction, 0..1", ViewReuse::Reproject}};
   d.create = [] { return std::make_unique<AmbientOcclusionNode>(); };
   return d;
 }

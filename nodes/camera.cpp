@@ -54,6 +54,8 @@ NodeDecl cameraDecl() {
                 "sub-pixel sample position [x, y] in [0, 1); 0.5 is the pixel centre", 0, 0.999999),
   };
   d.outputs = {{"camera", PortType::Camera, "the view"}};
+  // The pose moves the view, not the scene (the size does change the scene: other pixels).
+  d.viewParams = {"azimuth", "elevation", "distance", "fov", "target", "jitter"};
   d.check = [](const NodeSpec& n, const ParamView& p, Diagnostics& diags) {
     if (p.list("jitter").size() != 2)
       diags.error(n.param("jitter")->loc, n.id, "'jitter' is [x, y]");

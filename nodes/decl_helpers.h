@@ -85,6 +85,14 @@ inline ParamDecl randomParam() {
                    "pixel and sample; r2: the R2 low-discrepancy sequence, rotated per pixel");
 }
 
+// The bound on what a view-dependent output keeps across a camera move (ViewReuse::Bounded).
+inline ParamDecl viewHistoryParam() {
+  return intParam("view_history", 4,
+                  "interactive use: frames of a view-dependent layer's estimate kept across a "
+                  "camera move (0 starts it over; more is smoother but lets highlights trail)",
+                  0, 1 << 20);
+}
+
 // A slider range narrower than the valid one (see ParamDecl::uiMin).
 inline ParamDecl sliderRange(ParamDecl p, double lo, double hi) {
   p.uiMin = lo;

@@ -37,6 +37,7 @@ class FirstHitNode : public NodeImpl {
     hit->normal = ctx.gpu().image(w, h, std::move(normal_));
     hit->depth = ctx.gpu().image(w, h, std::move(depth_));
     hit->mask = ctx.gpu().image(w, h, std::move(mask_));
+    hit->albedo = ctx.gpu().image(w, h, std::move(albedo_));
 
     const bool skip = p.flag("skip_empty");
     const gl::Defines defines{{"NUM_SURFACES", std::to_string(surf->count())},
@@ -55,10 +56,15 @@ class FirstHitNode : public NodeImpl {
     gl::setUniformArray(prog, "uIso", hit->isoNormalized);
     gl::setUniform(prog, "uStep", float(p.number("step")) * vol->minVoxelWorld());
     gl::setUniform(prog, "uRefine", int(p.integer("refine")));
+    std::vector<float> albedo;
+    for (int k = 0; k < surf->count(); ++k)
+      for (int c = 0; c < 3; ++c) albedo.push_back(surf->kd[k] * surf->color[k][c]);
+    gl::setUniformArray3(prog, "uAlbedo", albedo);
     bindStorage(0, *hit->position);
     bindStorage(1, *hit->normal);
     bindStorage(2, *hit->depth);
     bindStorage(3, *hit->mask);
+    bindStorage(4, *hit->albedo);
     counter_.reset();
     ctx.gpu().dispatch2D(prog, w, h);
     // What empty-space skipping saves, per ray: reported with the sample counts.
@@ -75,15 +81,17 @@ class FirstHitNode : public NodeImpl {
     ctx.setOutput("normal", image(hit->normal, PortType::Normal));
     ctx.setOutput("depth", image(hit->depth, PortType::Depth));
     ctx.setOutput("mask", image(hit->mask, PortType::Scalar));
+    ctx.setOutput("albedo", image(hit->albedo, PortType::Color));
     position_ = hit->position;
     normal_ = hit->normal;
     depth_ = hit->depth;
     mask_ = hit->mask;
+    albedo_ = hit->albedo;
     ctx.setOutput("hit", hit);
   }
 
  private:
-  std::shared_ptr<gl::Texture> position_, normal_, depth_, mask_;
+  std::shared_ptr<gl::Texture> position_, normal_, depth_, mask_, albedo_;
   SampleCounter counter_;
 };
 
@@ -113,6 +121,9 @@ NodeDecl firstHitDecl() {
       {"normal", PortType::Normal, "unit normal facing the camera"},
       {"depth", PortType::Depth, "camera-space Z (1e10 where nothing was hit)"},
       {"mask", PortType::Scalar, "1 on hits, 0 elsewhere"},
+      {"albedo", PortType::Color,
+       "diffuse albedo k_d · colour of the surface hit (what a Denoise divides out and "
+       "multiplies back); 0 elsewhere"},
   };
   d.create = [] { return std::make_unique<FirstHitNode>(); };
   return d;

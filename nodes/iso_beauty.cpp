@@ -52,24 +52,32 @@ class IsoBeautyNode : public NodeImpl {
 
     frameDiffuse_ = ctx.gpu().image(w, h, std::move(frameDiffuse_));
     frameSpecular_ = ctx.gpu().image(w, h, std::move(frameSpecular_));
+    varDiffuse_ = ctx.gpu().image(w, h, std::move(varDiffuse_));
+    varSpecular_ = ctx.gpu().image(w, h, std::move(varSpecular_));
     bindStorage(0, *frameDiffuse_);
     bindStorage(1, *frameSpecular_);
+    bindStorage(2, *varDiffuse_);
+    bindStorage(3, *varSpecular_);
     ctx.gpu().dispatch2D(prog, w, h);
 
-    const bool reset = ctx.accumulatedFrames() == 0;
-    auto diffuse = std::make_shared<ImageResource>();
-    auto specular = std::make_shared<ImageResource>();
-    diffuse->texture = accDiffuse_.add(ctx.gpu(), *frameDiffuse_, reset, ctx.id());
-    specular->texture = accSpecular_.add(ctx.gpu(), *frameSpecular_, reset, ctx.id());
-    ctx.setOutput("diffuse", diffuse);
-    ctx.setOutput("specular", specular);
+    auto layer = [&](Accumulator& acc, const gl::Texture& frame, const gl::Texture& var,
+                     const char* port) {
+      const Estimate e = acc.add(ctx.gpu(), frame, &var, ctx.history(port), hit, ctx.id());
+      auto img = std::make_shared<ImageResource>();
+      img->texture = e.mean;
+      img->variance = e.variance;
+      img->hit = hit;
+      ctx.setOutput(port, img);
+    };
+    layer(accDiffuse_, *frameDiffuse_, *varDiffuse_, "diffuse");
+    layer(accSpecular_, *frameSpecular_, *varSpecular_, "specular");
     ctx.reportSamples("frames", accDiffuse_.frames());
     ctx.reportSamples("diffuse_samples", nd * accDiffuse_.frames());
     ctx.reportSamples("specular_samples", ns * accDiffuse_.frames());
   }
 
  private:
-  std::shared_ptr<gl::Texture> frameDiffuse_, frameSpecular_;
+  std::shared_ptr<gl::Texture> frameDiffuse_, frameSpecular_, varDiffuse_, varSpecular_;
   Accumulator accDiffuse_, accSpecular_;
 };
 
@@ -93,15 +101,19 @@ NodeDecl isoBeautyDecl() {
                 "directions with their densities (unbiased, no threshold); mis: those combined "
                 "with sampling the environment by its luminance (balance heuristic)"),
       randomParam(),
+      viewHistoryParam(),
   };
   d.inputs = {
       inputPort("hit", {PortType::Hit}, "FirstHit's G-buffer"),
       inputPort("environment", {PortType::Environment}, "the light"),
   };
+  // Diffuse light at a surface point does not depend on where it is seen from; the specular
+  // lobe follows the view.
   d.outputs = {
-      {"diffuse", PortType::Color, "diffuse layer"},
-      {"specular", PortType::Color, "specular layer"},
+      {"diffuse", PortType::Color, "diffuse layer", ViewReuse::Reproject},
+      {"specular", PortType::Color, "specular layer", ViewReuse::Bounded},
   };
+  d.historyParam = "view_history";
   d.create = [] { return std::make_unique<IsoBeautyNode>(); };
   return d;
 }

@@ -9,6 +9,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 1) uniform sampler2D uPosition;
 layout(binding = 2) uniform sampler2D uNormal;
 layout(rgba32f, binding = 0) uniform writeonly image2D uOut;
+// The variance of the fraction as an estimate, from the rays' own outcomes: p(1 − p)/(N − 1)
+// (the sample variance of N Bernoulli outcomes over N); unknown (−1) for a single ray.
+layout(rgba32f, binding = 1) uniform writeonly image2D uOutVariance;
 
 uniform ivec2 uImageSize;
 uniform float uIso[NUM_SURFACES];
@@ -31,6 +34,7 @@ void main() {
   vec4 P = texelFetch(uPosition, px, 0);
   if (P.w < 0.0) {
     imageStore(uOut, px, vec4(0.0));
+    imageStore(uOutVariance, px, vec4(0.0));
     return;
   }
   vec3 n = texelFetch(uNormal, px, 0).xyz;
@@ -67,4 +71,6 @@ void main() {
   atomicAdd(uRaysCast, uint(uRays));
   float ao = float(open) / float(uRays);
   imageStore(uOut, px, vec4(vec3(ao), 1.0));
+  float variance = uRays > 1 ? ao * (1.0 - ao) / float(uRays - 1) : -1.0;
+  imageStore(uOutVariance, px, vec4(vec3(variance), 1.0));
 }

@@ -9,10 +9,12 @@ layout(rgba32f, binding = 0) uniform writeonly image2D uPosition;  // xyz, w = s
 layout(rgba32f, binding = 1) uniform writeonly image2D uNormal;
 layout(rgba32f, binding = 2) uniform writeonly image2D uDepth;
 layout(rgba32f, binding = 3) uniform writeonly image2D uMask;
+layout(rgba32f, binding = 4) uniform writeonly image2D uAlbedoOut;
 
 uniform float uIso[NUM_SURFACES];
 uniform float uStep;  // world units
 uniform int uRefine;
+uniform vec3 uAlbedo[NUM_SURFACES];  // k_d · colour
 
 #if SKIP_EMPTY
 #include "common/empty_space.glsl"
@@ -80,6 +82,7 @@ void main() {
     imageStore(uNormal, px, vec4(0.0));
     imageStore(uDepth, px, vec4(vec3(kMissDepth), 0.0));
     imageStore(uMask, px, vec4(0.0));
+    imageStore(uAlbedoOut, px, vec4(0.0));
     return;
   }
   vec3 p = ray.o + ray.d * tHit;
@@ -93,4 +96,5 @@ void main() {
   imageStore(uNormal, px, vec4(n, 1.0));
   imageStore(uDepth, px, vec4(vec3(z), 1.0));
   imageStore(uMask, px, vec4(1.0));
+  imageStore(uAlbedoOut, px, vec4(uAlbedo[surface], 1.0));
 }

@@ -21,10 +21,14 @@ uint64_t fnv1a(const std::string& s) {
   return h;
 }
 
+// Appends `name=value;` for each parameter; those in `skip` (view parameters, for the scene
+// key) are left out.
 void appendParams(std::string& k, const std::vector<ParamDecl>& decls,
-                  const std::vector<ParamSpec>& values, const std::string& dir, bool readsFiles) {
+                  const std::vector<ParamSpec>& values, const std::string& dir, bool readsFiles,
+                  const std::vector<std::string>& skip = {}) {
   const ParamView view(decls, values);
   for (const auto& d : decls) {
+    if (std::find(skip.begin(), skip.end(), d.name) != skip.end()) continue;
     k += d.name + "=" + formatValue(view.get(d.name)) + ";";
     // A file edited on disk must not be served from the cache.
     if (readsFiles && d.type == ParamType::Path && view.isSet(d.name)) {
@@ -39,6 +43,11 @@ void appendParams(std::string& k, const std::vector<ParamDecl>& decls,
       }
     }
   }
+}
+
+bool reusesAcrossViews(const NodeDecl& d) {
+  return std::any_of(d.outputs.begin(), d.outputs.end(),
+                     [](const OutputDecl& o) { return o.reuse != ViewReuse::Reset; });
 }
 
 }  // namespace
@@ -59,27 +68,39 @@ void Executor::setGraph(Graph g, const CompileOptions& options) {
   }
 }
 
-uint64_t Executor::nodeKey(const CompiledNode& cn, const RunSettings& s) const {
+Executor::Keys Executor::nodeKey(const CompiledNode& cn, const RunSettings& s) const {
   const NodeSpec& spec = graph_.nodes[cn.node];
   std::string k = spec.type + "|";
-  appendParams(k, cn.decl->params, spec.params, s.graphDir,
-               cn.decl->category == NodeCategory::Resource);
+  std::string sk = k;
+  const bool files = cn.decl->category == NodeCategory::Resource;
+  appendParams(k, cn.decl->params, spec.params, s.graphDir, files);
+  appendParams(sk, cn.decl->params, spec.params, s.graphDir, files, cn.decl->viewParams);
   for (size_t i = 0; i < cn.inputs.size(); ++i) {
     const InputDecl& in = cn.decl->inputs[i];
     k += "|" + in.name + ":";
+    sk += "|" + in.name + ":";
     for (const auto& l : cn.inputs[i]) {
       const std::string& src = graph_.nodes[l.source].id;
       const auto st = states_.find(src);
+      const bool known = st != states_.end() && st->second.valid;
+      std::string attrs;
+      appendParams(attrs, in.linkParams, l.connection->attrs, s.graphDir, false);
       k += src + "." + std::to_string(l.sourceOutput) + "@" +
-           std::to_string(st == states_.end() ? -1 : st->second.version) + "{";
-      appendParams(k, in.linkParams, l.connection->attrs, s.graphDir, false);
-      k += "}";
+           std::to_string(st == states_.end() ? -1 : st->second.version) + "{" + attrs + "}";
+      sk += src + "." + std::to_string(l.sourceOutput) + "@" +
+            (known ? std::to_string(st->second.sceneKey) : "?") + "{" + attrs + "}";
     }
   }
-  if (cn.decl->stochastic) k += "|seed=" + std::to_string(s.seed);
-  if (cn.decl->category == NodeCategory::Output)
-    k += "|out=" + s.outputDir + ",dir=" + s.graphDir + ",name=" + s.graphName;
-  return fnv1a(k);
+  if (cn.decl->stochastic) {
+    k += "|seed=" + std::to_string(s.seed);
+    sk += "|seed=" + std::to_string(s.seed);
+  }
+  if (cn.decl->category == NodeCategory::Output) {
+    const std::string out = "|out=" + s.outputDir + ",dir=" + s.graphDir + ",name=" + s.graphName;
+    k += out;
+    sk += out;
+  }
+  return {fnv1a(k), fnv1a(sk)};
 }
 
 RunReport Executor::run(const RunSettings& settings) {
@@ -90,6 +111,7 @@ RunReport Executor::run(const RunSettings& settings) {
   };
   std::vector<Pending> timers;
   std::map<std::string, int64_t> samples;
+  std::map<std::string, std::string> attributes;
   for (const auto& cn : compiled_.order) {
     const NodeSpec& spec = graph_.nodes[cn.node];
     NodeState& st = states_[spec.id];
@@ -108,7 +130,8 @@ RunReport Executor::run(const RunSettings& settings) {
       report.skipped.push_back(spec.id);
       continue;
     }
-    const uint64_t key = nodeKey(cn, settings);
+    const Keys keys = nodeKey(cn, settings);
+    const uint64_t key = keys.key;
     if (settings.continueOnError && st.failedKey == key && !st.failure.empty()) {
       report.failed[spec.id] = st.failure;
       continue;
@@ -117,6 +140,9 @@ RunReport Executor::run(const RunSettings& settings) {
     const bool stochastic = cn.decl->stochastic;
     if (!(sameKey && (!stochastic || st.lastFrame == settings.frame))) {
       const bool accumulate = stochastic && sameKey;
+      // Only the view moved upstream: a pass whose outputs may carry their history keeps it.
+      const bool moved = stochastic && !sameKey && settings.reuseAcrossViews && st.valid &&
+                         st.sceneKey == keys.scene && reusesAcrossViews(*cn.decl);
       std::map<std::string, std::vector<LinkInput>> inputs;
       for (size_t i = 0; i < cn.inputs.size(); ++i) {
         const InputDecl& in = cn.decl->inputs[i];
@@ -133,7 +159,9 @@ RunReport Executor::run(const RunSettings& settings) {
       }
       if (!st.impl) st.impl = cn.decl->create();
       ExecContext ctx(spec, *cn.decl, gpu_, settings, std::move(inputs), samples);
-      ctx.setAccumulatedFrames(accumulate ? st.frames : 0);
+      ctx.setAccumulatedFrames(accumulate || moved ? st.frames : 0);
+      ctx.setViewMoved(moved);
+      ctx.setUpstreamAttributes(&attributes);
       auto timer = std::make_unique<gl::TimerQuery>();
       const auto t0 = std::chrono::steady_clock::now();
       // Release the previous result first: nothing downstream keeps it, and a node that kept
@@ -160,10 +188,12 @@ RunReport Executor::run(const RunSettings& settings) {
       st.failure.clear();
       st.outputs = ctx.outputs();
       st.samples = ctx.samples();
+      st.attributes = ctx.attributes();
       st.key = key;
+      st.sceneKey = keys.scene;
       st.valid = true;
       st.lastFrame = settings.frame;
-      st.frames = accumulate ? st.frames + 1 : 1;
+      st.frames = accumulate || moved ? st.frames + 1 : 1;
       ++st.version;
       ++st.executions;
       ++report.executed;
@@ -171,10 +201,12 @@ RunReport Executor::run(const RunSettings& settings) {
       timers.push_back({report.nodes.size(), std::move(timer)});
     }
     for (const auto& [k, v] : st.samples) samples[k] = v;
+    for (const auto& [k, v] : st.attributes) attributes[k] = v;
     report.nodes.push_back(timing);
   }
   for (auto& p : timers) report.nodes[p.index].gpuMs = p.timer->milliseconds();
   report.samples = samples;
+  report.attributes = attributes;
   return report;
 }
 

@@ -27,6 +27,7 @@ struct RunReport {
   int executed = 0;
   std::vector<std::string> files;
   std::map<std::string, int64_t> samples;
+  std::map<std::string, std::string> attributes;  // ExecContext::reportAttribute, by node.what
   // With RunSettings::continueOnError: nodes that threw (id → message), and nodes not run
   // because something upstream failed.
   std::map<std::string, std::string> failed;
@@ -54,12 +55,13 @@ class Executor {
   struct NodeState {
     std::string type;
     std::unique_ptr<NodeImpl> impl;
-    uint64_t key = 0;
+    uint64_t key = 0, sceneKey = 0;
     bool valid = false;
     int64_t version = 0;
     int executions = 0;
     std::map<std::string, std::shared_ptr<const Resource>> outputs;
     std::map<std::string, int64_t> samples;
+    std::map<std::string, std::string> attributes;
     int lastFrame = 0;
     int64_t frames = 0;  // in the running estimate (stochastic nodes)
     // A node that failed is not retried until its key changes (continueOnError runs).
@@ -67,7 +69,13 @@ class Executor {
     std::string failure;
   };
 
-  uint64_t nodeKey(const CompiledNode& cn, const RunSettings& s) const;
+  // The cache key, and the scene key: the same with every declared view parameter left out
+  // and inputs named by their own scene keys, so two results with equal scene keys differ at
+  // most in the view they were rendered from.
+  struct Keys {
+    uint64_t key = 0, scene = 0;
+  };
+  Keys nodeKey(const CompiledNode& cn, const RunSettings& s) const;
 
   GpuServices& gpu_;
   const Registry& reg_;

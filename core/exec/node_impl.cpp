@@ -15,6 +15,25 @@ void ExecContext::setOutput(const std::string& name, std::shared_ptr<const Resou
   outputs_[name] = std::move(value);
 }
 
+History ExecContext::history(const std::string& output) const {
+  History h;
+  if (accumulated_ == 0) return h;
+  h.kind = History::Kind::Continue;
+  if (!viewMoved_) return h;
+  const OutputDecl* o = decl_.output(output);
+  const ViewReuse reuse = o ? o->reuse : ViewReuse::Reset;
+  if (reuse == ViewReuse::Reset) {
+    h.kind = History::Kind::Reset;
+  } else {
+    h.kind = History::Kind::Reproject;
+    if (reuse == ViewReuse::Bounded) {
+      h.bound = decl_.historyParam.empty() ? 0 : int(params_.integer(decl_.historyParam));
+      if (h.bound <= 0) h.kind = History::Kind::Reset;
+    }
+  }
+  return h;
+}
+
 std::string ExecContext::resolveInputPath(const std::string& p) const {
   const std::filesystem::path path(p);
   if (path.is_absolute()) return p;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "exec/accumulator.h"
 #include "exec/gpu_services.h"
 #include "exec/resources.h"
 #include "graph/graph.h"
@@ -27,6 +28,10 @@ struct RunSettings {
   // The editor keeps drawing what it can: a node that fails is reported, not thrown, and only
   // the nodes downstream of it wait.
   bool continueOnError = false;
+  // Interactive use (the editor, a progressive orbit): when only the camera moved, stochastic
+  // passes carry their estimates to the new view as their outputs declare (ViewReuse). Off for
+  // batch renders, so an item's result never depends on what was rendered before it.
+  bool reuseAcrossViews = false;
 };
 
 struct LinkInput {
@@ -57,6 +62,13 @@ class ExecContext {
   // index of the frame being rendered, so a result depends only on (seed, frame count).
   int64_t accumulatedFrames() const { return accumulated_; }
   void setAccumulatedFrames(int64_t n) { accumulated_ = n; }
+  // True when the estimate so far was made from another view of the same scene: only
+  // parameters that a node declares as view parameters changed upstream (NodeDecl::viewParams).
+  bool viewMoved() const { return viewMoved_; }
+  void setViewMoved(bool moved) { viewMoved_ = moved; }
+  // How the next frame of `output` joins its running estimate, from the run state and the
+  // output's declared ViewReuse: what a pass hands its Accumulator.
+  History history(const std::string& output) const;
 
   // A single input, or null when an optional input is not connected. Throws on a type mix-up.
   template <typename T>
@@ -82,6 +94,19 @@ class ExecContext {
   void reportSamples(const std::string& what, int64_t n) { samples_[spec_.id + "." + what] = n; }
   const std::map<std::string, int64_t>& samples() const { return samples_; }
   const std::map<std::string, int64_t>& upstreamSamples() const { return upstreamSamples_; }
+  // Settings worth keeping with the image (a filter's parameters): Output writes them into
+  // the EXR header as strata:<node>.<what>.
+  void reportAttribute(const std::string& what, const std::string& value) {
+    attributes_[spec_.id + "." + what] = value;
+  }
+  const std::map<std::string, std::string>& attributes() const { return attributes_; }
+  const std::map<std::string, std::string>& upstreamAttributes() const {
+    static const std::map<std::string, std::string> none;
+    return upstreamAttributes_ ? *upstreamAttributes_ : none;
+  }
+  void setUpstreamAttributes(const std::map<std::string, std::string>* a) {
+    upstreamAttributes_ = a;
+  }
   void reportFile(const std::string& path) { files_.push_back(path); }
   const std::vector<std::string>& files() const { return files_; }
 
@@ -101,7 +126,10 @@ class ExecContext {
   std::map<std::string, int64_t> samples_;
   const std::map<std::string, int64_t>& upstreamSamples_;
   std::vector<std::string> files_;
+  std::map<std::string, std::string> attributes_;
+  const std::map<std::string, std::string>* upstreamAttributes_ = nullptr;
   int64_t accumulated_ = 0;
+  bool viewMoved_ = false;
 };
 
 class NodeImpl {

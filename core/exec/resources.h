@@ -83,6 +83,7 @@ struct HitResource : Resource {
   std::shared_ptr<gl::Texture> normal;    // xyz unit normal facing the viewer, w = 1 on hits
   std::shared_ptr<gl::Texture> depth;     // r: camera-space Z (1e10 where nothing was hit)
   std::shared_ptr<gl::Texture> mask;      // rgb = a = 1 on hits, 0 elsewhere
+  std::shared_ptr<gl::Texture> albedo;    // rgb = k_d · colour of the surface hit, a = mask
   std::shared_ptr<const VolumeResource> volume;
   std::shared_ptr<const SurfacesResource> surfaces;
   std::shared_ptr<const CameraResource> camera;
@@ -92,6 +93,14 @@ struct HitResource : Resource {
 struct ImageResource : Resource {
   std::shared_ptr<gl::Texture> texture;  // RGBA32F
   PortType type = PortType::Color;
+  // Optional, for estimates: per pixel, rgb = the variance of `texture`'s rgb as an estimate of
+  // its expectation (the variance of the mean, not of one sample), negative where unknown;
+  // a = the frames of history behind that pixel. A Denoise reads it to steer its filter; where
+  // it is absent or unknown it estimates the variance from the neighbourhood instead.
+  std::shared_ptr<gl::Texture> variance;
+  // The G-buffer the image was computed on (passes that read a hit set it): a Denoise checks
+  // that its hit bundle is this one. Weak, so it never keeps FirstHit from reusing textures.
+  std::weak_ptr<const HitResource> hit;
   int width() const { return texture ? texture->width() : 0; }
   int height() const { return texture ? texture->height() : 0; }
 };

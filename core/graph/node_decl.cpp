@@ -32,6 +32,18 @@ const char* toString(PortType t) {
   return "?";
 }
 
+const char* toString(ViewReuse r) {
+  switch (r) {
+    case ViewReuse::Reset:
+      return "reset";
+    case ViewReuse::Reproject:
+      return "reproject";
+    case ViewReuse::Bounded:
+      return "bounded";
+  }
+  return "?";
+}
+
 bool isImageType(PortType t) {
   switch (t) {
     case PortType::Color:

@@ -60,10 +60,23 @@ struct InputDecl {
   bool accepts_(PortType t) const;
 };
 
+// What a stochastic pass's running estimate of one output does when only the camera moves
+// (the scene, the pass's parameters and the image size unchanged). Declared per output because
+// one pass can write both kinds (IsoBeauty: diffuse does not depend on the view, specular does).
+enum class ViewReuse {
+  Reset,      // start the estimate over (the default: nothing is assumed about the output)
+  Reproject,  // a function of the surface point alone (diffuse, AO): the history is carried to
+              // the new view through the hit positions, with disocclusion tests
+  Bounded,    // changes with the view direction (specular): carried like Reproject, but with at
+              // most NodeDecl::historyParam frames of it kept across each move (0: a reset)
+};
+const char* toString(ViewReuse r);
+
 struct OutputDecl {
   std::string name;
   PortType type;
   std::string doc;
+  ViewReuse reuse = ViewReuse::Reset;
 };
 
 enum class NodeCategory { Resource, Pass, Output };
@@ -87,6 +100,13 @@ struct NodeDecl {
   // The integer parameters that set how many random samples it takes per pixel and frame:
   // what `strata bench --tradeoff` sweeps.
   std::vector<std::string> sampleParams;
+  // What the result depends on, read by the executor (which never looks at the type):
+  // `viewParams` are the parameters that only move the view (a camera's pose, not its size);
+  // an edit of nothing but these upstream of a stochastic pass is a camera move, and the pass's
+  // outputs then keep their history as each OutputDecl::reuse says. `historyParam` names the
+  // integer parameter that bounds what a ViewReuse::Bounded output keeps.
+  std::vector<std::string> viewParams;
+  std::string historyParam;
 
   const ParamDecl* param(const std::string& name) const;
   const InputDecl* input(const std::string& name) const;
