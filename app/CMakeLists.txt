@@ -3,7 +3,7 @@ if(NOT CLI11_FOUND)
   find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 endif()
 add_executable(strata main.cpp session.cpp cmd_render.cpp cmd_validate.cpp cmd_compare.cpp
-  cmd_bench.cpp cmd_nodes.cpp cmd_reference.cpp tradeoff.cpp)
+  cmd_bench.cpp cmd_nodes.cpp cmd_reference.cpp tradeoff.cpp denoise_target.cpp)
 target_link_libraries(strata PRIVATE strata_nodes)
 if(TARGET CLI11::CLI11)
   target_link_libraries(strata PRIVATE CLI11::CLI11)

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "commands.h"
+#include "denoise_target.h"
 #include "graph/compiler.h"
 #include "graph/param_view.h"
 #include "nodes.h"
@@ -134,6 +135,8 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
     int frames = 10;
     bool tradeoff = false;
     TradeoffOptions t;
+    std::string against;
+    DenoiseTargetOptions d;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = cli.add_subcommand("bench", "Per-node GPU time (timer queries), median of runs");
@@ -166,6 +169,17 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
   cmd->add_option("-o,--output", o->t.outDir,
                   "tradeoff: folder for the CSV, table and plot "
                   "(default out/tradeoff/GRAPH_NAME)");
+  cmd->add_option("--against", o->against,
+                  "denoise target: GRAPH (one frame) against this undenoised graph after "
+                  "--baseline-frames, side by side: composite RMSE and GPU time over --seeds, "
+                  "against the baseline after --reference-frames (or --reference)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--baseline-frames", o->d.baselineFrames,
+                  "denoise target: frames of the baseline (default 32)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--reference-frames", o->d.referenceFrames,
+                  "denoise target: frames of the reference render (default 256)")
+      ->check(CLI::Range(1, 1000000));
   cmd->callback([o, &exitCode] {
     auto g = loadForRun(o->graph, {o->sets, o->size});
     if (!g) {
@@ -180,6 +194,18 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
     if (o->tradeoff) {
       if (o->t.outDir.empty()) o->t.outDir = "out/tradeoff/" + g->name;
       exitCode = runTradeoff(*g, *session, o->t);
+      return;
+    }
+    if (!o->against.empty()) {
+      auto base = loadForRun(o->against, {{}, o->size});  // --set is for GRAPH alone
+      if (!base) {
+        exitCode = 1;
+        return;
+      }
+      o->d.reference = o->t.reference;
+      o->d.seeds = o->t.seeds;
+      o->d.outDir = o->t.outDir.empty() ? "out/denoise/" + g->name : o->t.outDir;
+      exitCode = runDenoiseTarget(*g, *base, *session, o->d);
       return;
     }
     if (o->orbit != 0) {

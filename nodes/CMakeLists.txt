@@ -2,6 +2,7 @@ add_library(strata_nodes STATIC
   builtin.cpp shader_bindings.cpp sample_counter.cpp
   volume.cpp transfer_function.cpp environment.cpp environment_sampling.cpp camera.cpp surfaces.cpp
   first_hit.cpp iso_beauty.cpp shade.cpp ambient_occlusion.cpp scatter_common.cpp scatter.cpp
-  fast_scatter.cpp transmission.cpp composite.cpp output.cpp)
+  fast_scatter.cpp transmission.cpp composite.cpp output.cpp
+  denoise.cpp)
 target_include_directories(strata_nodes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_nodes PUBLIC strata_core strata_io)

@@ -6,7 +6,7 @@ void registerBuiltinNodes(Registry& reg) {
   using namespace nodes;
   for (auto make : {volumeDecl, transferFunctionDecl, environmentDecl, cameraDecl, surfacesDecl,
                     firstHitDecl, isoBeautyDecl, shadeDecl, ambientOcclusionDecl, scatterDecl,
-                    fastScatterDecl, transmissionDecl, compositeDecl, outputDecl})
+                    fastScatterDecl, transmissionDecl, denoiseDecl, compositeDecl, outputDecl})
     reg.add(make());
 }
 

@@ -18,6 +18,7 @@ NodeDecl ambientOcclusionDecl();
 NodeDecl scatterDecl();
 NodeDecl fastScatterDecl();
 NodeDecl transmissionDecl();
+NodeDecl denoiseDecl();
 NodeDecl compositeDecl();
 NodeDecl outputDecl();
 

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <set>
 
+#include "base/atomic_file.h"
 #include "decl_helpers.h"
 #include "exec/node_impl.h"
-#include "base/atomic_file.h"
 #include "graph/diagnostics.h"
 #include "io/image_io.h"
 #include "nodes.h"
@@ -139,6 +139,18 @@ class OutputNode : public NodeImpl {
         exr.floatChannel.push_back(wantFloat);
       }
       layers.push_back({img->texture->readRgba(), suffixes.size(), name, l.type});
+      // Beside the layer, its variance as an estimate (float: variances span many decades).
+      if (l.attrs.flag("variance")) {
+        if (!img->variance)
+          ctx.fail("layer '" + l.sourceNode + "." + l.sourcePort +
+                   "' carries no variance (only stochastic passes and Denoise do): remove "
+                   "'variance: true'");
+        for (const char* s : {"R", "G", "B"}) {
+          exr.channels.push_back(name + "_var." + s);
+          exr.floatChannel.push_back(true);
+        }
+        layers.push_back({img->variance->readRgba(), 3, name + "_var", PortType::Color});
+      }
     }
     const size_t nc = exr.channels.size();
     exr.pixels.resize(size_t(w) * h * nc);
@@ -154,6 +166,8 @@ class OutputNode : public NodeImpl {
     for (const auto& [k, v] : ctx.upstreamSamples())
       samples += (samples.empty() ? "" : " ") + k + "=" + std::to_string(v);
     exr.attributes["strata:samples"] = samples;
+    // What made the layers beyond sampling: a Denoise's filter settings, per node.
+    for (const auto& [k, v] : ctx.upstreamAttributes()) exr.attributes["strata:" + k] = v;
 
     // Check both destinations before writing either, so a bad one leaves no file at all.
     std::vector<std::string> targets;
@@ -227,7 +241,10 @@ NodeDecl outputDecl() {
                  {PortType::Color, PortType::Scalar, PortType::Depth, PortType::Normal,
                   PortType::Position},
                  "extra EXR layers",
-                 {stringParam("name", Value{}, "EXR layer name (default: the port's)")}),
+                 {stringParam("name", Value{}, "EXR layer name (default: the port's)"),
+                  boolParam("variance", false,
+                            "also write the layer's variance as an estimate, as <name>_var "
+                            "(stochastic passes and Denoise carry one)")}),
   };
   d.check = check;
   d.create = [] { return std::make_unique<OutputNode>(); };

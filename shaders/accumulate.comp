@@ -41,7 +41,7 @@ void main() {
   vec3 variance = vec3(-1.0);
   if (within.a > 0.0)
     variance = within.rgb / (within.a * n1);
-  else if (n1 >= 2.0)
+  else if (n1 >= 4.0)  // fewer frames say too little about their spread (SVGF's rule, too)
     variance = m2 / (n1 * (n1 - 1.0));
   imageStore(uSum, px, t);
   imageStore(uCompensation, px, lost);

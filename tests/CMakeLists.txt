@@ -18,7 +18,7 @@ gtest_discover_tests(test_graph DISCOVERY_MODE PRE_TEST)
 # GL tests on whatever EGL gives (llvmpipe here).
 add_executable(test_gl executor_cache_test.cpp first_hit_test.cpp furnace_test.cpp
   composite_test.cpp output_test.cpp shader_library_test.cpp layer_stack_test.cpp
-  stability_test.cpp)
+  stability_test.cpp denoise_test.cpp reuse_test.cpp)
 target_link_libraries(test_gl PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST)
 

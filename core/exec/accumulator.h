@@ -34,14 +34,14 @@ class Accumulator {
   // safe to publish. `frameVariance` (optional) is the pass's own measure of how uncertain this
   // frame's value is: per pixel, rgb = the variance among the frame's samples divided by their
   // count (negative: unknown). Without it the variance comes from the spread between frames,
-  // and is unknown (−1) until there are two. `hit` is the G-buffer the frame was computed on:
+  // and is unknown (−1) until there are four. `hit` is the G-buffer the frame was computed on:
   // kept for the next Reproject, which needs the previous view's positions and camera.
   //
   // Per pixel the state is: the Kahan sum of frame values and its compensation, the frame
   // count n (fractional after a reprojection blends neighbours), Welford's M2 of the frame
   // values, and the sum of the frames' own variances. The variance of the mean is
   //   (mean of the frames' own variances) / n   where the pass measured them, else
-  //   M2 / (n (n − 1))                          from the frames' spread, for n ≥ 2.
+  //   M2 / (n (n − 1))                          from the frames' spread, for n ≥ 4.
   Estimate add(GpuServices& gpu, const gl::Texture& frame, const gl::Texture* frameVariance,
                const History& history, std::shared_ptr<const HitResource> hit,
                const std::string& requester);
