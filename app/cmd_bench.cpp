@@ -162,6 +162,10 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
                 "tradeoff: a curve per estimator x random source of each pass, all against an "
                 "unbiased reference (importance sampling, independent random numbers)");
   cmd->add_option("--only", o->t.only, "tradeoff: sweep only this pass (node id)");
+  cmd->add_flag("--denoised", o->t.denoised,
+                "tradeoff: beside each layer, the same layer through a Denoise (default "
+                "settings), measured against the converged layer: bias is what the filter takes "
+                "away, std. dev. the noise it leaves");
   cmd->add_option("--max-count", o->t.maxCount, "tradeoff: largest sample count (default 64)")
       ->check(CLI::Range(1, 1 << 16));
   cmd->add_option("--seeds", o->t.seeds, "tradeoff: estimates per count (default 4)")

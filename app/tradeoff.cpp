@@ -9,8 +9,8 @@
 
 #include <unistd.h>
 
-#include "exec/executor.h"
 #include "base/atomic_file.h"
+#include "exec/executor.h"
 #include "graph/compiler.h"
 #include "io/image_io.h"
 #include "nodes.h"
@@ -27,10 +27,29 @@ struct Subject {
   bool composite = false;
   std::vector<std::pair<std::string, std::string>> sets;  // param → value on `node` (samplers)
   std::string variant;                                    // "importance/r2", for the name
+  std::string denoiseHit;  // --denoised: measure node.port through a Denoise guided by this
 };
+
+// --denoised: what a subject measures is a Denoise (default settings) of the layer, added to
+// the graph under this id; the reference stays the layer itself, so the error splits into
+// what the filter takes away (bias) and the noise it leaves (standard deviation).
+const char* const kDenoised = "__denoised";
 
 void applySets(Graph& g, const Subject& s) {
   for (const auto& [param, value] : s.sets) g.find(s.node)->setParam(param, value);
+  if (s.denoiseHit.empty()) return;
+  NodeSpec d;
+  d.id = kDenoised;
+  d.type = "Denoise";
+  d.inputRef("layer").links.push_back({*LinkRef::parse(s.node + "." + s.port), {}});
+  d.inputRef("hit").links.push_back({*LinkRef::parse(s.denoiseHit), {}});
+  g.nodes.push_back(d);
+}
+
+// The node and port whose image a subject measures.
+std::pair<std::string, std::string> measured(const Subject& s) {
+  return s.denoiseHit.empty() ? std::pair{s.node, s.port}
+                              : std::pair<std::string, std::string>{kDenoised, "image"};
 }
 
 struct Row {
@@ -50,8 +69,9 @@ void setCounts(Graph& g, const Registry& reg, const std::vector<std::string>& pa
 // and the GPU time of the passes it swept plus the composite, summed over frames.
 std::vector<float> render(Executor& ex, const Graph& g, const Subject& s, uint32_t seed, int frames,
                           double& gpuMs) {
+  const auto [node, port] = measured(s);
   CompileOptions opts;
-  opts.roots = {s.node};
+  opts.roots = {node};
   opts.requireOutput = false;
   ex.setGraph(g, opts);
   gpuMs = 0;
@@ -64,11 +84,11 @@ std::vector<float> render(Executor& ex, const Graph& g, const Subject& s, uint32
     const RunReport r = ex.run(rs);
     for (const auto& t : r.nodes)
       if (t.executed &&
-          (std::find(s.passes.begin(), s.passes.end(), t.id) != s.passes.end() || t.id == s.node))
+          (std::find(s.passes.begin(), s.passes.end(), t.id) != s.passes.end() || t.id == node))
         gpuMs += t.gpuMs;
   }
-  auto img = std::dynamic_pointer_cast<const ImageResource>(ex.output(s.node, s.port));
-  if (!img) throw Error("'" + s.node + "." + s.port + "' gave no image");
+  auto img = std::dynamic_pointer_cast<const ImageResource>(ex.output(node, port));
+  if (!img) throw Error("'" + node + "." + port + "' gave no image");
   return img->texture->readRgba();
 }
 
@@ -135,7 +155,16 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
         for (const auto& v : variants) {
           std::string label;
           for (const auto& [k, c] : v) label += (label.empty() ? "" : "/") + c;
-          subjects.push_back({n.id, out.name, {n.id}, false, v, label});
+          subjects.push_back({n.id, out.name, {n.id}, false, v, label, ""});
+          // --denoised: the same layer through a Denoise guided by the pass's own hit bundle.
+          if (const InputSpec* hit = n.input("hit"); o.denoised && hit && !hit->links.empty())
+            subjects.push_back({n.id,
+                                out.name,
+                                {n.id},
+                                false,
+                                v,
+                                label + (label.empty() ? "" : ", ") + "denoised",
+                                hit->links.front().from.text()});
         }
       }
     }
@@ -154,7 +183,7 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
     return 1;
   }
   if (const NodeSpec* c = graph.find(shownComposite); c && c->type == "Composite" && o.only.empty())
-    subjects.push_back({c->id, "image", stochastic, true, {}, ""});
+    subjects.push_back({c->id, "image", stochastic, true, {}, "", ""});
 
   io::Image refFile;
   if (!o.reference.empty()) refFile = io::readImage(o.reference);
@@ -182,7 +211,8 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
       std::vector<float> ref;
       if (!o.reference.empty()) {
         // The warm-up just rendered the subject: its output gives the size.
-        auto tex = std::dynamic_pointer_cast<const ImageResource>(ex.output(s.node, s.port));
+        const auto [node, port] = measured(s);
+        auto tex = std::dynamic_pointer_cast<const ImageResource>(ex.output(node, port));
         ref = referenceFromFile(refFile, s, s.composite, tex->width(), tex->height());
       } else {
         Graph refGraph = g;
@@ -198,7 +228,9 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
         std::fprintf(stderr, "%s%-32s reference: %d samples x %d frames%s", tty ? "\r" : "",
                      name.c_str(), refCount, o.referenceFrames, tty ? " ..." : "\n");
         double ms = 0;
-        ref = render(ex, refGraph, s, 9973, o.referenceFrames, ms);
+        Subject layer = s;  // a denoised subject is measured against its layer, converged
+        layer.denoiseHit.clear();
+        ref = render(ex, refGraph, layer, 9973, o.referenceFrames, ms);
       }
       std::vector<char> hit(ref.size() / 4);
       size_t hits = 0;

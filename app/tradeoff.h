@@ -18,6 +18,7 @@ struct TradeoffOptions {
   int referenceFrames = 8;  // frames accumulated for it
   std::string only;         // one pass's node id: sweep only it
   bool samplers = false;    // every estimator × random source of passes that offer them
+  bool denoised = false;    // beside each layer's curve, the same layer through a Denoise
 };
 
 int runTradeoff(const Graph& g, GpuSession& session, const TradeoffOptions& o);
