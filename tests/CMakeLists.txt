@@ -10,7 +10,7 @@ add_dependencies(strata_test_support strata)
 
 # Structural tests: no GL anywhere.
 add_executable(test_graph graph_load_test.cpp graph_compile_test.cpp graph_save_test.cpp
-  graph_editor_test.cpp
+  graph_editor_test.cpp denoise_validation_test.cpp
   sampling_test.cpp compare_test.cpp)
 target_link_libraries(test_graph PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_graph DISCOVERY_MODE PRE_TEST)
@@ -66,7 +66,8 @@ if(STRATA_WITH_EDITOR)
   foreach(t DragsLinksFromPinToPinAndRefusesIncompatibleOnes GainSliderDragThenUndoAndRedo
       ViewportShowsTheRenderedVolume MovingAGainRerunsOnlyTheComposite QuittingWithUnsavedChangesAsks
       CrashLeavesRecoveryThatTheNextStartOffers ErrorsShowOnTheirNodesWhileTheRestRenders
-      BoxSelectDeleteMoveAndDropToAdd ScriptMistakesNameTheLine WithoutADisplayItSaysHowToGetOne)
+      BoxSelectDeleteMoveAndDropToAdd ScriptMistakesNameTheLine WithoutADisplayItSaysHowToGetOne
+      DenoisedToggleSmoothsTheViewportAndSavesNothing)
     add_test(NAME editor.${t}
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_editor>
         --gtest_filter=Editor.${t})

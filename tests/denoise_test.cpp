@@ -207,3 +207,50 @@ TEST(Denoise, PassesPublishTheVarianceOfTheirOwnSamples) {
     EXPECT_EQ(r.variance.at(40, 32)[3], 1.0f) << "one frame of history";
   }
 }
+
+TEST(Denoise, AtRunTimeALayerOfAnotherSizeOrFirstHitIsAClearError) {
+  // A Composite of two layers as the layer: the validation's walk up single links stops at
+  // its list, so the run checks what the images carry — their size, and the G-buffer they
+  // were rendered from.
+  auto run = [](const std::string& cam2, const std::string& denoise) {
+    test::TempDir dir;
+    Executor exec(test::gpu(), builtinRegistry());
+    exec.setGraph(test::graphFromText(
+        "strata: 1\nname: t\nnodes:\n"
+        "  vol: {type: Volume, procedural: sphere, dims: [16, 16, 16]}\n"
+        "  sky: {type: Environment, kind: uniform}\n"
+        "  cam: {type: Camera, width: 16, height: 16}\n"
+        "  cam2: {type: Camera, " +
+            cam2 +
+            "}\n"
+            "  surf: {type: Surfaces, iso: [0.5]}\n"
+            "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+            "  hit2: {type: FirstHit, volume: vol, camera: cam2, surfaces: surf}\n"
+            "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 1}\n"
+            "  both: {type: Composite, layers: [beauty.diffuse, beauty.specular]}\n" +
+            denoise + "  out: {type: Output, image: dn, path: o.exr}\n",
+        dir.path().string()));
+    RunSettings rs;
+    rs.outputDir = dir.path().string();
+    try {
+      exec.run(rs);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string size =
+      run("width: 32, height: 24", "  dn: {type: Denoise, layer: both, hit: hit2}\n");
+  EXPECT_NE(size.find("node 'dn': layer 'both.image' is 16x16 but the hit bundle is 32x24"),
+            std::string::npos)
+      << size;
+  // The same size, but a layer (a Denoise of the stack, which says which G-buffer guided it)
+  // from the other FirstHit.
+  const std::string other = run("width: 16, height: 16",
+                                "  first: {type: Denoise, layer: both, hit: hit}\n"
+                                "  dn: {type: Denoise, layer: first, hit: hit2}\n");
+  EXPECT_NE(other.find("node 'dn': layer 'first.image' was rendered from another FirstHit than "
+                       "the hit bundle"),
+            std::string::npos)
+      << other;
+}

@@ -213,6 +213,42 @@ TEST(Editor, ViewportShowsTheRenderedVolume) {
   EXPECT_TRUE(std::filesystem::exists(window));
 }
 
+// Mean absolute difference between horizontally adjacent pixels over the image's middle
+// third (the sphere): the grain a viewport shows.
+double grain(const io::Image& img) {
+  double d = 0;
+  int n = 0;
+  for (int y = img.height / 3; y < 2 * img.height / 3; ++y)
+    for (int x = img.width / 3; x < 2 * img.width / 3; x += 2) {
+      for (int c = 0; c < 3; ++c) d += std::abs(img.at(x + 2, y, c) - img.at(x, y, c));
+      ++n;
+    }
+  return d / (3.0 * n);
+}
+
+TEST(Editor, DenoisedToggleSmoothsTheViewportAndSavesNothing) {
+  // One frame (--max-frames 1) of 4 samples, viewed through the composite: the toggle puts a
+  // Denoise behind each stochastic layer the stack reads — only those and the Composite run —
+  // the grain falls, and the saved graph is the user's text, without any Denoise.
+  Session s;
+  std::string log;
+  const std::string noisy = s.dir.file("noisy.png"), smooth = s.dir.file("smooth.png");
+  ASSERT_EQ(s.edit(std::string(kSelectComp) + "settle\nscreenshot " + noisy +
+                       " viewport.image\nclick viewport.denoised\nsettle\n"
+                       "expect-ran __denoised_beauty_diffuse __denoised_beauty_specular comp\n"
+                       "screenshot " +
+                       smooth + " viewport.image\nkey ctrl+s\n",
+                   &log, "--max-frames 1"),
+            0)
+      << log;
+  const double before = grain(io::readImage(noisy)), after = grain(io::readImage(smooth));
+  EXPECT_LT(after, 0.5 * before) << "grain " << before << " -> " << after;
+  const Graph saved = loadSaved(s.graph);
+  EXPECT_EQ(saved.nodes.size(), 8u) << read(s.graph);
+  for (const auto& n : saved.nodes) EXPECT_NE(n.type, "Denoise") << read(s.graph);
+  EXPECT_EQ(saved.find("comp")->input("layers")->links[0].from.node, "beauty");
+}
+
 TEST(Editor, QuittingWithUnsavedChangesAsks) {
   const std::string edit = std::string(kSelectComp) +
                            "drag comp.layers.0.gain@0.2,0.5 comp.layers.0.gain@0.75,0.5\n"

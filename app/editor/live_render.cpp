@@ -53,8 +53,61 @@ std::string LiveRender::failedUpstream(const std::string& id,
 LiveRender::LiveRender(GpuServices& gpu, const Registry& reg, Log& log)
     : gpu_(gpu), reg_(reg), log_(log), executor_(gpu, reg) {}
 
+void LiveRender::insertDenoise(Graph& work, const std::string& viewNode, CompileOptions& opts) {
+  denoised_.clear();
+  // A stochastic pass's Color or Scalar output, and the hit bundle its pass reads: what a
+  // Denoise of it needs. Returns the port's real name, or "" when it is not such a layer.
+  auto layer = [&](const std::string& node, const std::string& port, LinkRef& hit) {
+    const NodeSpec* n = work.find(node);
+    const NodeDecl* d = n ? reg_.find(n->type) : nullptr;
+    if (!d || !d->stochastic) return std::string();
+    const OutputDecl* o =
+        port.empty() ? (d->outputs.empty() ? nullptr : &d->outputs.front()) : d->output(port);
+    const InputSpec* h = n->input("hit");
+    if (!o || (o->type != PortType::Color && o->type != PortType::Scalar) || !h || h->links.empty())
+      return std::string();
+    hit = h->links.front().from;
+    return o->name;
+  };
+  std::vector<NodeSpec> added;
+  auto denoiseOf = [&](const std::string& node, const std::string& port) -> std::string {
+    LinkRef hit;
+    const std::string name = layer(node, port, hit);
+    if (name.empty()) return "";
+    const auto key = std::make_pair(node, name);
+    if (const auto it = denoised_.find(key); it != denoised_.end()) return it->second;
+    NodeSpec dn;
+    dn.id = "__denoised_" + node + "_" + name;
+    dn.type = "Denoise";
+    dn.inputRef("layer").links.push_back({LinkRef{node, name, {}}, {}});
+    dn.inputRef("hit").links.push_back({hit, {}});
+    added.push_back(dn);
+    denoised_[key] = dn.id;
+    return dn.id;
+  };
+  // Composite stacks read the denoised layers; nodes are added after the walk.
+  for (auto& n : work.nodes) {
+    if (n.type != "Composite") continue;
+    for (auto& in : n.inputs)
+      if (in.name == "layers")
+        for (auto& c : in.links)
+          if (const std::string dn = denoiseOf(c.from.node, c.from.port); !dn.empty())
+            c.from = LinkRef{dn, "image", c.from.loc};
+  }
+  // The viewed node's own layers, whichever port the viewport shows.
+  if (const NodeSpec* v = work.find(viewNode))
+    if (const NodeDecl* d = reg_.find(v->type))
+      for (const auto& o : d->outputs)
+        if (const std::string dn = denoiseOf(viewNode, o.name); !dn.empty())
+          opts.roots.push_back(dn);
+  for (auto& n : added) work.nodes.push_back(std::move(n));
+}
+
 void LiveRender::setGraph(const Graph& g, int revision, const std::string& viewNode, int divisor) {
-  if (revision == revision_ && viewNode == view_ && divisor == divisor_) return;
+  if (revision == revision_ && viewNode == view_ && divisor == divisor_ &&
+      denoise == denoiseCompiled_)
+    return;
+  denoiseCompiled_ = denoise;
   rendered_ = false;
   const auto before = status_;
   revision_ = revision;
@@ -76,6 +129,11 @@ void LiveRender::setGraph(const Graph& g, int revision, const std::string& viewN
   CompileOptions opts;
   opts.requireOutput = false;
   if (!viewNode.empty()) opts.roots = {viewNode};
+  if (denoise)
+    insertDenoise(work, viewNode, opts);
+  else
+    denoised_.clear();
+  editPending_ = true;  // the next render sets where each pass's refinement starts
 
   std::map<std::string, std::string> waiting;
   compiled_ = false;
@@ -131,9 +189,10 @@ void LiveRender::render(bool refine) {
     return;
   }
   bool room = false;
-  for (const auto& cn : executor_.compiled().order)
-    if (cn.decl->stochastic && executor_.frames(executor_.graph().nodes[cn.node].id) < maxFrames)
-      room = true;
+  for (const auto& cn : executor_.compiled().order) {
+    const std::string& id = executor_.graph().nodes[cn.node].id;
+    if (cn.decl->stochastic && executor_.frames(id) < framesAtEdit_[id] + maxFrames) room = true;
+  }
   if (refine && room) ++frame_;
   RunSettings rs;
   rs.seed = 1;
@@ -142,6 +201,7 @@ void LiveRender::render(bool refine) {
   rs.graphDir = graphDir_;
   rs.graphName = graphName_;
   rs.continueOnError = true;
+  rs.reuseAcrossViews = true;  // an orbit keeps what the passes' outputs may carry across
   const auto before = status_;
   RunReport r;
   try {
@@ -154,6 +214,16 @@ void LiveRender::render(bool refine) {
     return;
   }
   executedLast_ = r.executed;
+  // Refinement goes on for maxFrames after each edit: from one frame after a reset, from what
+  // an orbit carried across after a camera move.
+  if (editPending_) {
+    editPending_ = false;
+    framesAtEdit_.clear();
+    for (const auto& cn : executor_.compiled().order) {
+      const std::string& id = executor_.graph().nodes[cn.node].id;
+      framesAtEdit_[id] = std::max<int64_t>(0, executor_.frames(id) - 1);
+    }
+  }
   if (r.executed > 0) {
     lastExecuted_.clear();
     for (const auto& t : r.nodes)
@@ -191,6 +261,15 @@ const NodeStatus* LiveRender::status(const std::string& id) const {
 
 std::shared_ptr<const Resource> LiveRender::output(const std::string& id,
                                                    const std::string& port) const {
+  if (!denoised_.empty()) {
+    std::string name = port;
+    if (name.empty())
+      if (const NodeSpec* n = executor_.graph().find(id))
+        if (const NodeDecl* d = reg_.find(n->type); d && !d->outputs.empty())
+          name = d->outputs.front().name;
+    if (const auto it = denoised_.find({id, name}); it != denoised_.end())
+      if (auto r = executor_.output(it->second, "image")) return r;
+  }
   return executor_.output(id, port);
 }
 

@@ -32,6 +32,7 @@ class LiveRender {
   void render(bool refine);
 
   const NodeStatus* status(const std::string& id) const;
+  // With `denoise`, output(id, port) of a stochastic layer is that layer through a Denoise.
   const std::vector<std::string>& graphErrors() const { return graphErrors_; }
   std::shared_ptr<const Resource> output(const std::string& id, const std::string& port) const;
   int64_t frames(const std::string& id) const { return executor_.frames(id); }
@@ -50,12 +51,17 @@ class LiveRender {
     compiled_ = false;
     revision_ = -1;
   }
-  int64_t maxFrames = 256;
+  int64_t maxFrames = 256;  // frames a pass refines after each edit (orbits carry history)
+  // The viewport's toggle: every stochastic layer the view or a Composite reads goes through a
+  // Denoise guided by its pass's hit bundle — in the rendered copy only, never in the graph.
+  bool denoise = false;
 
  private:
   std::string failedUpstream(const std::string& id,
                              const std::map<std::string, std::string>& failed) const;
   void logChanges(const std::map<std::string, NodeStatus>& before);
+  // Puts a Denoise behind every stochastic layer the view or a Composite reads (denoise on).
+  void insertDenoise(Graph& work, const std::string& viewNode, CompileOptions& opts);
 
   GpuServices& gpu_;
   const Registry& reg_;
@@ -67,7 +73,10 @@ class LiveRender {
   std::string graphDir_, graphName_;
   int revision_ = -1, divisor_ = 1;
   std::string view_;
-  bool compiled_ = false, settled_ = false, rendered_ = false;
+  std::map<std::pair<std::string, std::string>, std::string> denoised_;  // layer → its Denoise
+  std::map<std::string, int64_t> framesAtEdit_;
+  bool compiled_ = false, settled_ = false, rendered_ = false, denoiseCompiled_ = false;
+  bool editPending_ = false;
   int frame_ = 0, executedLast_ = 0;
 };
 

@@ -115,6 +115,13 @@ void Viewport::draw(EditorContext& ctx) {
   int scale = divisor >= 8 ? 3 : divisor >= 4 ? 2 : divisor >= 2 ? 1 : 0;
   if (ImGui::Combo("size", &scale, scales, 4)) divisor = 1 << scale;
   marks().markLastItem("viewport.size");
+  ImGui::SameLine();
+  ImGui::Checkbox("denoised", &ctx.live.denoise);
+  marks().markLastItem("viewport.denoised");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "show every stochastic layer through a Denoise (guided by its hit bundle) while it "
+        "refines; nothing in the graph changes");
 
   // Status: estimate size and cost.
   std::string status;

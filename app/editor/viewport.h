@@ -1,7 +1,8 @@
 #pragma once
 // Shows any port of the viewed node, with exposure and a preview resolution. Dragging the
 // image orbits the camera that feeds it and the wheel moves it closer: both are ordinary
-// parameter edits, so they undo like any other.
+// parameter edits, so they undo like any other. The "denoised" toggle shows stochastic layers
+// through a Denoise while they refine (LiveRender::denoise): a view setting, never saved.
 #include <memory>
 #include <string>
 
