@@ -28,8 +28,16 @@ void addNodesCommand(CLI::App& cli, int&) {
       }
       if (!d.outputs.empty()) {
         std::printf("| output | type | doc |\n| --- | --- | --- |\n");
-        for (const auto& o : d.outputs)
-          std::printf("| `%s` | %s | %s |\n", o.name.c_str(), toString(o.type), o.doc.c_str());
+        for (const auto& o : d.outputs) {
+          // What an interactive camera move keeps of a stochastic output's estimate.
+          std::string reuse;
+          if (o.reuse == ViewReuse::Reproject)
+            reuse = " (a camera move reprojects its estimate)";
+          else if (o.reuse == ViewReuse::Bounded)
+            reuse = " (a camera move keeps at most `" + d.historyParam + "` frames of it)";
+          std::printf("| `%s` | %s | %s%s |\n", o.name.c_str(), toString(o.type), o.doc.c_str(),
+                      reuse.c_str());
+        }
         std::printf("\n");
       }
       if (!d.params.empty()) {

@@ -50,6 +50,7 @@ std::string shownImage(const Graph& g, double* exposure = nullptr) {
 struct Run {
   std::map<int, Images> at;  // after that many frames
   double gpuMs = 0;          // passes only; deterministic ones once, stochastic ones per frame
+  std::vector<std::pair<std::string, double>> perNode;  // the same, per pass, in run order
 };
 
 // Renders `g` with a fresh executor (nothing cached, every pass does its work) for `frames`
@@ -76,7 +77,15 @@ Run render(GpuSession& session, const Graph& g, const std::vector<std::string>& 
       if (!t.executed || d->category != NodeCategory::Pass ||
           std::find(untimed.begin(), untimed.end(), t.id) != untimed.end())
         continue;
-      if (d->stochastic || !timedOnce[t.id]) out.gpuMs += t.gpuMs;
+      if (d->stochastic || !timedOnce[t.id]) {
+        out.gpuMs += t.gpuMs;
+        auto it = std::find_if(out.perNode.begin(), out.perNode.end(),
+                               [&](const auto& p) { return p.first == t.id; });
+        if (it == out.perNode.end())
+          out.perNode.push_back({t.id, t.gpuMs});
+        else
+          it->second += t.gpuMs;
+      }
       timedOnce[t.id] = true;
     }
     const bool snap =
@@ -254,6 +263,18 @@ int runDenoiseTarget(const Graph& candidate, const Graph& baseline, GpuSession& 
     std::vector<double> candErr, noisyErr, candMs;
     std::map<std::string, std::map<std::string, std::vector<double>>> layerErr;
     std::map<std::string, std::vector<Pixels>> denoisedRuns, noisyRuns;
+    std::vector<std::pair<std::string, std::vector<double>>> baseNodes, candNodes;
+    auto collect = [](std::vector<std::pair<std::string, std::vector<double>>>& into,
+                      const Run& r) {
+      for (const auto& [id, ms] : r.perNode) {
+        auto it =
+            std::find_if(into.begin(), into.end(), [&](const auto& p) { return p.first == id; });
+        if (it == into.end())
+          into.push_back({id, {ms}});
+        else
+          it->second.push_back(ms);
+      }
+    };
     Images firstSeed;
     std::vector<std::string> baseProbes = refProbes;
     std::vector<std::string> candProbes{comp, "__noisy.image"};
@@ -268,12 +289,14 @@ int runDenoiseTarget(const Graph& candidate, const Graph& baseline, GpuSession& 
       for (int m : marks) baseErr[m].push_back(rmse(b.at[m][baseComp], ref[baseComp], false));
       baseErr[F].push_back(rmse(b.at[F][baseComp], ref[baseComp], false));
       baseMs[F].push_back(b.gpuMs);
+      collect(baseNodes, b);
       std::fprintf(stderr, "seed %d/%d: %s, 1 frame\n", s + 1, o.seeds, candidate.file.c_str());
       Run c = render(session, cand, candProbes, seed, 1, {}, {"__noisy"});
       Images& ci = c.at[1];
       candErr.push_back(rmse(ci[comp], ref[baseComp], false));
       noisyErr.push_back(rmse(ci["__noisy.image"], ref[baseComp], false));
       candMs.push_back(c.gpuMs);
+      collect(candNodes, c);
       for (const auto& l : layers) {
         if (!ref.count(l.noisy)) continue;
         const Pixels& r = ref[l.noisy];
@@ -327,6 +350,17 @@ int runDenoiseTarget(const Graph& candidate, const Graph& baseline, GpuSession& 
                   eD, eF, metError ? "met" : "not met", tD, tF / 16.0, F,
                   metTime ? "met" : "not met", tD > 0 ? tF / tD : 0.0);
     md += buf;
+    md += "\nGPU ms per pass, median over seeds (" + baseline.name + ": " + std::to_string(F) +
+          " frames, deterministic passes once):\n\n| " + baseline.name + " pass | ms | " +
+          candidate.name + " pass | ms |\n| --- | ---: | --- | ---: |\n";
+    for (size_t i = 0; i < std::max(baseNodes.size(), candNodes.size()); ++i) {
+      auto cell = [&](const std::vector<std::pair<std::string, std::vector<double>>>& v) {
+        if (i >= v.size()) return std::string("| | ");
+        std::snprintf(buf, sizeof buf, "| %s | %.0f ", v[i].first.c_str(), median(v[i].second));
+        return std::string(buf);
+      };
+      md += cell(baseNodes) + cell(candNodes) + "|\n";
+    }
     md +=
         "\nPer denoised layer, RMSE over covered pixels; bias and std. dev. of the denoised "
         "layer over the seeds:\n\n| layer | " +

@@ -1,7 +1,9 @@
 # The preview stack (graphs/preview.yaml) with every stochastic layer denoised: one frame of it
-# is meant to be as close to the converged preview as 32 frames of the undenoised one, in a
-# sixteenth of their time (README, "Denoised layers"). Each layer keeps its own Denoise, so the
-# Composite still re-balances them without re-running anything upstream.
+# is as close to the converged preview as 32 frames of the undenoised one, in well under a
+# sixteenth of their time (README, "Denoised layers"; `bash scripts/bench-denoise.sh`). Each
+# layer has its own Denoise, so the Composite still re-balances them without re-running
+# anything upstream. The estimators trade the paper's random vectors for R2 sequences and
+# IsoBeauty's for importance sampling; each filter's settings were chosen per layer at 128².
 strata: 1
 name: preview-denoised
 nodes:
@@ -11,13 +13,18 @@ nodes:
   cam: {type: Camera, width: 512, height: 512, azimuth: 35, elevation: 2, distance: 2.1}
   layers: {type: Surfaces, iso: [40, 80], kd: [0.85, 0.9], ks: [0.15, 0.1], shininess: [30, 10], kt: [0.8, 0.5], q: [8, 4], color: [[0.92, 0.64, 0.52], [0.95, 0.55, 0.5]]}
   hit: {type: FirstHit, volume: head, camera: cam, surfaces: layers}
-  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 8, specular_samples: 16}
-  ao: {type: AmbientOcclusion, hit: hit, rays: 32, steps: 10}
-  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 4, secondary: 4}
-  diffuse_dn: {type: Denoise, layer: beauty.diffuse, hit: hit, albedo: hit.albedo}
-  specular_dn: {type: Denoise, layer: beauty.specular, hit: hit, iterations: 3}
-  ao_dn: {type: Denoise, layer: ao, hit: hit}
-  sss_dn: {type: Denoise, layer: sss, hit: hit}
+  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 32, specular_samples: 32, sampler: importance, random: r2}
+  ao: {type: AmbientOcclusion, hit: hit, rays: 64, steps: 10, random: r2}
+  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 8, secondary: 2, random: r2}
+  # Diffuse light follows the normals slowly: a wide filter with the albedo divided out.
+  diffuse_dn: {type: Denoise, layer: beauty.diffuse, hit: hit, albedo: hit.albedo, iterations: 4, sigma_normal: 16, sigma_luminance: 16}
+  # The view-dependent lobe: normals kept apart more, luminance differences respected more.
+  specular_dn: {type: Denoise, layer: beauty.specular, hit: hit, iterations: 4, sigma_normal: 64, sigma_luminance: 4}
+  ao_dn: {type: Denoise, layer: ao, hit: hit, iterations: 4, sigma_normal: 32, sigma_luminance: 4}
+  # Scatter gives no variance of its own yet: the filter estimates it from the neighbourhood,
+  # and clamps the rare paths that reach the sun to 10 σ above their neighbours (at 128² this
+  # halves the spread between seeds for a little bias: README, "Denoised layers").
+  sss_dn: {type: Denoise, layer: sss, hit: hit, iterations: 4, sigma_normal: 32, sigma_luminance: 16, firefly: 10}
   comp:
     type: Composite
     background: environment

@@ -2,11 +2,14 @@
 # Re-renders the statistical golden references in tests/golden/ for every graph in graphs/
 # (mean and variance of independent estimates, see tests/golden/settings.cmake). Never run
 # automatically: review what changed (git status tests/golden) before committing.
+# Usage: bash scripts/update-goldens.sh [GRAPH.yaml...]   (default: every graph)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 get() { sed -n "s/set($1 \(.*\))/\1/p" tests/golden/settings.cmake; }
-for g in graphs/*.yaml; do
+graphs=("$@")
+[ ${#graphs[@]} -eq 0 ] && graphs=(graphs/*.yaml)
+for g in "${graphs[@]}"; do
   name=$(basename "$g" .yaml)
   rm -rf "tests/golden/$name"
   ./build/app/strata reference "$g" -o "tests/golden/$name" --size "$(get GOLDEN_SIZE)" \
