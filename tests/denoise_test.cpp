@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "exec/executor.h"
+#include "io/image_io.h"
 #include "nodes.h"
 #include "support/test_support.h"
 
@@ -253,4 +255,30 @@ TEST(Denoise, AtRunTimeALayerOfAnotherSizeOrFirstHitIsAClearError) {
                        "the hit bundle"),
             std::string::npos)
       << other;
+}
+
+TEST(Denoise, TheExrCarriesNoisyDenoisedAndVarianceSideBySideWithTheSettings) {
+  test::TempDir dir;
+  writeTwoSpheres(dir.file("two.raw"));
+  std::string yaml = twoSpheres("[0.9, 0.4]", "paper", 4, ", iterations: 3, firefly: 6");
+  yaml.replace(yaml.find("path: o.exr}"), 12,
+               "path: o.exr, layers: [beauty.diffuse, {input: beauty.diffuse, name: noisy, "
+               "variance: true}, {input: dn, variance: true}]}");
+  Executor exec(test::gpu(), builtinRegistry());
+  exec.setGraph(test::graphFromText(yaml, dir.path().string()));
+  RunSettings rs;
+  rs.graphDir = rs.outputDir = dir.path().string();
+  exec.run(rs);
+  const io::Image exr = io::readImage(dir.file("o.exr"));
+  for (const char* c : {"diffuse.R", "noisy.R", "noisy_var.R", "noisy_var.B", "dn.R", "dn_var.G"})
+    EXPECT_GE(exr.channelIndex(c), 0) << c;
+  EXPECT_EQ(exr.attributes.at("strata:dn.denoise"),
+            "a-trous layer=beauty.diffuse iterations=3 sigma_luminance=8 sigma_normal=32 "
+            "sigma_depth=1 firefly=6 variance=layer albedo=none");
+  // The variance channels are the textures the images carry (float, not half).
+  auto img = std::dynamic_pointer_cast<const ImageResource>(exec.output("beauty", "diffuse"));
+  const test::Pixels v = test::readTexture(*img->variance);
+  const int ch = exr.channelIndex("noisy_var.R");
+  for (int y = 0; y < 64; y += 7)
+    for (int x = 0; x < 128; x += 7) ASSERT_EQ(exr.at(x, y, ch), v.at(x, y)[0]);
 }
