@@ -154,6 +154,8 @@ TEST(Denoise, NothingLeaksAcrossTheSilhouetteBetweenTwoSurfaces) {
       border += nextToB;
     }
   EXPECT_GT(border, 5) << "the spheres must touch on screen";
+  std::cout << "A's pixels next to B: " << border << ", largest change from B's albedo: " << leak
+            << "\n";
   EXPECT_LE(leak, 1e-4 * 0.8) << "A's pixels moved by " << leak << " when only B changed";
 }
 
