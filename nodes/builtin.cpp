@@ -6,7 +6,8 @@ void registerBuiltinNodes(Registry& reg) {
   using namespace nodes;
   for (auto make : {volumeDecl, transferFunctionDecl, environmentDecl, cameraDecl, surfacesDecl,
                     firstHitDecl, isoBeautyDecl, shadeDecl, ambientOcclusionDecl, scatterDecl,
-                    fastScatterDecl, transmissionDecl, lightCacheDecl, compositeDecl, outputDecl})
+                    fastScatterDecl, transmissionDecl, lightCacheDecl, denoiseDecl, compositeDecl,
+                    outputDecl})
     reg.add(make());
 }
 

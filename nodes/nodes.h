@@ -23,6 +23,7 @@ NodeDecl scatterDecl();
 NodeDecl fastScatterDecl();
 NodeDecl transmissionDecl();
 NodeDecl lightCacheDecl();
+NodeDecl denoiseDecl();
 NodeDecl compositeDecl();
 NodeDecl outputDecl();
 

@@ -136,6 +136,18 @@ class OutputNode : public NodeImpl {
         exr.floatChannel.push_back(wantFloat);
       }
       layers.push_back({img->texture->readRgba(), suffixes.size(), name, l.type});
+      // Beside the layer, its variance as an estimate (float: variances span many decades).
+      if (l.attrs.flag("variance")) {
+        if (!img->variance)
+          ctx.fail("layer '" + l.sourceNode + "." + l.sourcePort +
+                   "' carries no variance (only stochastic passes and Denoise do): remove "
+                   "'variance: true'");
+        for (const char* s : {"R", "G", "B"}) {
+          exr.channels.push_back(name + "_var." + s);
+          exr.floatChannel.push_back(true);
+        }
+        layers.push_back({img->variance->readRgba(), 3, name + "_var", PortType::Color});
+      }
     }
     const size_t nc = exr.channels.size();
     exr.pixels.resize(size_t(w) * h * nc);
@@ -151,6 +163,7 @@ class OutputNode : public NodeImpl {
     for (const auto& [k, v] : ctx.upstreamSamples())
       samples += (samples.empty() ? "" : " ") + k + "=" + std::to_string(v);
     exr.attributes["strata:samples"] = samples;
+    // Facts for the header: the volume's orientation, a Denoise's filter settings, per node.
     for (const auto& [k, v] : ctx.upstreamNotes()) exr.attributes["strata:" + k] = v;
 
     // Check both destinations before writing either, so a bad one leaves no file at all.
@@ -267,7 +280,10 @@ NodeDecl outputDecl() {
                  {PortType::Color, PortType::Scalar, PortType::Depth, PortType::Normal,
                   PortType::Position},
                  "extra EXR layers",
-                 {stringParam("name", Value{}, "EXR layer name (default: the port's)")}),
+                 {stringParam("name", Value{}, "EXR layer name (default: the port's)"),
+                  boolParam("variance", false,
+                            "also write the layer's variance as an estimate, as <name>_var "
+                            "(stochastic passes and Denoise carry one)")}),
   };
   d.check = check;
   d.create = [] { return std::make_unique<OutputNode>(); };

@@ -10,7 +10,7 @@ add_dependencies(strata_test_support strata)
 
 # Structural tests: no GL anywhere.
 add_executable(test_graph graph_load_test.cpp graph_compile_test.cpp graph_save_test.cpp
-  graph_editor_test.cpp graph_text_save_test.cpp
+  graph_editor_test.cpp graph_text_save_test.cpp denoise_validation_test.cpp
   sampling_test.cpp compare_test.cpp golden_stats_test.cpp)
 target_link_libraries(test_graph PRIVATE strata_test_support GTest::gtest_main)
 # The editor's script parser builds without ImGui (GLFW's header for key codes only).
@@ -34,7 +34,8 @@ gtest_discover_tests(test_slurm DISCOVERY_MODE PRE_TEST PROPERTIES LABELS releas
 # GL tests on whatever EGL gives (llvmpipe here).
 add_executable(test_gl executor_cache_test.cpp first_hit_test.cpp furnace_test.cpp
   composite_test.cpp output_test.cpp shader_library_test.cpp layer_stack_test.cpp
-  stability_test.cpp claims_scene_test.cpp claims_passes_test.cpp random_directions_test.cpp)
+  stability_test.cpp claims_scene_test.cpp claims_passes_test.cpp random_directions_test.cpp
+  denoise_test.cpp reuse_test.cpp)
 target_link_libraries(test_gl PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST)
 
@@ -103,7 +104,7 @@ if(STRATA_WITH_EDITOR)
       CrashLeavesRecoveryThatTheNextStartOffers ErrorsShowOnTheirNodesWhileTheRestRenders
       BoxSelectDeleteMoveAndDropToAdd ScriptMistakesNameTheLine WithoutADisplayItSaysHowToGetOne
       SavingKeepsTheUsersText AStepOutOfViewFailsWithItsLineAndWhatIsVisible
-      ThePathPickerChoosesADicomFolder)
+      ThePathPickerChoosesADicomFolder DenoisedToggleSmoothsTheViewportAndSavesNothing)
     add_test(NAME editor.${t}
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_editor>
         --gtest_filter=Editor.${t})

@@ -56,7 +56,7 @@ class Executor {
   struct NodeState {
     std::string type;
     std::unique_ptr<NodeImpl> impl;
-    uint64_t key = 0;
+    uint64_t key = 0, sceneKey = 0;
     bool valid = false;
     int64_t version = 0;
     int executions = 0;
@@ -70,7 +70,13 @@ class Executor {
     std::string failure;
   };
 
-  uint64_t nodeKey(const CompiledNode& cn, const RunSettings& s) const;
+  // The cache key, and the scene key: the same with every declared view parameter left out
+  // and inputs named by their own scene keys, so two results with equal scene keys differ at
+  // most in the view they were rendered from.
+  struct Keys {
+    uint64_t key = 0, scene = 0;
+  };
+  Keys nodeKey(const CompiledNode& cn, const RunSettings& s) const;
 
   GpuServices& gpu_;
   const Registry& reg_;

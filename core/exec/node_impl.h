@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "exec/accumulator.h"
 #include "exec/gpu_services.h"
 #include "exec/resources.h"
 #include "graph/graph.h"
@@ -31,6 +32,10 @@ struct RunSettings {
   // The editor keeps drawing what it can: a node that fails is reported, not thrown, and only
   // the nodes downstream of it wait.
   bool continueOnError = false;
+  // Interactive use (the editor, a progressive orbit): when only the camera moved, stochastic
+  // passes carry their estimates to the new view as their outputs declare (ViewReuse). Off for
+  // batch renders, so an item's result never depends on what was rendered before it.
+  bool reuseAcrossViews = false;
 };
 
 struct LinkInput {
@@ -61,6 +66,13 @@ class ExecContext {
   // index of the frame being rendered, so a result depends only on (seed, frame count).
   int64_t accumulatedFrames() const { return accumulated_; }
   void setAccumulatedFrames(int64_t n) { accumulated_ = n; }
+  // True when the estimate so far was made from another view of the same scene: only
+  // parameters that a node declares as view parameters changed upstream (NodeDecl::viewParams).
+  bool viewMoved() const { return viewMoved_; }
+  void setViewMoved(bool moved) { viewMoved_ = moved; }
+  // How the next frame of `output` joins its running estimate, from the run state and the
+  // output's declared ViewReuse: what a pass hands its Accumulator.
+  History history(const std::string& output) const;
 
   // A single input, or null when an optional input is not connected. Throws on a type mix-up.
   template <typename T>
@@ -125,6 +137,7 @@ class ExecContext {
   std::vector<std::string> warnings_;
   const std::map<std::string, std::string>* upstreamNotes_ = nullptr;
   int64_t accumulated_ = 0;
+  bool viewMoved_ = false;
 };
 
 class NodeImpl {
