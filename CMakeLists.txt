@@ -34,8 +34,12 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 find_package(yaml-cpp REQUIRED)
-# libyaml: its parser events carry start and end marks, which saving in place needs.
-pkg_check_modules(LIBYAML REQUIRED IMPORTED_TARGET yaml-0.1)
+# libyaml: its parser events carry start and end marks, which saving in place needs. Optional
+# so the lean build travels without it: saving then writes the saver's own layout and says why.
+pkg_check_modules(LIBYAML IMPORTED_TARGET yaml-0.1)
+if(NOT LIBYAML_FOUND AND STRATA_BUILD_TESTS)
+  message(FATAL_ERROR "libyaml (libyaml-dev) is needed by the tests: bash scripts/setup.sh")
+endif()
 find_package(glm REQUIRED)
 find_package(ZLIB REQUIRED)
 

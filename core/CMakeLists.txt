@@ -13,8 +13,11 @@ add_library(strata_core STATIC
   io/metaimage_header.cpp io/dicom_meta.cpp io/image_compare.cpp
   io/golden_stats.cpp io/student_t.cpp)
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strata_core PUBLIC PkgConfig::EPOXY yaml-cpp glm::glm ZLIB::ZLIB
-  PRIVATE PkgConfig::LIBYAML)
+target_link_libraries(strata_core PUBLIC PkgConfig::EPOXY yaml-cpp glm::glm ZLIB::ZLIB)
+if(LIBYAML_FOUND)
+  target_link_libraries(strata_core PRIVATE PkgConfig::LIBYAML)
+  target_compile_definitions(strata_core PRIVATE STRATA_HAVE_LIBYAML=1)
+endif()
 target_compile_definitions(strata_core PUBLIC STRATA_SHADER_DIR="${STRATA_SHADER_DIR}")
 
 # strata_batch: jobs files, items, shards, manifests, resume. No GL: unit-tested like the compiler.

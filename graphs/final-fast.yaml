@@ -9,7 +9,7 @@ name: final-fast
 nodes:
   head: {type: Volume, path: /usr/share/mricron/templates/ch2.nii.gz}
   tf: {type: TransferFunction, opacity: [[0, 0], [0.12, 0], [0.2, 0.04], [0.45, 0.08], [1, 0.15]]}
-  sky: {type: Environment, path: /usr/share/blender/datafiles/studiolights/world/forest.exr, rotate: 90}
+  sky: {type: Environment, path: /usr/share/blender/datafiles/studiolights/world/forest.exr, rotate: -90}
   cam: {type: Camera, width: 512, height: 512, azimuth: 35, elevation: 2, distance: 2.1}
   layers: {type: Surfaces, iso: [40, 80], kd: [0.85, 0.9], ks: [0.15, 0.1], shininess: [30, 10], kt: [0.8, 0.5], q: [8, 4], color: [[0.92, 0.64, 0.52], [0.95, 0.55, 0.5]]}
   hit: {type: FirstHit, volume: head, camera: cam, surfaces: layers}

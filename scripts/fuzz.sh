@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 SECONDS_EACH="${1:-600}"
 shift || true
 TARGETS=("$@")
-[ ${#TARGETS[@]} -eq 0 ] && TARGETS=(graph set script volume_header)
+[ ${#TARGETS[@]} -eq 0 ] && TARGETS=(graph set script volume_header jobs)
 bash scripts/test-fuzz.sh 1 >/dev/null  # builds build-fuzz (and runs each target once)
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"

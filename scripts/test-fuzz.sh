@@ -16,7 +16,7 @@ cmake --build build-fuzz --target fuzz_targets
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 echo "fuzzing (libFuzzer, ASan + UBSan), $RUNS runs per target, seed 1:"
-for t in graph set script volume_header; do
+for t in graph set script volume_header jobs; do
   work="build-fuzz/work/$t"
   rm -rf "$work" && mkdir -p "$work"
   # -malloc_limit_mb turns a giant allocation into a finding; -timeout a hang.

@@ -213,6 +213,28 @@ TEST(BatchJobs, TurntableViewsAreNumberedLikeFrames) {
   EXPECT_EQ(items[11].frames, 16);  // progressive frames per view, apart from the views
 }
 
+// A product that would not fit in memory is refused with its factors before anything is made
+// (a plan allocates every item): 1 graph x 1000 x 1000 (a.b) x 1000 views = 10^9.
+TEST(BatchJobs, AProductBeyondTheItemLimitIsRefusedWithItsFactors) {
+  std::string values = "[";
+  for (int i = 0; i < 1000; ++i) values += (i ? ", " : "") + std::to_string(i);
+  values += "]";
+  const std::string text = "strata-jobs: 1\ngraphs: [h.yaml]\nvary:\n  surf.kd: " + values +
+                           "\n  a.b: " + values + "\nturntable: 1000\n";
+  const std::string e = errors(text);
+  EXPECT_NE(e.find("jobs.yaml:1:1"), std::string::npos) << e;
+  EXPECT_NE(e.find("1 graph(s) x 1000 (surf.kd) x 1000 (a.b) x 1000 views = 1000000000 items"),
+            std::string::npos)
+      << e;
+  // Exactly at the limit it expands: 1000 x 1000.
+  const std::string atLimit =
+      "strata-jobs: 1\ngraphs: [h.yaml]\nvary:\n  surf.kd: " + values + "\nturntable: 1000\n";
+  Diagnostics d;
+  const auto items = expandJobs(parseOk(atLimit), d);
+  EXPECT_TRUE(d.ok()) << d.str();
+  EXPECT_EQ(items.size(), kMaxItems);
+}
+
 TEST(BatchJobs, ShardsCoverEveryItemOnceInRuns) {
   for (size_t items : {0u, 1u, 5u, 6u, 7u, 100u})
     for (int n : {1, 2, 3, 7, 150}) {

@@ -431,7 +431,10 @@ std::string sunScene(const std::string& map, const std::string& pass, const std:
          "]}\n"
          "  cam: {type: Camera, width: 24, height: 24, azimuth: 30, elevation: 10, distance: "
          "1.3}\n"
-         "  sky: {type: Environment, path: " +
+         // The sun at texel (40, 20) is 67° from +X towards +Y and 32° up in Blender's layout;
+         // rotate 180 turns it to where these tests were tuned (before the layout was fixed):
+         // without it the second surface hardly sees the sun and MIS has nothing to gain.
+         "  sky: {type: Environment, rotate: 180, path: " +
          map + "}\n" +
          (air ? "  tf: {type: TransferFunction, opacity: [[0, 0], [0.55, 0], [0.6, 0.05], [1, "
                 "0.05]]}\n"

@@ -1,6 +1,8 @@
 #include "batch/items.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <map>
 
 namespace strata::batch {
@@ -19,11 +21,33 @@ std::string padded(int view, int views) {
   return std::string(width - std::min(width, s.size()), '0') + s;
 }
 
+std::string fmtCount(double n) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, n < 1e15 ? "%.0f" : "%.3g", n);
+  return buf;
+}
+
 }  // namespace
 
 std::vector<Item> expandJobs(const JobsFile& jobs, Diagnostics& diags) {
   std::vector<Item> items;
   const size_t views = jobs.turntable.views > 0 ? size_t(jobs.turntable.views) : 0;
+  // Counted before anything is made: a product of sweeps can name more items than memory holds
+  // (five sweeps of 100 values are 10^10), and a batch is planned whole before it renders.
+  double count = double(jobs.graphs.size()) * double(std::max<size_t>(views, 1));
+  std::string product = std::to_string(jobs.graphs.size()) + " graph(s)";
+  for (const Sweep& sw : jobs.sweeps) {
+    count *= double(sw.values.size());
+    product += " x " + std::to_string(sw.values.size()) + " (" + sw.key + ")";
+  }
+  if (views > 0) product += " x " + std::to_string(views) + " views";
+  if (count > double(kMaxItems)) {
+    diags.error({jobs.file, 1, 1}, "",
+                "the jobs file expands into " + product + " = " + fmtCount(count) +
+                    " items, more than " + std::to_string(kMaxItems) +
+                    " a batch plans at once: split it into several jobs files");
+    return items;
+  }
   for (size_t g = 0; g < jobs.graphs.size(); ++g) {
     const GraphEntry& entry = jobs.graphs[g];
     std::vector<size_t> at(jobs.sweeps.size(), 0);  // an odometer over the sweeps

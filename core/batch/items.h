@@ -33,6 +33,11 @@ struct Item {
   SourceLoc turntableLoc;
 };
 
+// The most items one jobs file may expand into (a turntable of 1000 views over a 100-value
+// sweep of 10 graphs is 10^6).
+constexpr size_t kMaxItems = 1000000;
+
+// More than kMaxItems is an error that shows the product, before anything is allocated.
 // Two items with one name is an error (it would be one set of files); so is nothing to render.
 std::vector<Item> expandJobs(const JobsFile& jobs, Diagnostics& diags);
 

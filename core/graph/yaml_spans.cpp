@@ -1,6 +1,8 @@
 #include "graph/yaml_spans.h"
 
+#if STRATA_HAVE_LIBYAML
 #include <yaml.h>
+#endif
 
 #include <memory>
 
@@ -22,6 +24,8 @@ size_t YamlSpan::contentEnd() const {
   if (kind == Kind::Scalar || flow || items.empty()) return end;
   return items.back().contentEnd();
 }
+
+#if STRATA_HAVE_LIBYAML
 
 namespace {
 
@@ -143,5 +147,16 @@ std::optional<YamlSpan> scanYaml(const std::string& text, std::string* whyOut) {
   }
   return root;
 }
+
+#else
+
+// Built without libyaml (the lean build): the text cannot be edited in place, so the saver
+// writes its own layout and says why.
+std::optional<YamlSpan> scanYaml(const std::string&, std::string* whyOut) {
+  if (whyOut) *whyOut = "strata was built without libyaml, which saving in place needs";
+  return std::nullopt;
+}
+
+#endif
 
 }  // namespace strata

@@ -1,0 +1,4 @@
+strata-jobs: 1
+graphs: [h.yaml]
+turntable: {views: 36, degrees: 180, camera: cam}
+size: 64x64
