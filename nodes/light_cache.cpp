@@ -123,9 +123,10 @@ NodeDecl lightCacheDecl() {
       floatParam("step", 2.0, "march step to the exit, in voxels (its error is part of the "
                               "cache's, measured by scripts/bench-scatter.sh)",
                  0.25, 16),
-      boolParam("skip_empty", true,
+      boolParam("skip_empty", false,
                 "jump over bricks of 8³ voxels the transfer function gives no extinction (same "
-                "result, fewer samples)"),
+                "result bit for bit, fewer samples); off by default: on llvmpipe the divergent "
+                "rays make it slower (README)"),
   };
   d.inputs = {
       inputPort("volume", {PortType::Volume}, "the scalar field"),

@@ -17,9 +17,13 @@
 #
 # Usage: bash scripts/bench-scatter.sh [--size 512] [--ct-size 256] [--frames 16] [--seeds 4]
 #                                      [--out out/bench-scatter] [--ct-data FILE] [--quick]
+#                                      [--variants REGEX] [--scenes mri,ct]
 #   --quick: 64x64 both, 16 frames, 2 seeds — checks the script in minutes.
 #   --ct-data: the CT head's raw file, where scripts/bench/ct_final.yaml's relative path does
 #   not reach it (a worktree elsewhere than beside ../shared).
+#   --variants: only the variant families whose names match (the paper's and final-fast's are
+#   always measured), e.g. --variants '^MIS$|^light cache$' for a full-size run in an hour.
+#   --scenes: mri, ct or both (default).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/app/strata ] || { echo "build first (README: Quick start)"; exit 1; }
@@ -185,6 +189,12 @@ def scene(label, graph, size_px, unresample, volume=None):
                                  for p in (16,)]),
         ("final-fast.yaml", [("as shipped", fast_graphs[0], fast_graphs[1], fast_sets)]),
     ]
+    # --variants REGEX keeps the families it matches (the paper's and final-fast's always: the
+    # table is measured against the one and judges the other), for a shorter run at full size.
+    keep = opt("--variants", None)
+    if keep:
+        families = [f for f in families
+                    if f[0] in ("paper (final.yaml)", "final-fast.yaml") or re.search(keep, f[0])]
     rows = []
     for fam, points in families:
         for count, warm, full, vs in points:
@@ -219,13 +229,17 @@ def scene(label, graph, size_px, unresample, volume=None):
     return rows, "\n".join(table)
 
 all_rows, tables = [], []
-r, t = scene("MRI head", "graphs/final.yaml", size, False)
-all_rows += r
-tables.append(t)
+scenes = opt("--scenes", "mri,ct").split(",")
+if "mri" in scenes:
+    r, t = scene("MRI head", "graphs/final.yaml", size, False)
+    all_rows += r
+    tables.append(t)
 ct = "scripts/bench/ct_final.yaml"
 ct_rel = re.search(r"path: ([^,}\s]+)", open(ct).read()).group(1)
 ct_data = os.path.abspath(opt("--ct-data", os.path.join(os.path.dirname(ct), ct_rel)))
-if os.path.exists(ct_data):
+if "ct" not in scenes:
+    pass
+elif os.path.exists(ct_data):
     r, t = scene("CT head", ct, ct_size, True, ct_data)
     all_rows += r
     tables.append(t)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 
@@ -229,6 +230,32 @@ TEST(LightCache, ExecutorKeepsItAcrossOrbitsGainsAndFrames) {
   EXPECT_EQ(exec.executions("cache"), 3);
 }
 
+// Skipping in the cache's own marches: the same samples where they matter (FirstHit's integer
+// step grid), so the cache and what reads it are the same bit for bit. The ball of extinction
+// sits in clear air, so every grid point's rays cross empty bricks to skip. (llvmpipe
+// guarantees the identical arithmetic; a GPU compiler may fuse differently.)
+TEST(LightCache, SkippingGivesTheSameCacheBitForBit) {
+  test::Pixels images[2];
+  for (int skip = 0; skip < 2; ++skip) {
+    test::TempDir dir;
+    Executor exec(test::gpu(), builtinRegistry());
+    exec.setGraph(test::graphFromText(
+        ballScene(9, 64, std::string(", skip_empty: ") + (skip ? "true" : "false")),
+        dir.path().string()));
+    RunSettings rs;
+    rs.graphDir = rs.outputDir = dir.path().string();
+    exec.run(rs);
+    images[skip] = test::readBack(*exec.output("glow", "transmission"));
+  }
+  ASSERT_EQ(images[0].rgba.size(), images[1].rgba.size());
+  double sum = 0;
+  for (float v : images[0].rgba) sum += v;
+  EXPECT_GT(sum, 0.0);  // light arrives: the comparison is not of two black images
+  EXPECT_EQ(std::memcmp(images[0].rgba.data(), images[1].rgba.data(),
+                        images[0].rgba.size() * sizeof(float)),
+            0);
+}
+
 TEST(LightCache, EverySettingIsInTheExrHeader) {
   test::TempDir dir;
   Executor exec(test::gpu(), builtinRegistry());
@@ -240,7 +267,7 @@ TEST(LightCache, EverySettingIsInTheExrHeader) {
   const std::string samples = exr.attributes.at("strata:samples");
   for (const char* k :
        {"cache.resolution=6", "cache.directions=32", "cache.step_millivoxels=2000",
-        "cache.skip_empty=1", "sc.sampler.mis=1", "sc.lobe.paper=1", "sc.light_cache=1",
+        "cache.skip_empty=0", "sc.sampler.mis=1", "sc.lobe.paper=1", "sc.light_cache=1",
         "sc.random.paper=1", "sc.primary=2", "glow.light_cache=1", "sc.skip_empty=0"})
     EXPECT_NE(samples.find(k), std::string::npos) << k << " in " << samples;
   // With the cache there are no secondary rays to count.
