@@ -333,6 +333,14 @@ std::vector<Broken> cases() {
                                   text(nrrd("encoding: raw\nspacings: 1 0 1\n\n")) + rampBytes());
                },
                {"axis 2 has spacing 0"}});
+  c.push_back({"mha_spacing_zero",
+               "v.mha",
+               [](auto& d) {
+                 std::string h = mha("LOCAL");
+                 h.replace(h.find("ElementSpacing = 1 1 2"), 22, "ElementSpacing = 1 0 2");
+                 test::writeBytes(d.file("v.mha"), text(h) + rampBytes());
+               },
+               {"axis 2 has spacing 0"}});
   c.push_back({"nrrd_directions_without_space",
                "v.nrrd",
                [](auto& d) {
@@ -430,6 +438,21 @@ TEST(StrictReaders, SpacingInTheGraphOverridesABadOne) {
   o.maxDim = 2048;
   o.spacingGiven = true;
   EXPECT_EQ(readVolumeFile(dir.file("v.nii"), o).dims, glm::ivec3(4, 3, 2));
+}
+
+// NRRD's "nan" spacing means unknown: the volume reads, with spacing 1 on that axis and a
+// warning that says so (an error would refuse files other tools read).
+TEST(StrictReaders, NrrdUnknownSpacingIsAWarningAndOne) {
+  test::TempDir dir;
+  test::writeBytes(dir.file("v.nrrd"),
+                   text(nrrd("encoding: raw\nspacings: 1 nan 2\n\n")) + rampBytes());
+  const VolumeData v = readVolumeFile(dir.file("v.nrrd"), gl2048());
+  EXPECT_EQ(v.dims, glm::ivec3(4, 3, 2));
+  EXPECT_EQ(v.spacing, glm::dvec3(1, 1, 2));
+  ASSERT_EQ(v.warnings.size(), 1u);
+  EXPECT_NE(v.warnings[0].find("v.nrrd: axis 2 has no spacing (nan); 1 assumed"),
+            std::string::npos)
+      << v.warnings[0];
 }
 
 TEST(StrictReaders, TrailingBytesAreAWarningNotAnError) {
