@@ -21,7 +21,8 @@ nodes:
   # The view-dependent lobe: normals kept apart more, luminance differences respected more.
   specular_dn: {type: Denoise, layer: beauty.specular, hit: hit, iterations: 4, sigma_normal: 64, sigma_luminance: 4}
   ao_dn: {type: Denoise, layer: ao, hit: hit, iterations: 4, sigma_normal: 32, sigma_luminance: 4}
-  # Scatter gives no variance of its own yet: the filter estimates it from the neighbourhood,
+  # Scatter's variance comes from the spread between frames (from the fourth): at one frame the
+  # filter estimates it from the neighbourhood,
   # and clamps the rare paths that reach the sun to 10 σ above their neighbours (at 128² this
   # halves the spread between seeds for a little bias: README, "Denoised layers").
   sss_dn: {type: Denoise, layer: sss, hit: hit, iterations: 4, sigma_normal: 32, sigma_luminance: 16, firefly: 10}

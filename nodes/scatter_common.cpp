@@ -121,8 +121,16 @@ class ScatterNode : public NodeImpl {
     counter_.reset();
     ctx.gpu().dispatch2D(prog, w, h);
     const bool reset = ctx.accumulatedFrames() == 0;
+    // The layer goes out as an estimate: its variance from the spread between frames (from the
+    // fourth on; unknown before, where a Denoise estimates it from the neighbourhood), and the
+    // hit it was computed on. The pass measures no variance among its own samples yet.
+    History history;
+    history.kind = reset ? History::Kind::Reset : History::Kind::Continue;
+    const Estimate e = accOut_.add(ctx.gpu(), *frameOut_, nullptr, history, hit, ctx.id());
     auto out = std::make_shared<ImageResource>();
-    out->texture = accOut_.add(ctx.gpu(), *frameOut_, reset, ctx.id());
+    out->texture = e.mean;
+    out->variance = e.variance;
+    out->hit = hit;
     auto att = std::make_shared<ImageResource>();
     att->type = PortType::Scalar;
     att->texture = accAtt_.add(ctx.gpu(), *frameAtt_, reset, ctx.id());

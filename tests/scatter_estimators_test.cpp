@@ -564,3 +564,64 @@ TEST(ScatterSkipping, SameResultBitForBitAndFewerSamples) {
     EXPECT_LT(withSkip, without) << pass << " " << sampler;
   }
 }
+
+// The scattering layer goes out as an estimate: its variance of the mean from the spread
+// between frames, unknown (negative) before the fourth, then falling as 1/n. Over the covered
+// pixels the mean published variance at 32 frames is a quarter of that at 8 (a variance of the
+// frames instead of their mean stays level; one divided by n twice falls 16-fold). Each pixel's
+// s² over n frames has a relative spread near sqrt(2/(n−1)) for these light-tailed values, and
+// several hundred pixels bring the ratio's spread to a few per cent: [3, 5.3] is over 5σ.
+TEST(ScatterVariance, PublishedFromTheFramesSpreadFallingAsOneOverN) {
+  const std::string yaml =
+      "strata: 1\nname: var\nnodes:\n"
+      "  vol: {type: Volume, procedural: sphere, dims: [32, 32, 32]}\n"
+      "  cam: {type: Camera, width: 24, height: 24, azimuth: 30, elevation: 10, distance: 1.3}\n"
+      "  sky: {type: Environment, kind: gradient}\n"
+      "  tf: {type: TransferFunction, opacity: [[0, 0], [0.2, 0], [0.3, 0.05], [1, 0.05]]}\n"
+      "  surf: {type: Surfaces, iso: [0.3, 0.6], kt: 0.8, kd: [0.8, 0.7]}\n"
+      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+      "  sc: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 2, secondary: 1, "
+      "random: independent}\n"
+      "  comp: {type: Composite, layers: [sc]}\n"
+      "  out: {type: Output, image: comp, path: o.exr}\n";
+  test::TempDir dir;
+  Executor exec(test::gpu(), builtinRegistry());
+  exec.setGraph(test::graphFromText(yaml, dir.path().string()));
+  RunSettings rs;
+  rs.graphDir = rs.outputDir = dir.path().string();
+  rs.writeOutputs = false;
+  auto published = [&](int* negative, int* covered) {
+    auto img = std::dynamic_pointer_cast<const ImageResource>(exec.output("sc", "scatter"));
+    EXPECT_FALSE(img->hit.expired()) << "the layer names the hit it was computed on";
+    const test::Pixels v = test::readTexture(*img->variance);
+    const test::Pixels layer = test::readBack(*img);
+    double sum = 0;
+    *negative = *covered = 0;
+    for (size_t i = 0; i < layer.rgba.size(); i += 4)
+      if (layer.rgba[i + 3] > 0 && layer.rgba[i] > 0) {
+        ++*covered;
+        if (v.rgba[i] < 0) ++*negative;
+        sum += std::max(0.0f, v.rgba[i]);
+      }
+    return sum / std::max(1, *covered);
+  };
+  int negative = 0, covered = 0;
+  double at8 = 0, at32 = 0;
+  for (int f = 0; f < 32; ++f) {
+    rs.frame = f;
+    exec.run(rs);
+    if (f == 0) {
+      published(&negative, &covered);
+      EXPECT_GT(covered, 100);
+      EXPECT_EQ(negative, covered) << "one frame: unknown";
+    }
+    if (f == 7) at8 = published(&negative, &covered);
+    if (f == 31) at32 = published(&negative, &covered);
+  }
+  EXPECT_EQ(negative, 0);
+  std::cout << "scatter: mean published variance " << at8 << " at 8 frames, " << at32
+            << " at 32 (ratio " << at8 / at32 << ")\n";
+  EXPECT_GT(at32, 0.0);
+  EXPECT_GT(at8 / at32, 3.0);
+  EXPECT_LT(at8 / at32, 5.3);
+}
