@@ -27,8 +27,8 @@ struct Subject {
   bool composite = false;
   std::vector<std::pair<std::string, std::string>> sets;  // param → value on `node` (samplers)
   std::string variant;                                    // "importance/r2", for the name
-  std::string cache;        // with --light-cache: the LightCache node added for `node`, else ""
-  std::string denoiseHit;   // --denoised: measure node.port through a Denoise guided by this
+  std::string cache;       // with --light-cache: the LightCache node added for `node`, else ""
+  std::string denoiseHit;  // --denoised: measure node.port through a Denoise guided by this
 };
 
 // The LightCache node a --light-cache curve adds for pass `n`: built from what the pass reads

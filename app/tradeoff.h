@@ -22,7 +22,7 @@ struct TradeoffOptions {
   // LightCache built from the pass's own volume, transfer function and environment (default
   // settings); the cache's build time is counted in full in every point.
   bool lightCache = false;
-  bool denoised = false;    // beside each layer's curve, the same layer through a Denoise
+  bool denoised = false;  // beside each layer's curve, the same layer through a Denoise
 };
 
 int runTradeoff(const Graph& g, GpuSession& session, const TradeoffOptions& o);

@@ -4,10 +4,10 @@ namespace strata {
 
 void registerBuiltinNodes(Registry& reg) {
   using namespace nodes;
-  for (auto make : {volumeDecl, transferFunctionDecl, environmentDecl, cameraDecl, surfacesDecl,
-                    firstHitDecl, isoBeautyDecl, shadeDecl, ambientOcclusionDecl, scatterDecl,
-                    fastScatterDecl, transmissionDecl, lightCacheDecl, denoiseDecl, compositeDecl,
-                    outputDecl})
+  for (auto make :
+       {volumeDecl, transferFunctionDecl, environmentDecl, cameraDecl, surfacesDecl, firstHitDecl,
+        isoBeautyDecl, shadeDecl, ambientOcclusionDecl, scatterDecl, fastScatterDecl,
+        transmissionDecl, lightCacheDecl, denoiseDecl, compositeDecl, outputDecl})
     reg.add(make());
 }
 

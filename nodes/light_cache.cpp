@@ -120,8 +120,9 @@ NodeDecl lightCacheDecl() {
       intParam("directions", 64,
                "directions per grid point (with a map, half follow the environment's light)", 16,
                4096),
-      floatParam("step", 2.0, "march step to the exit, in voxels (its error is part of the "
-                              "cache's, measured by scripts/bench-scatter.sh)",
+      floatParam("step", 2.0,
+                 "march step to the exit, in voxels (its error is part of the "
+                 "cache's, measured by scripts/bench-scatter.sh)",
                  0.25, 16),
       boolParam("skip_empty", false,
                 "jump over bricks of 8³ voxels the transfer function gives no extinction (same "

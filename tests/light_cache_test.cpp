@@ -349,11 +349,12 @@ TEST(LightCache, TradeoffShowsTheCachedCurvesBesideTheTraced) {
   test::writeText(graph, replaced(replaced(kCachedStack, ", light_cache: cache,", ","),
                                   ", light_cache: cache}", "}"));
   std::string out;
-  ASSERT_EQ(test::runStrata("bench " + graph +
-                                " --tradeoff --only glow --light-cache --max-count 2 --seeds 2 -o " +
-                                dir.file("t"),
-                            &out),
-            0)
+  ASSERT_EQ(
+      test::runStrata("bench " + graph +
+                          " --tradeoff --only glow --light-cache --max-count 2 --seeds 2 -o " +
+                          dir.file("t"),
+                      &out),
+      0)
       << out;
   std::ifstream csv(dir.file("t/tradeoff.csv"));
   std::string line, all;

@@ -450,8 +450,7 @@ TEST(StrictReaders, NrrdUnknownSpacingIsAWarningAndOne) {
   EXPECT_EQ(v.dims, glm::ivec3(4, 3, 2));
   EXPECT_EQ(v.spacing, glm::dvec3(1, 1, 2));
   ASSERT_EQ(v.warnings.size(), 1u);
-  EXPECT_NE(v.warnings[0].find("v.nrrd: axis 2 has no spacing (nan); 1 assumed"),
-            std::string::npos)
+  EXPECT_NE(v.warnings[0].find("v.nrrd: axis 2 has no spacing (nan); 1 assumed"), std::string::npos)
       << v.warnings[0];
 }
 

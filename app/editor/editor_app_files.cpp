@@ -6,10 +6,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/atomic_file.h"
 #include "editor/canvas_layout.h"
 #include "editor/editor_app_impl.h"
 #include "editor/ui_marks.h"
-#include "base/atomic_file.h"
 #include "graph/graph_text_save.h"
 #include "graph/graph_yaml.h"
 

@@ -147,8 +147,8 @@ RunReport Executor::run(const RunSettings& settings) {
     if (!keep) {
       // Frame 0 begins a progressive sequence: it starts the estimate over, even where the
       // key is the same as last time's (a second render of the same graph in one executor).
-      const bool accumulate = stochastic && sameKey && settings.frame != 0 &&
-                              (target == 0 || st.frames < target);
+      const bool accumulate =
+          stochastic && sameKey && settings.frame != 0 && (target == 0 || st.frames < target);
       // Only the view moved upstream: a pass whose outputs may carry their history keeps it.
       const bool moved = stochastic && !sameKey && settings.reuseAcrossViews && st.valid &&
                          st.sceneKey == keys.scene && reusesAcrossViews(*cn.decl);
