@@ -8,22 +8,11 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "graph/graph_yaml_values.h"
+
 namespace strata::batch {
 
 namespace {
-
-SourceLoc locOf(const YAML::Node& n, const std::string& file) {
-  const auto m = n.Mark();
-  if (m.line < 0) return {file, 0, 0};
-  return {file, m.line + 1, m.column + 1};
-}
-
-std::string describe(const YAML::Node& n) {
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsSequence()) return "a list";
-  if (n.IsMap()) return "a map";
-  return "nothing";
-}
 
 bool toInt(const YAML::Node& n, int64_t& out) {
   if (!n.IsScalar()) return false;
