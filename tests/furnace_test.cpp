@@ -184,23 +184,7 @@ namespace {
 // A lat-long map: a dim blue sky and a 3×3-texel sun 20000 times brighter, the case where
 // sampling the light beats sampling the lobe. The sun carries about 97% of the power.
 std::string writeSunMap(const test::TempDir& dir) {
-  io::Image img;
-  img.width = 128;
-  img.height = 64;
-  img.channels = {"R", "G", "B"};
-  img.floatChannel = {true, true, true};
-  img.pixels.resize(size_t(img.width) * img.height * 3);
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) {
-      const bool sun = std::abs(x - 40) <= 1 && std::abs(y - 20) <= 1;
-      float* p = &img.pixels[(size_t(y) * img.width + x) * 3];
-      p[0] = sun ? 4000.0f : 0.1f;
-      p[1] = sun ? 3800.0f : 0.15f;
-      p[2] = sun ? 3500.0f : 0.3f;
-    }
-  const std::string path = dir.file("sun.exr");
-  io::writeImage(path, img);
-  return path;
+  return test::writeSunMap(dir, {4000.0f, 3800.0f, 3500.0f}, {0.1f, 0.15f, 0.3f});
 }
 
 Layer diffuseUnder(const std::string& map, const std::string& sampler, int samples, uint32_t seed,

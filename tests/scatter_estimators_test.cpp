@@ -404,21 +404,7 @@ namespace {
 // A dim sky and a sun of (2r + 1)² texels: with r = 1 and 40000 times the sky (as
 // furnace_test.cpp's), nearly all the light comes from a direction the cosine lobe rarely draws.
 std::string writeSun(const test::TempDir& dir, float sun = 4000.0f, float sky = 0.1f, int r = 1) {
-  io::Image img;
-  img.width = 128;
-  img.height = 64;
-  img.channels = {"R", "G", "B"};
-  img.floatChannel = {true, true, true};
-  img.pixels.resize(size_t(img.width) * img.height * 3);
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) {
-      const bool s = std::abs(x - 40) <= r && std::abs(y - 20) <= r;
-      float* p = &img.pixels[(size_t(y) * img.width + x) * 3];
-      p[0] = p[1] = p[2] = s ? sun : sky;
-    }
-  const std::string path = dir.file("sun.exr");
-  io::writeImage(path, img);
-  return path;
+  return test::writeSunMap(dir, {sun, sun, sun}, {sky, sky, sky}, r);
 }
 
 // The default transfer function attenuates nearly everywhere; `air` leaves all but the core

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "graph/graph_yaml.h"
+#include "io/image_io.h"
 #include "nodes.h"
 
 namespace strata::test {
@@ -84,6 +85,25 @@ int runStrataWith(const std::string& env, const std::string& args, std::string* 
   const int status = pclose(pipe);
   if (output) *output = text;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string writeSunMap(const TempDir& dir, const std::array<float, 3>& sun,
+                        const std::array<float, 3>& sky, int radius) {
+  io::Image img;
+  img.width = 128;
+  img.height = 64;
+  img.channels = {"R", "G", "B"};
+  img.floatChannel = {true, true, true};
+  img.pixels.resize(size_t(img.width) * img.height * 3);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const bool inSun = std::abs(x - 40) <= radius && std::abs(y - 20) <= radius;
+      for (int c = 0; c < 3; ++c)
+        img.pixels[(size_t(y) * img.width + x) * 3 + c] = inSun ? sun[c] : sky[c];
+    }
+  const std::string path = dir.file("sun.exr");
+  io::writeImage(path, img);
+  return path;
 }
 
 }  // namespace strata::test

@@ -1,6 +1,7 @@
 #pragma once
 // Shared test plumbing: one headless GL context per test binary, graphs from YAML text, and
 // read-back of any node's output.
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -40,6 +41,11 @@ class TempDir {
 };
 
 void writeText(const std::string& path, const std::string& text);
+
+// A 128×64 lat-long map, float EXR: `sky` everywhere but a square sun of (2r + 1)² texels centred
+// on texel (40, 20) — 67° from +X towards +Y and 32° up in Blender's layout. Returns its path.
+std::string writeSunMap(const TempDir& dir, const std::array<float, 3>& sun,
+                        const std::array<float, 3>& sky, int radius = 1);
 
 // Runs the strata binary; returns its exit status and captures stdout+stderr.
 int runStrata(const std::string& args, std::string* output = nullptr);
