@@ -8,6 +8,8 @@ target_compile_definitions(strata_test_support PUBLIC STRATA_BINARY="$<TARGET_FI
   STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(strata_test_support strata)
 
+# Test lists are read when the tests run (PRE_TEST); on a loaded machine or under the
+# sanitizers listing a GL test binary can pass gtest_discover_tests' 5 s default.
 # Structural tests: no GL anywhere.
 add_executable(test_graph graph_load_test.cpp graph_compile_test.cpp graph_save_test.cpp
   graph_editor_test.cpp graph_text_save_test.cpp denoise_validation_test.cpp
@@ -19,17 +21,17 @@ if(STRATA_GLFW_HEADER)
   target_sources(test_graph PRIVATE script_parse_test.cpp ${PROJECT_SOURCE_DIR}/app/editor/script_parse.cpp)
   target_include_directories(test_graph PRIVATE ${PROJECT_SOURCE_DIR}/app ${STRATA_GLFW_HEADER})
 endif()
-gtest_discover_tests(test_graph DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(test_graph DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
 # Batch without GL: jobs files, items, shards, manifests, resume.
 add_executable(test_batch batch_jobs_test.cpp batch_manifest_test.cpp)
 target_link_libraries(test_batch PRIVATE strata_batch strata_test_support GTest::gtest_main)
-gtest_discover_tests(test_batch DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(test_batch DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
 # strata batch --slurm on a real single-node Slurm (scripts/slurm-local.sh): Release suite only.
 add_executable(test_slurm batch_slurm_test.cpp)
 target_link_libraries(test_slurm PRIVATE strata_test_support GTest::gtest_main)
-gtest_discover_tests(test_slurm DISCOVERY_MODE PRE_TEST PROPERTIES LABELS release_only TIMEOUT 900)
+gtest_discover_tests(test_slurm DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS release_only TIMEOUT 900)
 
 # GL tests on whatever EGL gives (llvmpipe here).
 add_executable(test_gl executor_cache_test.cpp first_hit_test.cpp furnace_test.cpp
@@ -37,19 +39,19 @@ add_executable(test_gl executor_cache_test.cpp first_hit_test.cpp furnace_test.c
   stability_test.cpp claims_scene_test.cpp claims_passes_test.cpp random_directions_test.cpp
   denoise_test.cpp reuse_test.cpp)
 target_link_libraries(test_gl PRIVATE strata_test_support GTest::gtest_main)
-gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
 # GPU estimators against the double-precision CPU reference.
 add_executable(test_reference reference_test.cpp reference_samplers_test.cpp
   reference/cpu_reference.cpp)
 target_link_libraries(test_reference PRIVATE strata_test_support GTest::gtest_main)
-gtest_discover_tests(test_reference DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(test_reference DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
 # The scattering layers' estimators, the light cache and their numerical sanity (issue 9).
 add_executable(test_scatter scatter_estimators_test.cpp light_cache_test.cpp
   stability_scatter_test.cpp reference/cpu_reference.cpp)
 target_link_libraries(test_scatter PRIVATE strata_test_support GTest::gtest_main)
-gtest_discover_tests(test_scatter DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(test_scatter DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
 # Volume readers, against fixtures written by ITK and by hand.
 add_executable(test_io volume_io_test.cpp volume_strict_test.cpp dicom_test.cpp raw_voxels_test.cpp)
@@ -59,13 +61,13 @@ if(STRATA_WITH_ITK)
   target_link_libraries(test_io PRIVATE ${ITK_LIBRARIES})
   target_compile_definitions(test_io PRIVATE STRATA_TEST_ITK=1)
 endif()
-gtest_discover_tests(test_io DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(test_io DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
 # The command line as a user meets it: bad input, batch behaviour, compare exit codes.
 add_executable(test_cli cli_test.cpp bad_input_test.cpp batch_cli_test.cpp volume_report_test.cpp
   golden_cli_test.cpp)
 target_link_libraries(test_cli PRIVATE strata_test_support GTest::gtest_main)
-gtest_discover_tests(test_cli DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(test_cli DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
 # Golden graph tests through the user command `strata test`: every graph in graphs/ has
 # tests/golden/NAME.golden.yaml and its references in tests/golden/NAME/ (a graph without one
