@@ -2,8 +2,9 @@
 # soonest (issue 9; measured by scripts/bench-scatter.sh, README "Scatter at a tenth of its
 # cost"): the paper's lobe, so the layer converges to final.yaml's image; MIS of the light with
 # the lobe and the cosine — on the way out, and for the rays that see the sky straight through
-# the skin, where the forest's sun made final.yaml's fireflies; R2 numbers; 16 primary rays with
-# one secondary each instead of 64 x 16.
+# the skin, where the forest's sun made final.yaml's fireflies; R2 numbers; 8 primary rays with
+# two secondary each instead of 64 x 16 (of the variants measured at 512² on the MRI head and on
+# the unresampled CT head, the one that reaches the paper's error soonest on both).
 strata: 1
 name: final-fast
 nodes:
@@ -15,7 +16,7 @@ nodes:
   hit: {type: FirstHit, volume: head, camera: cam, surfaces: layers}
   beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 64, specular_samples: 128}
   ao: {type: AmbientOcclusion, hit: hit, rays: 128, steps: 20, step_length: 2}
-  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 16, secondary: 1, sampler: mis, random: r2}
+  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 8, secondary: 2, sampler: mis, random: r2}
   comp:
     type: Composite
     background: environment

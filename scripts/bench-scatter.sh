@@ -255,8 +255,13 @@ open(os.path.join(out, "table.md"), "w").write(md)
 print(md)
 
 # The plot: error against time, log-log, a curve per variant and scene.
+# gnuplot reads its own copy, tab-separated: it does not honour CSV quotes, and variant names
+# hold commas ("MIS, 2 secondary").
+with open(os.path.join(out, "plot.tsv"), "w") as f:
+    for r in all_rows:
+        f.write("\t".join(str(x) for x in r) + "\n")
 gp = [f"set terminal pngcairo size 1400,700 font ',10'",
-      f"set output '{out}/tradeoff.png'", "set datafile separator ','", "set logscale xy",
+      f"set output '{out}/tradeoff.png'", "set datafile separator tab", "set logscale xy",
       "set xlabel 'GPU ms (Scatter + light cache build)'",
       "set ylabel 'Scatter RMSE against final.yaml converged'", "set grid",
       "set key outside right Left reverse font ',9'",
@@ -264,7 +269,7 @@ gp = [f"set terminal pngcairo size 1400,700 font ',10'",
 plots = []
 for sc in sorted({r[0] for r in all_rows}):
     for fam in dict.fromkeys(r[1] for r in all_rows if r[0] == sc):
-        plots.append(f"'{out}/results.csv' using (strcol(1) eq '{sc}' && strcol(2) eq '{fam}' ? "
+        plots.append(f"'{out}/plot.tsv' using (strcol(1) eq '{sc}' && strcol(2) eq '{fam}' ? "
                      f"$4 : 1/0):5 with linespoints title '{sc}: {fam}'")
 gp.append("plot " + ", ".join(plots))
 open(os.path.join(out, "tradeoff.gp"), "w").write("\n".join(gp) + "\n")
