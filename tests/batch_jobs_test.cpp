@@ -104,6 +104,10 @@ TEST(BatchJobs, BadInputIsAnErrorAtItsLineAndColumn) {
       {head + "vary:\n  surf.kd: []\n",
        "jobs.yaml:4:12: the sweep over 'surf.kd' has no values, so the product of the sweeps is "
        "empty: nothing to render"},
+      // A sweep map without 'values' (a misspelt key): errors, not yaml-cpp's InvalidNode thrown
+      // out of the parser (found by fuzz_jobs).
+      {head + "vary:\n  surf.kd: {valeus: [0.7, 0.8]}\n",
+       "jobs.yaml:4:12: the sweep over 'surf.kd' needs 'values: [...]'"},
       {head + "turntabel: 4\n",
        "jobs.yaml:3:1: unknown key 'turntabel' in the jobs file — did you mean 'turntable'?"},
       {head + "turntable: {views: 4, degree: 90}\n",

@@ -245,11 +245,15 @@ struct Parser {
                              s.label = nameSafe(x.Scalar());
                          }
                        });
-            list = v["values"];
-            if (!list) {
+            // reset, not assignment: a YAML::Node assigned to takes the other's content into
+            // the node it refers to (here the sweep's own map), and a missing key's node cannot
+            // be assigned at all (yaml-cpp throws InvalidNode: found by fuzz_jobs).
+            const YAML::Node values = v["values"];
+            if (!values) {
               error(v, "the sweep over '" + key + "' needs 'values: [...]'");
               return;
             }
+            list.reset(values);
           }
           if (!list.IsSequence()) {
             error(list,
