@@ -5,7 +5,7 @@ strata_test: 1
 graph: ../../graphs/layered.yaml
 size: 64x64
 estimates: 128       # M: the reference's estimates, seeds from reference_seed
-test_estimates: 16   # R: estimates a run averages, seeds from seed
+test_estimates: 32   # R: estimates a run averages, seeds from seed (32: opacity +10% on grey_scatter sits at t ≈ 4.4 with 16)
 frames: 1
 seed: 7
 reference_seed: 1000
