@@ -4,8 +4,8 @@
 strata_test: 1
 graph: ../../graphs/layered.yaml
 size: 64x64
-estimates: 128       # M: the reference's estimates, seeds from reference_seed
-test_estimates: 32   # R: estimates a run averages, seeds from seed (32: opacity +10% on grey_scatter sits at t ≈ 4.4 with 16)
+estimates: 256       # M: the reference's estimates, seeds from reference_seed
+test_estimates: 64   # R: estimates a run averages, seeds from seed (AO reach +10% moves its AO by ~0.12%: this reaches it)
 frames: 1
 seed: 7
 reference_seed: 1000
