@@ -24,15 +24,6 @@ namespace strata::app {
 
 namespace {
 
-std::string utcNow() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 std::string hostName() {
   char buf[256] = {};
   if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
@@ -171,7 +162,7 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force) {
     }
     if (!session && !(session = GpuSession::open())) return 2;
     e.event = "started";
-    e.time = utcNow();
+    e.time = batch::manifestTime();
     manifest->append(e);
     std::ofstream log(logs / (it.item.name + ".log"));
     log << "item " << it.item.name << " (" << i << " of " << plan.items.size() << "), shard "
@@ -218,7 +209,7 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force) {
       e.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
                  .count();
       e.event = "done";
-      e.time = utcNow();
+      e.time = batch::manifestTime();
       manifest->append(e);
       ++progress.rendered_;
       progress.renderMs_ += e.ms;
@@ -239,7 +230,7 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force) {
     } catch (const std::exception& ex) {
       e.error = ex.what();
       e.event = "failed";
-      e.time = utcNow();
+      e.time = batch::manifestTime();
       e.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
                  .count();
       manifest->append(e);

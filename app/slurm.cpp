@@ -68,15 +68,6 @@ std::string selfPath() {
   return ec ? std::string("strata") : p.string();
 }
 
-std::string utcNow() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 // Items of the submitted shards that have finished since `since`, for the progress line.
 std::pair<int, int> finishedSince(const BatchPlan& plan, const std::vector<int>& indices, int tasks,
                                   const std::string& since) {
@@ -202,7 +193,7 @@ int submitToSlurm(const BatchPlan& plan, const BatchOptions& o) {
     std::cerr << "strata: " << e.what() << "\n";
     return 1;
   }
-  const std::string since = utcNow();
+  const std::string since = batch::manifestTime();
   std::string out;
   const int rc = run(argv, out);
   if (rc != 0) {

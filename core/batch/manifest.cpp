@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 
@@ -222,6 +223,15 @@ void ManifestWriter::append(const Entry& e) {
                 (n < 0 ? std::strerror(errno) : std::string("short write")));
   // A task killed right after an item must not lose the line that says it was done.
   ::fsync(fd_);
+}
+
+std::string manifestTime() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
 }
 
 }  // namespace strata::batch

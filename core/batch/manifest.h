@@ -51,6 +51,10 @@ std::string toJsonLine(const Entry& e);  // one line, no newline
 // False for a line that is not a whole entry (torn by a kill, or not ours).
 bool parseJsonLine(const std::string& line, Entry& out);
 
+// Now, as Entry::time holds it: UTC, ISO 8601 to the second, so times compare as text (the
+// Slurm waiter counts the items done since it submitted).
+std::string manifestTime();
+
 // The manifest file of shard K/N inside a batch folder, and every entry of every manifest there.
 std::string manifestPath(const std::string& batchDir, int shard, int shards);
 std::vector<Entry> readManifests(const std::string& batchDir);
