@@ -236,6 +236,7 @@ TEST(LightCache, ExecutorKeepsItAcrossOrbitsGainsAndFrames) {
 // guarantees the identical arithmetic; a GPU compiler may fuse differently.)
 TEST(LightCache, SkippingGivesTheSameCacheBitForBit) {
   test::Pixels images[2];
+  int64_t samplesPerRay[2] = {0, 0};
   for (int skip = 0; skip < 2; ++skip) {
     test::TempDir dir;
     Executor exec(test::gpu(), builtinRegistry());
@@ -244,9 +245,12 @@ TEST(LightCache, SkippingGivesTheSameCacheBitForBit) {
         dir.path().string()));
     RunSettings rs;
     rs.graphDir = rs.outputDir = dir.path().string();
-    exec.run(rs);
+    const RunReport report = exec.run(rs);
+    samplesPerRay[skip] = report.samples.at("cache.volume_samples_per_ray");
     images[skip] = test::readBack(*exec.output("glow", "transmission"));
   }
+  // It must skip, or the comparison says nothing: fewer volume samples per ray.
+  EXPECT_LT(samplesPerRay[1], samplesPerRay[0]);
   ASSERT_EQ(images[0].rgba.size(), images[1].rgba.size());
   double sum = 0;
   for (float v : images[0].rgba) sum += v;
