@@ -32,6 +32,7 @@ void bindLightCache(GLuint p, const LightCacheResource& c) {
 namespace {
 
 constexpr int kShCoeffs = 9;
+constexpr int kDirectionsPerDispatch = 64;
 
 class LightCacheNode : public NodeImpl {
  public:
@@ -73,9 +74,19 @@ class LightCacheNode : public NodeImpl {
     cache->coefficients = std::make_shared<gl::Texture>(
         gl::Texture::create3D(GL_RGBA32F, dims.x, dims.y, dims.z * kShCoeffs));
     ctx.gpu().countTexture();
-    glBindImageTexture(0, cache->coefficients->id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+    glBindImageTexture(0, cache->coefficients->id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_RGBA32F);
     counter_.reset();
-    ctx.gpu().dispatch2D(prog, dims.x, dims.y * dims.z);
+    // In dispatches of kDirectionsPerDispatch directions. In one dispatch, llvmpipe returned a
+    // cache that had lost part of its sums once the directions ran to the thousands (under a
+    // gradient sky the scatter layer's mean fell from 0.138 at 64 and 256 directions to 0.061 at
+    // 2048 and 0.037 at 4096, the build's time no longer growing); in dispatches of 64 it is
+    // 0.138 at every count. Each dispatch adds to the sums the one before stored, in the same
+    // order, so they are those of one loop.
+    for (int first = 0; first < directions; first += kDirectionsPerDispatch) {
+      gl::setUniform(prog, "uFirst", first);
+      gl::setUniform(prog, "uCount", std::min(kDirectionsPerDispatch, directions - first));
+      ctx.gpu().dispatch2D(prog, dims.x, dims.y * dims.z);
+    }
     const int64_t rays = std::max<int64_t>(1, counter_.read(1));
     ctx.reportSamples("volume_samples_per_ray", (int64_t(counter_.read(0)) + rays / 2) / rays);
     ctx.reportSamples("resolution", resolution);

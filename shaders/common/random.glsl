@@ -3,13 +3,7 @@
 uniform sampler3D uRandom;  // RANDOM_SIZE³, xyz = direction, w = uniform number
 uniform uint uRandomSeed;   // seed and frame, mixed on the host
 
-uint hashU32(uint x) {
-  // lowbias32 (Wellons): full avalanche, so neighbouring pixels get unrelated offsets.
-  x ^= x >> 16; x *= 0x7feb352du;
-  x ^= x >> 15; x *= 0x846ca68bu;
-  x ^= x >> 16;
-  return x;
-}
+#include "common/hash.glsl"
 
 // Sample i of stream `salt` at pixel px. Each pixel starts at its own random texel; successive
 // samples walk along z, so one pixel's samples are distinct texels.
