@@ -8,7 +8,8 @@
 # secondary rays) at --frames progressive frames; then every variant over --seeds seeds, each
 # rendered once after an untimed warm-up at 8x8 in the same process (shaders compiled). Time is
 # the GPU time of the Scatter pass plus, for the light cache, its build, counted in full in every
-# render (strata render --profile); error is the RMSE of the Scatter layer against the reference.
+# render (strata render --profile); error is the RMSE of the Scatter layer against the reference,
+# and beside it the layer's mean over the reference's (a cache's bias hides under RMSE's noise).
 # The other passes run with one sample (their layers are not measured).
 #
 # Prints the README's table (time and error of each variant, the time it needs to reach the
@@ -97,16 +98,18 @@ def run(cmd):
 def sets(pairs):
     return [a for p in pairs for a in ("--set", p)]
 
-def scatter_rmse(exr, ref):
+def scatter_error(exr, ref):
+    """The Scatter layer's RMSE against the reference, and its mean over the reference's: RMSE at
+    these counts is mostly noise, and a bias of the layer's mean can hide under it."""
     r = subprocess.run([strata, "compare", exr, ref], stdout=subprocess.PIPE, text=True)
     for line in r.stdout.splitlines():
         f = line.split()
         if f and f[0] == "scatter":
-            return float(f[1])
+            return float(f[1]), float(f[5]) / float(f[6])
     sys.exit("no scatter layer in " + exr)
 
 def measure(name, warm, full, variant_sets, size_arg, ref):
-    times, mses = [], []
+    times, mses, ratios = [], [], []
     for s in range(1, seeds + 1):
         d = os.path.join(out, "renders", name, str(s))
         os.makedirs(d, exist_ok=True)
@@ -120,8 +123,10 @@ def measure(name, warm, full, variant_sets, size_arg, ref):
                 ms += float(f[2])
         exr = [x for x in os.listdir(d) if x.endswith(".exr")][0]
         times.append(ms)
-        mses.append(scatter_rmse(os.path.join(d, exr), ref) ** 2)
-    return statistics.median(times), math.sqrt(sum(mses) / len(mses))
+        rmse, ratio = scatter_error(os.path.join(d, exr), ref)
+        mses.append(rmse ** 2)
+        ratios.append(ratio)
+    return statistics.median(times), math.sqrt(sum(mses) / len(mses)), statistics.mean(ratios)
 
 def fit(points):
     """err² = b² + c/t through a family's (time, error) points, least squares in (1/t, err²)."""
@@ -198,18 +203,21 @@ def scene(label, graph, size_px, unresample, volume=None):
     rows = []
     for fam, points in families:
         for count, warm, full, vs in points:
-            t, e = measure(f"{tag}/{fam}/{count}".replace(" ", "_"), warm, full, vs, size_arg, ref)
-            rows.append((label, fam, count, t, e))
-            print(f"  {fam:24s} {count:>10s}  {t:10.1f} ms  RMSE {e:.4g}", flush=True)
+            t, e, m = measure(f"{tag}/{fam}/{count}".replace(" ", "_"), warm, full, vs, size_arg,
+                              ref)
+            rows.append((label, fam, count, t, e, m))
+            print(f"  {fam:24s} {count:>10s}  {t:10.1f} ms  RMSE {e:.4g}  mean x{m:.3f}",
+                  flush=True)
     paper_t, paper_e = rows[0][3], rows[0][4]
     table = [f"\n{label} ({size_px}x{size_px}; reference: final.yaml's Scatter, {frames} frames; "
              f"{seeds} seeds per point; GPU ms of Scatter plus the light cache's build)\n",
-             "| variant | rays (primary/secondary) | GPU ms | time / paper's | RMSE |",
-             "| --- | --- | ---: | ---: | ---: |"]
+             "| variant | rays (primary/secondary) | GPU ms | time / paper's | RMSE | "
+             "layer mean / reference's |",
+             "| --- | --- | ---: | ---: | ---: | ---: |"]
     fams = {}
-    for label_, fam, count, t, e in rows:
+    for label_, fam, count, t, e, m in rows:
         fams.setdefault(fam, []).append((t, e))
-        table.append(f"| {fam} | {count} | {t:.0f} | {t / paper_t:.3f} | {e:.4f} |")
+        table.append(f"| {fam} | {count} | {t:.0f} | {t / paper_t:.3f} | {e:.4f} | {m:.3f} |")
     table += ["", "From err² = bias² + c/time fitted to each variant's points (one point: "
               "bias 0, the Monte Carlo law):", "",
               "| variant | bias | time at the paper's error | speed-up | RMSE in the paper's time |",
@@ -248,7 +256,7 @@ else:
 
 with open(os.path.join(out, "results.csv"), "w", newline="") as f:
     w = csv.writer(f)
-    w.writerow(["scene", "variant", "rays", "gpu_ms", "rmse"])
+    w.writerow(["scene", "variant", "rays", "gpu_ms", "rmse", "mean_ratio"])
     w.writerows(all_rows)
 md = "\n".join(tables) + "\n"
 open(os.path.join(out, "table.md"), "w").write(md)
