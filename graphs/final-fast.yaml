@@ -1,10 +1,12 @@
 # final.yaml's scene and layers with the scattering estimator that reaches its Scatter error
 # soonest (issue 9; measured by scripts/bench-scatter.sh, README "Scatter at a tenth of its
-# cost"): the paper's lobe, so the layer converges to final.yaml's image; MIS of the light with
-# the lobe and the cosine — on the way out, and for the rays that see the sky straight through
-# the skin, where the forest's sun made final.yaml's fireflies; R2 numbers; 8 primary rays with
-# two secondary each instead of 64 x 16 (of the variants measured at 512² on the MRI head and on
-# the unresampled CT head, the one that reaches the paper's error soonest on both).
+# cost"): the way out read from a LightCache (built once, kept across orbits, gains and frames)
+# instead of traced; the paper's lobe for the first leg, MIS of the light with the lobe for the
+# rays that see the sky straight through the skin (where the forest's sun made final.yaml's
+# fireflies), R2 numbers, 8 primary rays instead of 64 x 16. Of the variants measured on the MRI
+# head at 512² and the CT head at 256², the one that reaches the paper's error soonest on both.
+# The cache is a bias the user accepts: progressive frames converge to the cache's answer, not
+# to final.yaml's (drop the light_cache link and set secondary: 2 for a traced way out by MIS).
 strata: 1
 name: final-fast
 nodes:
@@ -16,7 +18,8 @@ nodes:
   hit: {type: FirstHit, volume: head, camera: cam, surfaces: layers}
   beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 64, specular_samples: 128}
   ao: {type: AmbientOcclusion, hit: hit, rays: 128, steps: 20, step_length: 2}
-  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 8, secondary: 2, sampler: mis, random: r2}
+  sss_cache: {type: LightCache, volume: head, transfer: tf, environment: sky, resolution: 24, directions: 64, step: 2}
+  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, light_cache: sss_cache, primary: 8, sampler: mis, random: r2}
   comp:
     type: Composite
     background: environment

@@ -1,6 +1,7 @@
 # Golden test of graphs/final-fast.yaml (strata test; its references are final-fast/ beside this
 # file, written by scripts/update-goldens.sh). final.yaml's scene with the faster scattering
-# estimator (MIS, R2, 16 x 1 rays): the other layers have final's counts.
+# estimator (a LightCache for the way out, MIS and R2 for 8 primary rays): the other layers have
+# final's counts. The cache is deterministic, so the scatter layer's noise is the first leg's.
 strata_test: 1
 graph: ../../graphs/final-fast.yaml
 size: 64x64
