@@ -5,8 +5,8 @@
 # preview after 256 frames. Writes out/denoise/SIZE/{denoise.md,denoise.csv,denoise.png} and
 # the reference (reference.exr), which later runs reuse (delete it to render it again).
 # Usage: bash scripts/bench-denoise.sh [SIZE...]   (default: 128 512; SEEDS=4)
-# On llvmpipe (2 cores) 128² takes ~10 minutes, 512² about three hours (the 256-frame
-# reference alone ~70 minutes): run it in a quiet window; the time ratio needs a quiet machine.
+# On llvmpipe (2 cores) 128² takes ~3 minutes, 512² ~25 (the 256-frame reference alone ~17;
+# measured): run it in a quiet window; the time ratio needs a quiet machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh >/dev/null
