@@ -77,11 +77,12 @@ class LightCacheNode : public NodeImpl {
     glBindImageTexture(0, cache->coefficients->id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_RGBA32F);
     counter_.reset();
     // In dispatches of kDirectionsPerDispatch directions. In one dispatch, llvmpipe returned a
-    // cache that had lost part of its sums once the directions ran to the thousands (under a
-    // gradient sky the scatter layer's mean fell from 0.138 at 64 and 256 directions to 0.061 at
-    // 2048 and 0.037 at 4096, the build's time no longer growing); in dispatches of 64 it is
-    // 0.138 at every count. Each dispatch adds to the sums the one before stored, in the same
-    // order, so they are those of one loop.
+    // cache that had lost part of its sums once a dispatch ran long (under a gradient sky the
+    // scatter layer's mean was 0.138 at 64 and 1024 directions but 0.051 at 4096; with the
+    // directions turned per point, whose rays diverge and run longer, already 0.107 at 1024; the
+    // build's time stopped growing near 9 s); in dispatches of 64 it is 0.138 at every count.
+    // Each dispatch adds to the sums the one before stored, in the same order, so they are
+    // those of one loop.
     for (int first = 0; first < directions; first += kDirectionsPerDispatch) {
       gl::setUniform(prog, "uFirst", first);
       gl::setUniform(prog, "uCount", std::min(kDirectionsPerDispatch, directions - first));

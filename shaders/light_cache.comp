@@ -10,7 +10,7 @@
 // hashed from the row: with one set for every point the quadrature's error was the same
 // everywhere, a bias of the whole layer (the MRI head's scatter mean 27% above the traced way
 // out's at 64 directions); turned per row, the errors differ between neighbours and average out
-// over the cells a layer reads (1.8% below). Per row rather than per point: rays of one SIMD row
+// over the cells a layer reads (about 2% below). Per row rather than per point: rays of one SIMD row
 // marching different directions cost 50% more on the CT head (llvmpipe). Deterministic: the same
 // directions at a point in every run, so the cache is not a stochastic pass and the executor
 // keeps it until its inputs change.
