@@ -21,6 +21,7 @@
 #include "common/sh.glsl"
 #include "common/scatter_march.glsl"
 #include "common/hash.glsl"
+#include "common/r2.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 // Read and written: the directions come in several dispatches (uFirst, uCount), each adding to
@@ -77,9 +78,8 @@ void main() {
       d = turn * fibonacciDirection(j, uUniformDirections);
       if (uEnvironmentDirections > 0) pe = environmentPdf(d);
     } else {
-      // R2 in fixed point from the point's own start: the same points in every run.
-      uvec2 r2 = shift + uint(j - uUniformDirections) * uvec2(3242174889u, 2447445414u);
-      d = sampleEnvironment(vec2(r2 >> 8u) * (1.0 / 16777216.0), pe);
+      // R2 from the row's own start: the same points in every run.
+      d = sampleEnvironment(r2Point(shift, uint(j - uUniformDirections)), pe);
     }
     float T = exp(-depthToExit(x, d));
     vec4 f = vec4(environment(d) * T, T) / (nu / (4.0 * kPi) + ne * pe);

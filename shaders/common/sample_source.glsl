@@ -7,6 +7,7 @@
 // area-preserving map (z and azimuth of a uniform direction are uniform).
 #include "common/random.glsl"
 #include "common/sampling.glsl"
+#include "common/r2.glsl"
 
 uniform uint uSampleSeed;  // the run's seed, not mixed with the frame
 uniform int uSampleFrame;  // frames already in the estimate
@@ -27,10 +28,7 @@ vec2 uniform2D(ivec2 px, int i, int perFrame, uint salt) {
   uint b = hashU32(a ^ 0x9E3779B9u);
   return vec2(uvec2(a, b) >> 8u) * kInv2Pow24;
 #else
-  // R2 in 32-bit fixed point: the additive recurrence wraps exactly, at any sample index.
-  uvec2 shift = uvec2(pixel, hashU32(pixel ^ 0x68E31DA4u));
-  uvec2 x = shift + k * uvec2(3242174889u, 2447445414u);
-  return vec2(x >> 8u) * kInv2Pow24;
+  return r2Point(uvec2(pixel, hashU32(pixel ^ 0x68E31DA4u)), k);
 #endif
 #endif
 }
