@@ -6,8 +6,9 @@ add_library(strata_core STATIC
   graph/graph_yaml_load.cpp graph/graph_yaml_save.cpp graph/yaml_spans.cpp graph/graph_text_save.cpp
   graph/compiler.cpp
   graph/graph_editor.cpp
-  gl/context.cpp gl/objects.cpp gl/shader_library.cpp
+  gl/context.cpp gl/objects.cpp gl/shader_library.cpp gl/loop_probe.cpp
   exec/gpu_services.cpp exec/node_impl.cpp exec/executor.cpp exec/accumulator.cpp
+  exec/work_plan.cpp exec/chunked_work.cpp
   sampling/paper_sampling.cpp
   io/volume_raw.cpp io/volume_check.cpp io/nifti_header.cpp io/nrrd_header.cpp
   io/metaimage_header.cpp io/dicom_meta.cpp io/image_compare.cpp

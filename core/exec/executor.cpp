@@ -180,6 +180,9 @@ RunReport Executor::run(const RunSettings& settings) {
       timer->begin();
       try {
         st.impl->execute(ctx);
+      } catch (const Cancelled&) {
+        timer->end();
+        throw;  // the observer stopped the run: not a failure of the node, and never kept
       } catch (const std::exception& e) {
         timer->end();
         if (!settings.continueOnError) throw;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "gl/loop_probe.h"
 #include "io/volume_headers.h"
 #include "sampling/paper_sampling.h"
 #include "sampling/rng.h"
@@ -11,7 +12,10 @@
 namespace strata {
 
 GpuServices::GpuServices(std::string shaderDir, gl::ContextInfo info)
-    : shaders_(std::move(shaderDir)), info_(std::move(info)) {}
+    : shaders_(std::move(shaderDir)), info_(std::move(info)) {
+  // Once per context, for every way a context is made (headless, the editor's window).
+  info_.loopLimit = gl::probeLoopLimit();
+}
 
 std::shared_ptr<gl::Texture> GpuServices::image(int w, int h, std::shared_ptr<gl::Texture> reuse) {
   if (reuse && reuse.use_count() == 1 && reuse->width() == w && reuse->height() == h) return reuse;

@@ -22,6 +22,8 @@ class GpuServices {
 
   gl::ShaderLibrary& shaders() { return shaders_; }
   const gl::ContextInfo& info() const { return info_; }
+  // The driver's per-invocation loop limit, measured at start (0: none found).
+  int64_t loopLimit() const { return info_.loopLimit; }
   GpuCounters& counters() { return counters_; }
 
   // An RGBA32F image; `reuse` is returned as is when it already has that size.
@@ -29,7 +31,9 @@ class GpuServices {
   // Counts a texture a node made itself (volumes, lookup tables).
   void countTexture() { ++counters_.textures; }
 
-  // Runs `program` over a w×h grid in 8×8 groups and makes its image writes visible.
+  // Runs `program` over a w×h grid in 8×8 groups and makes its image writes visible. For
+  // passes whose invocations loop little and a fixed number of times; marching passes go
+  // through ChunkedWork (exec/chunked_work.h).
   void dispatch2D(GLuint program, int w, int h);
 
   // The paper's pre-computed random unit vectors (section 5): kRandomSize³ texels, RGBA32F,

@@ -10,6 +10,8 @@
 #include "exec/accumulator.h"
 #include "exec/gpu_services.h"
 #include "exec/resources.h"
+#include "exec/work_observer.h"
+#include "exec/work_plan.h"
 #include "graph/graph.h"
 #include "graph/node_decl.h"
 #include "graph/param_view.h"
@@ -36,6 +38,14 @@ struct RunSettings {
   // passes carry their estimates to the new view as their outputs declare (ViewReuse). Off for
   // batch renders, so an item's result never depends on what was rendered before it.
   bool reuseAcrossViews = false;
+  // How long one dispatch may run (exec/work_plan.h), bounded by the driver's measured loop
+  // limit unless clampWorkToDriver is off (tests that force a cut). A cut found is split
+  // smaller and the frame redone unless splitCutWork is off.
+  WorkBudget work;
+  bool clampWorkToDriver = true;
+  bool splitCutWork = true;
+  // Progress and cancel between chunks (the command line, the editor); null: none.
+  WorkObserver* observer = nullptr;
 };
 
 struct LinkInput {

@@ -1,6 +1,7 @@
 #pragma once
 // A headless OpenGL 4.5 core context through EGL: the EGL device platform on GPU machines,
 // Mesa's surfaceless platform otherwise. No window, no display server.
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -12,6 +13,9 @@ struct ContextInfo {
   std::string version;
   int max3DTextureSize = 0;
   int max2DTextureSize = 0;
+  // Loop passes after which the driver cuts an invocation's loops short (0: none found),
+  // measured by gl/loop_probe.h when GpuServices starts.
+  int64_t loopLimit = 0;
 };
 
 class HeadlessContext {
