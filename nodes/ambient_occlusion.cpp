@@ -1,6 +1,7 @@
 // AmbientOcclusion: the fraction of hemisphere rays from each hit that never meet a surface.
 #include "decl_helpers.h"
 #include "exec/accumulator.h"
+#include "exec/chunked_work.h"
 #include "exec/node_impl.h"
 #include "nodes.h"
 #include "sample_counter.h"
@@ -14,6 +15,7 @@ class AmbientOcclusionNode : public NodeImpl {
   std::shared_ptr<gl::Texture> frame_, frameVariance_;
   Accumulator acc_;
   SampleCounter counter_;
+  ChunkedWork work_{1};  // slot 0: open rays so far
 
  public:
   void execute(ExecContext& ctx) override {
@@ -23,7 +25,8 @@ class AmbientOcclusionNode : public NodeImpl {
     const bool skip = p.flag("skip_empty");
     gl::Defines defines{{"NUM_SURFACES", std::to_string(hit->surfaces->count())},
                         {"SKIP_EMPTY", skip ? "1" : "0"},
-                        {"BRICK_SIZE", std::to_string(VolumeResource::kBrickSize)}};
+                        {"BRICK_SIZE", std::to_string(VolumeResource::kBrickSize)},
+                        {"WORK_SLOTS", "1"}};
     for (auto& d : randomDefines(p.text("random"))) defines.push_back(d);
     auto program = ctx.gpu().shaders().compute("ambient_occlusion.comp", defines, ctx.id());
     const GLuint prog = program->id();
@@ -45,8 +48,16 @@ class AmbientOcclusionNode : public NodeImpl {
     frameVariance_ = ctx.gpu().image(w, h, std::move(frameVariance_));
     bindStorage(0, *frame_);
     bindStorage(1, *frameVariance_);
-    counter_.reset();
-    ctx.gpu().dispatch2D(prog, w, h);
+    // A ray: `steps` steps, each a crossing test per surface (and, skipping, a brick test).
+    const int64_t surfaces = hit->surfaces->count();
+    const int64_t steps = p.integer("steps");
+    WorkShape shape{w,
+                    h,
+                    p.integer("rays"),
+                    1 + steps * (1 + surfaces * (skip ? 2 : 1)),
+                    16,
+                    "a ray of " + std::to_string(steps) + " steps"};
+    work_.run(ctx, prog, shape, [&] { counter_.reset(); });
     const int64_t rays = std::max<int64_t>(1, counter_.read(1));  // from hit pixels only
     ctx.reportSamples("volume_samples_per_ray", (int64_t(counter_.read(0)) + rays / 2) / rays);
     auto out = std::make_shared<ImageResource>();

@@ -1,5 +1,8 @@
 // FirstHit: the G-buffer of the first isosurface every other pass reads.
+#include <cmath>
 #include "decl_helpers.h"
+
+#include "exec/chunked_work.h"
 #include "exec/node_impl.h"
 #include "nodes.h"
 #include "sample_counter.h"
@@ -65,8 +68,16 @@ class FirstHitNode : public NodeImpl {
     bindStorage(2, *hit->depth);
     bindStorage(3, *hit->mask);
     bindStorage(4, *hit->albedo);
-    counter_.reset();
-    ctx.gpu().dispatch2D(prog, w, h);
+    // A camera ray crosses the box once: each step a crossing test per surface (and, skipping,
+    // a brick test), then its refinement.
+    const int64_t steps = int64_t(std::ceil(glm::length(vol->boxMax - vol->boxMin) /
+                                            (p.number("step") * vol->minVoxelWorld()))) +
+                          2;
+    const int64_t surfaces = surf->count();
+    WorkShape shape{w,  h,
+                    1,  steps * (1 + surfaces * (skip ? 2 : 1)) + surfaces * p.integer("refine"),
+                    16, "a camera ray (up to " + std::to_string(steps) + " steps)"};
+    work_.run(ctx, prog, shape, [&] { counter_.reset(); });
     // What empty-space skipping saves, per ray: reported with the sample counts.
     const uint32_t samples = counter_.read();
     ctx.reportSamples("volume_samples_per_ray", (int64_t(samples) + w * h / 2) / (int64_t(w) * h));
@@ -92,6 +103,7 @@ class FirstHitNode : public NodeImpl {
 
  private:
   std::shared_ptr<gl::Texture> position_, normal_, depth_, mask_, albedo_;
+  ChunkedWork work_{0};
   SampleCounter counter_;
 };
 

@@ -2,6 +2,7 @@
 // specular layers (the paper's beauty pass). Normalization is stated in iso_beauty.comp.
 #include "decl_helpers.h"
 #include "exec/accumulator.h"
+#include "exec/chunked_work.h"
 #include "exec/node_impl.h"
 #include "nodes.h"
 #include "sampling/paper_sampling.h"
@@ -25,7 +26,8 @@ class IsoBeautyNode : public NodeImpl {
     gl::Defines defines{{"NUM_SURFACES", std::to_string(s.count())},
                         {"ESTIMATOR", p.text("sampler") == "mis"          ? "2"
                                       : p.text("sampler") == "importance" ? "1"
-                                                                          : "0"}};
+                                                                          : "0"},
+                        {"WORK_SLOTS", "7"}};
     for (auto& d : environmentDefines(*env)) defines.push_back(d);
     for (auto& d : randomDefines(p.text("random"))) defines.push_back(d);
     auto program = ctx.gpu().shaders().compute("iso_beauty.comp", defines, ctx.id());
@@ -58,7 +60,9 @@ class IsoBeautyNode : public NodeImpl {
     bindStorage(1, *frameSpecular_);
     bindStorage(2, *varDiffuse_);
     bindStorage(3, *varSpecular_);
-    ctx.gpu().dispatch2D(prog, w, h);
+    // Diffuse samples, then specular ones: each an environment lookup, no march.
+    WorkShape shape{w, h, int64_t(nd) + ns, 1, 16, "an environment sample"};
+    work_.run(ctx, prog, shape);
 
     auto layer = [&](Accumulator& acc, const gl::Texture& frame, const gl::Texture& var,
                      const char* port) {
@@ -78,6 +82,7 @@ class IsoBeautyNode : public NodeImpl {
 
  private:
   std::shared_ptr<gl::Texture> frameDiffuse_, frameSpecular_, varDiffuse_, varSpecular_;
+  ChunkedWork work_{7};  // partial sums between chunks: iso_beauty.comp's header lists them
   Accumulator accDiffuse_, accSpecular_;
 };
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "decl_helpers.h"
+#include "exec/chunked_work.h"
 #include "exec/node_impl.h"
 #include "extinction_bricks.h"
 #include "nodes.h"
@@ -32,7 +33,6 @@ void bindLightCache(GLuint p, const LightCacheResource& c) {
 namespace {
 
 constexpr int kShCoeffs = 9;
-constexpr int kDirectionsPerDispatch = 64;
 
 class LightCacheNode : public NodeImpl {
  public:
@@ -75,19 +75,19 @@ class LightCacheNode : public NodeImpl {
         gl::Texture::create3D(GL_RGBA32F, dims.x, dims.y, dims.z * kShCoeffs));
     ctx.gpu().countTexture();
     glBindImageTexture(0, cache->coefficients->id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_RGBA32F);
-    counter_.reset();
-    // In dispatches of kDirectionsPerDispatch directions. In one dispatch, llvmpipe returned a
-    // cache that had lost part of its sums once a dispatch ran long (under a gradient sky the
-    // scatter layer's mean was 0.138 at 64 and 1024 directions but 0.051 at 4096; with the
-    // directions turned per point, whose rays diverge and run longer, already 0.107 at 1024; the
-    // build's time stopped growing near 9 s); in dispatches of 64 it is 0.138 at every count.
-    // Each dispatch adds to the sums the one before stored, in the same order, so they are
-    // those of one loop.
-    for (int first = 0; first < directions; first += kDirectionsPerDispatch) {
-      gl::setUniform(prog, "uFirst", first);
-      gl::setUniform(prog, "uCount", std::min(kDirectionsPerDispatch, directions - first));
-      ctx.gpu().dispatch2D(prog, dims.x, dims.y * dims.z);
-    }
+    // Directions in chunks (exec/chunked_work.h), each adding to the sums the chunk before
+    // stored in the cache itself. In one long dispatch llvmpipe returned a cache that had lost
+    // part of its sums (under a gradient sky the scatter layer's mean was 0.138 at 64 and 1024
+    // directions but 0.051 at 4096): its loop limiter (65535 loop passes per invocation) had
+    // stopped the march loops; the chunks' check now catches any such cut.
+    const glm::vec3 box = vol->boxMax - vol->boxMin;
+    const int64_t march =
+        int64_t(std::ceil(glm::length(box) / (p.number("step") * vol->minVoxelWorld()))) + 2;
+    WorkShape shape{
+        dims.x,     dims.y * dims.z,
+        directions, march + 1 + 2 * kShCoeffs,
+        32,         "a direction (a march of up to " + std::to_string(march) + " steps)"};
+    work_.run(ctx, prog, shape, [&] { counter_.reset(); });
     const int64_t rays = std::max<int64_t>(1, counter_.read(1));
     ctx.reportSamples("volume_samples_per_ray", (int64_t(counter_.read(0)) + rays / 2) / rays);
     ctx.reportSamples("resolution", resolution);
@@ -109,6 +109,7 @@ class LightCacheNode : public NodeImpl {
  private:
   ExtinctionBricks bricks_;
   SampleCounter counter_;
+  ChunkedWork work_{0};  // the sums live in the cache itself
 };
 
 }  // namespace

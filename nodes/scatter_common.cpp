@@ -1,9 +1,11 @@
 #include "scatter_common.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "decl_helpers.h"
 #include "exec/accumulator.h"
+#include "exec/chunked_work.h"
 #include "exec/node_impl.h"
 #include "extinction_bricks.h"
 #include "graph/diagnostics.h"
@@ -61,6 +63,7 @@ class ScatterNode : public NodeImpl {
     defines.push_back({"WAY_OUT", irradiance ? "1" : "0"});
     defines.push_back({"SKIP_EMPTY", skip ? "1" : "0"});
     defines.push_back({"BRICK_SIZE", std::to_string(VolumeResource::kBrickSize)});
+    defines.push_back({"WORK_SLOTS", "2"});
     auto program = ctx.gpu().shaders().compute("scatter.comp", defines, ctx.id());
     const GLuint prog = program->id();
 
@@ -118,8 +121,9 @@ class ScatterNode : public NodeImpl {
     frameAtt_ = ctx.gpu().image(w, h, std::move(frameAtt_));
     bindStorage(0, *frameOut_);
     bindStorage(1, *frameAtt_);
-    counter_.reset();
-    ctx.gpu().dispatch2D(prog, w, h);
+    work_.run(ctx, prog,
+              workShape(*hit, p, primary, secondary, cache != nullptr, irradiance, estimator == 2),
+              [&] { counter_.reset(); });
     const bool reset = ctx.accumulatedFrames() == 0;
     // The layer goes out as an estimate: its variance from the spread between frames (from the
     // fourth on; unknown before, where a Denoise estimates it from the neighbourhood), and the
@@ -140,6 +144,44 @@ class ScatterNode : public NodeImpl {
   }
 
  private:
+  // The frame's index space (scatter.comp): Scatter's (primary, secondary) pairs, then its
+  // environment directions for the rays that miss `to`; the other passes' primaries. Loop
+  // passes are bounded by the longest march through the box at this step.
+  WorkShape workShape(const HitResource& hit, const ParamView& p, int primary, int secondary,
+                      bool cache, bool irradiance, bool mis) const {
+    const glm::vec3 box = hit.volume->boxMax - hit.volume->boxMin;
+    const double step = p.number("step") * hit.volume->minVoxelWorld();
+    const int64_t march = int64_t(std::ceil(glm::length(box) / step)) + 2;
+    const int64_t firstLeg = march + 8 + 2;  // the march to `to`, its refinement, the gradient
+    const int64_t harmonics = cache || irradiance ? 40 : 0;
+    WorkShape s;
+    s.width = hit.camera->width;
+    s.height = hit.camera->height;
+    s.passesPerChunk = 32;
+    if (mode_ == ScatterMode::Transmission) {
+      s.samples = cache ? 1 : primary;
+      s.passesPerSample = cache ? harmonics : march + 1;
+      s.sampleText = "a ray through the volume (up to " + std::to_string(march) + " steps)";
+      return s;
+    }
+    const bool traced = mode_ == ScatterMode::Full && !cache;
+    const int perPrimary = traced ? secondary : 1;
+    const bool missShare = mode_ == ScatterMode::Full && mis && p.text("miss") == "environment";
+    s.samples = int64_t(primary) * perPrimary + (missShare ? std::max(1, primary / 2) : 0);
+    if (traced) {
+      // A pair traces one way out; a chunk that starts inside a primary retraces its first leg.
+      s.passesPerSample =
+          std::max(march + 1 + (firstLeg + perPrimary - 1) / perPrimary, firstLeg + 1);
+      s.passesPerChunk += firstLeg;
+      s.sampleText =
+          "a (primary, secondary) pair (two marches of up to " + std::to_string(march) + " steps)";
+    } else {
+      s.passesPerSample = firstLeg + 1 + harmonics;
+      s.sampleText = "a primary ray (a march of up to " + std::to_string(march) + " steps)";
+    }
+    return s;
+  }
+
   // Sample counts, and every setting that decides what the layer converges to, for the EXR's
   // strata:samples header: "sss.sampler.mis=1 sss.light_cache=1 ...".
   void reportSettings(ExecContext& ctx, const ParamView& p, int primary, int secondary, bool cache,
@@ -169,6 +211,7 @@ class ScatterNode : public NodeImpl {
   ExtinctionBricks bricks_;
   sh::EnvironmentHarmonics envHarmonics_;
   SampleCounter counter_;
+  ChunkedWork work_{2};  // slots: (layer, lobe weight), (miss share, attenuation)
 };
 
 void check(ScatterMode mode, const NodeSpec& n, const ParamView& p, Diagnostics& diags) {

@@ -1,9 +1,11 @@
 // AmbientOcclusion (paper, section 6): from each first hit, rays over the hemisphere around the
 // normal, a few long steps each; a ray is blocked when it crosses any surface of the set. The
-// layer is the fraction of rays that are never blocked.
+// layer is the fraction of rays that are never blocked. Rays come in chunks (common/work.glsl):
+// slot 0 holds the open rays counted so far.
 #include "common/volume.glsl"
 #include "common/surfaces.glsl"
 #include "common/sample_source.glsl"
+#include "common/work.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 1) uniform sampler2D uPosition;
@@ -29,20 +31,22 @@ const uint kSaltAo = 3u;
 #endif
 
 void main() {
-  ivec2 px = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(px, uImageSize))) return;
+  ivec2 px = workPixel();
+  if (px.x < 0 || any(greaterThanEqual(px, uImageSize))) return;
   vec4 P = texelFetch(uPosition, px, 0);
   if (P.w < 0.0) {
-    imageStore(uOut, px, vec4(0.0));
-    imageStore(uOutVariance, px, vec4(0.0));
+    if (lastChunk()) {
+      imageStore(uOut, px, vec4(0.0));
+      imageStore(uOutVariance, px, vec4(0.0));
+    }
     return;
   }
   vec3 n = texelFetch(uNormal, px, 0).xyz;
   vec3 origin = P.xyz + n * uOffset;
   float start = sampleVolume(origin);
-  int open = 0;
+  float open = workLoad(0).x;  // exact: counts stay far below 2^24
   uint marched = 0u;
-  for (int i = 0; i < uRays; ++i) {
+  for (int i = uChunkBegin; i < uChunkEnd; ++i) {
     vec3 d = foldToHemisphere(sphereSample(px, i, uRays, kSaltAo), n);
     bool blocked = false;
     float prev = start;
@@ -65,12 +69,17 @@ void main() {
       for (int k = 0; k < NUM_SURFACES; ++k) blocked = blocked || crosses(prev, s, uIso[k]);
       prev = s;
     }
-    if (!blocked) ++open;
+    if (!blocked) open += 1.0;
   }
   atomicAdd(uSamples, marched);
-  atomicAdd(uRaysCast, uint(uRays));
-  float ao = float(open) / float(uRays);
-  imageStore(uOut, px, vec4(vec3(ao), 1.0));
-  float variance = uRays > 1 ? ao * (1.0 - ao) / float(uRays - 1) : -1.0;
-  imageStore(uOutVariance, px, vec4(vec3(variance), 1.0));
+  atomicAdd(uRaysCast, uint(uChunkEnd - uChunkBegin));
+  if (lastChunk()) {
+    float ao = open / float(uRays);
+    imageStore(uOut, px, vec4(vec3(ao), 1.0));
+    float variance = uRays > 1 ? ao * (1.0 - ao) / float(uRays - 1) : -1.0;
+    imageStore(uOutVariance, px, vec4(vec3(variance), 1.0));
+  } else {
+    workStore(0, vec4(open, 0.0, 0.0, 0.0));
+  }
+  workCheck();
 }

@@ -3,6 +3,10 @@
 #include "common/camera.glsl"
 #include "common/volume.glsl"
 #include "common/surfaces.glsl"
+// One ray per pixel, no samples to split: chunks are tiles only, and the invocation's check
+// (common/work.glsl) says when a march at a fine step outran the driver's loop limit.
+#define WORK_SLOTS 0
+#include "common/work.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(rgba32f, binding = 0) uniform writeonly image2D uPosition;  // xyz, w = surface (−1 miss)
@@ -29,8 +33,8 @@ const float kMissDepth = 1e10;
 layout(std430, binding = 0) buffer SampleCount { uint uSamples; };
 
 void main() {
-  ivec2 px = ivec2(gl_GlobalInvocationID.xy);
-  if (any(greaterThanEqual(px, uImageSize))) return;
+  ivec2 px = workPixel();
+  if (px.x < 0 || any(greaterThanEqual(px, uImageSize))) return;
   Ray ray = cameraRay(px);
 
   float tHit = -1.0;
@@ -77,6 +81,7 @@ void main() {
 
   if (surface >= 0) marched += uint(uRefine);
   atomicAdd(uSamples, marched);
+  workCheck();
   if (surface < 0) {
     imageStore(uPosition, px, vec4(0.0, 0.0, 0.0, -1.0));
     imageStore(uNormal, px, vec4(0.0));

@@ -22,10 +22,12 @@
 #include "common/scatter_march.glsl"
 #include "common/hash.glsl"
 #include "common/r2.glsl"
+#define WORK_SLOTS 0
+#include "common/work.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-// Read and written: the directions come in several dispatches (uFirst, uCount), each adding to
-// the sums the one before stored.
+// Read and written: the directions come in chunks (common/work.glsl), each adding to the sums
+// the chunk before stored, in the same order as one loop: the same bits at any chunking.
 layout(rgba32f, binding = 0) uniform image3D uCache;
 // Volume samples taken and rays marched, for the samples-per-ray report.
 layout(std430, binding = 0) buffer SampleCount { uint uSamples; uint uRaysCast; };
@@ -33,8 +35,6 @@ layout(std430, binding = 0) buffer SampleCount { uint uSamples; uint uRaysCast; 
 uniform ivec3 uCacheDims;
 uniform int uUniformDirections;
 uniform int uEnvironmentDirections;
-uniform int uFirst;  // this dispatch's directions: [uFirst, uFirst + uCount)
-uniform int uCount;
 
 vec3 fibonacciDirection(int j, int n) {
   float z = 1.0 - (2.0 * float(j) + 1.0) / float(n);
@@ -55,15 +55,15 @@ mat3 rotationFrom(vec3 u) {
 }
 
 void main() {
-  ivec2 id = ivec2(gl_GlobalInvocationID.xy);
-  if (id.x >= uCacheDims.x || id.y >= uCacheDims.y * uCacheDims.z) return;
+  ivec2 id = workPixel();
+  if (id.x < 0 || id.x >= uCacheDims.x || id.y >= uCacheDims.y * uCacheDims.z) return;
   ivec3 g = ivec3(id.x, id.y % uCacheDims.y, id.y / uCacheDims.y);
   vec3 x = mix(uBoxMin, uBoxMax, vec3(g) / vec3(uCacheDims - 1));
   vec4 c[kShCoeffs];
   for (int k = 0; k < kShCoeffs; ++k)
-    c[k] = uFirst == 0 ? vec4(0.0) : imageLoad(uCache, ivec3(g.xy, g.z + k * uCacheDims.z));
+    c[k] = firstChunk() ? vec4(0.0) : imageLoad(uCache, ivec3(g.xy, g.z + k * uCacheDims.z));
   float nu = float(uUniformDirections), ne = float(uEnvironmentDirections);
-  uint h0 = hashU32(gl_WorkGroupID.x * 1973u ^ hashU32(uint(id.y) * 9277u));  // the row's
+  uint h0 = hashU32(uint(id.x / 8) * 1973u ^ hashU32(uint(id.y) * 9277u));  // the row's
   uint h1 = hashU32(h0 ^ 0x9e3779b9u), h2 = hashU32(h1 ^ 0x9e3779b9u);
   // Only under a map: a smooth procedural sky is integrated as well by the one set (the layer's
   // mean the same to 10⁻³ at 64 and 1024 directions), so its cache stays what it was.
@@ -71,7 +71,7 @@ void main() {
                   ? rotationFrom(vec3(uvec3(h0, h1, h2) >> 8u) * (1.0 / 16777216.0))
                   : mat3(1.0);
   uvec2 shift = uvec2(hashU32(h2 ^ 0x85ebca6bu), hashU32(h2 ^ 0xc2b2ae35u));
-  for (int j = uFirst; j < uFirst + uCount; ++j) {
+  for (int j = uChunkBegin; j < uChunkEnd; ++j) {
     vec3 d;
     float pe = 0.0;
     if (j < uUniformDirections) {
@@ -90,5 +90,6 @@ void main() {
   for (int k = 0; k < kShCoeffs; ++k)
     imageStore(uCache, ivec3(g.xy, g.z + k * uCacheDims.z), c[k]);
   atomicAdd(uSamples, gMarchSamples);
-  atomicAdd(uRaysCast, uint(uCount));
+  atomicAdd(uRaysCast, uint(uChunkEnd - uChunkBegin));
+  workCheck();
 }

@@ -41,6 +41,11 @@ add_executable(test_gl executor_cache_test.cpp first_hit_test.cpp furnace_test.c
 target_link_libraries(test_gl PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
+# Work in bounded chunks: the same bits as one dispatch, cuts caught, variance as the math says.
+add_executable(test_work work_chunks_test.cpp)
+target_link_libraries(test_work PRIVATE strata_test_support GTest::gtest_main)
+gtest_discover_tests(test_work DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+
 # GPU estimators against the double-precision CPU reference.
 add_executable(test_reference reference_test.cpp reference_samplers_test.cpp
   reference/cpu_reference.cpp)
