@@ -10,6 +10,7 @@
 #include "batch/items.h"
 #include "batch/jobs_file.h"
 #include "batch/manifest.h"
+#include "exec/work_plan.h"
 #include "graph/graph.h"
 
 namespace strata::app {
@@ -22,6 +23,7 @@ struct BatchOptions {
   bool slurm = false, noWait = false, missing = false;
   int tasks = 0;  // 0: one per item, at most 1000
   std::string sbatch;
+  WorkBudget budget;  // --loop-budget, --dispatch-budget: how long one dispatch may run
 };
 
 struct PlannedItem {
@@ -52,7 +54,9 @@ std::string itemKeyOf(const PlannedItem& it, const BatchPlan& plan, batch::FileH
 // and a hash of the shaders it reads at run time.
 std::string buildId();
 
-int renderShard(const BatchPlan& plan, batch::Shard shard, bool force);
+// Ctrl-C stops at the next chunk of a pass: the item is left as started, which the manifest
+// reads as interrupted (as a killed one), nothing of it is written, and the exit status is 130.
+int renderShard(const BatchPlan& plan, batch::Shard shard, bool force, const WorkBudget& budget);
 int listItems(const BatchPlan& plan, const std::optional<batch::Shard>& shard);
 // Per item: done, failed, interrupted or running, never rendered; and the shards (of `shards`)
 // with work left. Exit status 0 when every item is up to date.

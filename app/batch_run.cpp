@@ -16,6 +16,7 @@
 #include "batch/stale_temps.h"
 #include "exec/executor.h"
 #include "nodes.h"
+#include "pass_progress.h"
 #include "session.h"
 
 namespace fs = std::filesystem;
@@ -101,7 +102,7 @@ class Progress {
 
 }  // namespace
 
-int renderShard(const BatchPlan& plan, batch::Shard shard, bool force) {
+int renderShard(const BatchPlan& plan, batch::Shard shard, bool force, const WorkBudget& budget) {
   const batch::Range range = batch::shardRange(plan.items.size(), shard);
   const size_t count = range.last - range.first;
   const std::string shardText = std::to_string(shard.index) + "/" + std::to_string(shard.count);
@@ -138,6 +139,7 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force) {
   size_t execGraph = size_t(-1);
   batch::FileHashes hashes;
   Progress progress(count);
+  PassProgress passes("  ");
   std::vector<std::string> failures;
   int64_t tick = 0;  // a new `frame` for every run of the executor, across items
   const auto t0 = std::chrono::steady_clock::now();
@@ -196,12 +198,15 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force) {
       exec->setGraph(it.graph);
       RunSettings rs = runSettingsFor(it.graph, it.item.seed, plan.outputDir);
       rs.frameTarget = it.item.frames;
+      rs.work = budget;
+      rs.observer = &passes;
       RunReport last;
       for (int f = 0; f < it.item.frames; ++f) {
         progress.show(at, it.item.name, f + 1, it.item.frames);
         rs.frame = int(tick++ % 1000000000);
         rs.writeOutputs = f + 1 == it.item.frames;
         last = exec->run(rs);
+        passes.clear();
         merge(e.nodes, last);
       }
       e.samples = last.samples;
@@ -227,7 +232,19 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force) {
       }
       for (const auto& f : e.outputs) log << "wrote " << f.path << " (" << f.bytes << " bytes)\n";
       log << "done in " << seconds(e.ms) << "\n";
+    } catch (const Cancelled& ex) {
+      // Left as started: the manifest reads it as interrupted, like a killed run.
+      passes.clear();
+      progress.clear();
+      std::printf("[%zu/%zu] %s: interrupted (Ctrl-C): %s\n", at + 1, count, it.item.name.c_str(),
+                  ex.what());
+      log << "interrupted (Ctrl-C): " << ex.what() << "\n";
+      std::printf("%d rendered, %d skipped (up to date), %d failed, interrupted; shard %s\n",
+                  progress.rendered_, progress.skipped_, progress.failed_, shardText.c_str());
+      std::fflush(stdout);
+      return kInterruptedExit;
     } catch (const std::exception& ex) {
+      passes.clear();
       e.error = ex.what();
       e.event = "failed";
       e.time = batch::manifestTime();

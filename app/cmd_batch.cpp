@@ -34,6 +34,7 @@ void addBatchCommand(CLI::App& cli, int& exitCode) {
   cmd->add_option(
       "-o,--output", o->outDir,
       "output folder (default: the jobs file's 'output', else a folder named after it)");
+  addWorkBudgetOptions(cmd, o->budget);
   cmd->add_option("--shard", o->shard, "render only task K of N (K from 0 to N-1)");
   cmd->add_flag("--dry-run", o->dryRun, "list the items (with --slurm: print the script)");
   cmd->add_flag("--force", o->force, "render items even when they are up to date");
@@ -51,6 +52,7 @@ void addBatchCommand(CLI::App& cli, int& exitCode) {
       std::cerr << "strata batch: " << why << "\n";
       exitCode = 1;
     };
+    if (const std::string bad = checkWorkBudget(o->budget); !bad.empty()) return fail(bad);
     std::optional<batch::Shard> shard;
     if (!o->shard.empty()) {
       batch::Shard s;
@@ -77,7 +79,7 @@ void addBatchCommand(CLI::App& cli, int& exitCode) {
     else if (o->dryRun)
       exitCode = listItems(*plan, shard);
     else
-      exitCode = renderShard(*plan, shard.value_or(batch::Shard{}), o->force);
+      exitCode = renderShard(*plan, shard.value_or(batch::Shard{}), o->force, o->budget);
   });
 }
 

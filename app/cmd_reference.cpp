@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "golden.h"
+#include "pass_progress.h"
 #include "session.h"
 
 namespace strata::app {
@@ -19,6 +20,7 @@ void addReferenceCommand(CLI::App& cli, int& exitCode) {
     uint32_t seed = 1000;
     int estimates = 16, frames = 1;
     double trim = 0.02;
+    WorkBudget budget;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = cli.add_subcommand(
@@ -34,7 +36,13 @@ void addReferenceCommand(CLI::App& cli, int& exitCode) {
   cmd->add_option("--trim", o->trim,
                   "fraction cut at each end for the trimmed layer means (default 0.02)")
       ->check(CLI::Range(0.0, 0.49));
+  addWorkBudgetOptions(cmd, o->budget);
   cmd->callback([o, &exitCode] {
+    if (const std::string bad = checkWorkBudget(o->budget); !bad.empty()) {
+      std::cerr << "strata reference: " << bad << "\n";
+      exitCode = 1;
+      return;
+    }
     auto g = loadForRun(o->graph, {{}, o->size});
     if (!g) {
       exitCode = 1;
@@ -52,8 +60,11 @@ void addReferenceCommand(CLI::App& cli, int& exitCode) {
     fs::create_directories(scratch, ec);
     try {
       EstimateRenderer r(session->gpu(), scratch.string());
+      PassProgress progress;
+      r.setWork(o->budget, &progress);
       const auto refs = buildReference(r, *g, o->seed, o->estimates, o->frames, o->trim,
                                        scratch.string(), [&](int i) {
+                                         progress.clear();
                                          std::printf("\restimate %d/%d", i, o->estimates);
                                          std::fflush(stdout);
                                        });
@@ -64,6 +75,9 @@ void addReferenceCommand(CLI::App& cli, int& exitCode) {
         std::printf("wrote %s, %s.var.exr and %s.stats.yaml\n",
                     (fs::path(o->outDir) / file).c_str(), stem.c_str(), stem.c_str());
       }
+    } catch (const Cancelled& e) {
+      std::cerr << "\nstrata reference: interrupted: " << e.what() << "\n";
+      exitCode = kInterruptedExit;
     } catch (const std::exception& e) {
       std::cerr << e.what() << "\n";
       exitCode = 1;

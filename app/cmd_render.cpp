@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "nodes.h"
+#include "pass_progress.h"
 #include "session.h"
 
 namespace strata::app {
@@ -19,6 +20,7 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
     uint32_t seed = 1;
     int frames = 1;
     bool profile = false;
+    WorkBudget budget;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = cli.add_subcommand("render", "Render graphs (batch) to their Output files");
@@ -31,7 +33,13 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
   cmd->add_option("--frames", o->frames, "progressive frames: stochastic passes average this many")
       ->check(CLI::Range(1, 100000000));
   cmd->add_flag("--profile", o->profile, "print per-node GPU and CPU times");
+  addWorkBudgetOptions(cmd, o->budget);
   cmd->callback([o, &exitCode] {
+    if (const std::string bad = checkWorkBudget(o->budget); !bad.empty()) {
+      std::cerr << "strata render: " << bad << "\n";
+      exitCode = 1;
+      return;
+    }
     if (!o->outDir.empty()) {
       std::error_code ec;
       std::filesystem::create_directories(o->outDir, ec);
@@ -43,6 +51,7 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
       }
     }
     std::unique_ptr<GpuSession> session;
+    PassProgress progress;
     int failed = 0;
     const size_t n = o->graphs.size();
     for (size_t i = 0; i < n; ++i) {
@@ -62,12 +71,15 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
         const auto t0 = std::chrono::steady_clock::now();
         Executor exec(session->gpu(), builtinRegistry());
         RunSettings rs = runSettingsFor(*g, o->seed, o->outDir);
+        rs.work = o->budget;
+        rs.observer = &progress;
         exec.setGraph(*g);
         RunReport r;
         for (int f = 0; f < o->frames; ++f) {
           rs.frame = f;
           rs.writeOutputs = f + 1 == o->frames;
           const RunReport fr = exec.run(rs);
+          progress.clear();
           if (o->frames > 1 && isatty(fileno(stderr)))
             std::fprintf(stderr, "\r    frame %d/%d", f + 1, o->frames);
           if (f == 0 || rs.writeOutputs) {
@@ -96,7 +108,14 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
         for (const auto& [k, v] : r.notes) std::printf("    %s: %s\n", k.c_str(), v.c_str());
         for (const auto& f : r.files) std::printf("    wrote %s\n", f.c_str());
         if (o->profile) printTimings(r);
+      } catch (const Cancelled& e) {
+        progress.clear();
+        std::cerr << "strata render: interrupted: " << e.what() << "\n";
+        std::printf("%zu rendered, %d failed, interrupted\n", i - failed, failed);
+        exitCode = kInterruptedExit;
+        return;
       } catch (const std::exception& e) {
+        progress.clear();
         std::cerr << e.what() << "\n";
         ++failed;
       }

@@ -61,6 +61,9 @@ std::string settingsPathForGraph(const std::string& graph);
 
 // Renders estimates of graphs in one executor, so that what does not change between seeds and
 // variants (the volume, the environment, the first hit) is loaded and run once.
+// printf-style text of one number, for the settings' errors and the verdict table.
+std::string fmt(const char* f, double x);
+
 class EstimateRenderer {
  public:
   EstimateRenderer(GpuServices& gpu, std::string outputDir);
@@ -71,9 +74,16 @@ class EstimateRenderer {
   std::vector<std::map<std::string, io::Image>> render(const Graph& g, uint32_t seed, int count,
                                                        int frames);
   const std::string& outputDir() const { return outputDir_; }
+  // The work budget and the progress/cancel observer every estimate runs with.
+  void setWork(const WorkBudget& budget, WorkObserver* observer) {
+    budget_ = budget;
+    observer_ = observer;
+  }
 
  private:
   Executor exec_;
+  WorkBudget budget_;
+  WorkObserver* observer_ = nullptr;
   std::string outputDir_;
   std::vector<std::string> lastFiles_;
 };

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   strata::app::addTestCommand(cli, exitCode);
   strata::app::addNodesCommand(cli, exitCode);
   strata::app::addBatchCommand(cli, exitCode);
+  strata::app::addInfoCommand(cli, exitCode);
 #ifdef STRATA_HAVE_EDITOR
   strata::app::addEditCommand(cli, exitCode);
 #endif

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <regex>
 
+#include "commands.h"
 #include "graph/compiler.h"
 #include "graph/graph_yaml.h"
 #include "nodes.h"
@@ -71,6 +72,17 @@ std::unique_ptr<GpuSession> GpuSession::open() {
   }
   s->gpu_ = std::make_unique<GpuServices>(shaderDirectory(), s->ctx_->info());
   return s;
+}
+
+void addWorkBudgetOptions(CLI::App* cmd, WorkBudget& budget) {
+  cmd->add_option("--loop-budget", budget.loopPasses,
+                  "loop passes one shader invocation may run per dispatch (default " +
+                      std::to_string(WorkBudget::kDefaultLoopPasses) +
+                      "; bounded by the driver's limit, see strata info)")
+      ->check(CLI::Range(int64_t(16), int64_t(1) << 31));
+  cmd->add_option("--dispatch-budget", budget.dispatchPasses,
+                  "loop passes one dispatch may run, all invocations together (default 2^27)")
+      ->check(CLI::Range(int64_t(1) << 12, int64_t(1) << 40));
 }
 
 double median(std::vector<double> v) {

@@ -130,9 +130,23 @@ std::string splitWords(const std::string& text, std::vector<std::string>& words)
   return "";
 }
 
+namespace {
+
+// The shards render with the budgets the submission was given (the defaults need no words).
+std::string budgetArgs(const WorkBudget& b) {
+  std::string s;
+  if (b.loopPasses != WorkBudget::kDefaultLoopPasses)
+    s += " --loop-budget " + std::to_string(b.loopPasses);
+  if (b.dispatchPasses != WorkBudget::kDefaultDispatchPasses)
+    s += " --dispatch-budget " + std::to_string(b.dispatchPasses);
+  return s;
+}
+
+}  // namespace
+
 std::string slurmScript(const BatchPlan& plan, int tasks, const std::vector<int>& indices,
                         bool force, const std::string& strataBinary,
-                        const std::vector<std::string>& sbatchArgs) {
+                        const std::vector<std::string>& sbatchArgs, const WorkBudget& budget) {
   std::string s = "#!/bin/sh\n";
   s += "# Written by `strata batch --slurm`: array task K renders shard K of " +
        std::to_string(tasks) + " of\n# " + plan.jobsPath + "\n";
@@ -148,7 +162,7 @@ std::string slurmScript(const BatchPlan& plan, int tasks, const std::vector<int>
   s += "# describe only the indices submitted, so a resubmitted index alone would see N = 1.\n";
   s += "exec " + shellQuote(strataBinary) + " batch " + shellQuote(plan.jobsPath) + " -o " +
        shellQuote(plan.outputDir) + " --shard \"${SLURM_ARRAY_TASK_ID}/" + std::to_string(tasks) +
-       "\"" + (force ? " --force" : "") + "\n";
+       "\"" + (force ? " --force" : "") + budgetArgs(budget) + "\n";
   return s;
 }
 
@@ -173,7 +187,8 @@ int submitToSlurm(const BatchPlan& plan, const BatchOptions& o) {
   } else {
     for (int k = 0; k < tasks; ++k) indices.push_back(k);
   }
-  const std::string script = slurmScript(plan, tasks, indices, o.force, selfPath(), extra);
+  const std::string script =
+      slurmScript(plan, tasks, indices, o.force, selfPath(), extra, o.budget);
   const std::string scriptPath = (fs::path(plan.batchDir) / "slurm.sh").string();
   std::vector<std::string> argv{"sbatch", "--parsable"};
   argv.insert(argv.end(), extra.begin(), extra.end());

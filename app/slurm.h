@@ -19,6 +19,6 @@ std::string splitWords(const std::string& text, std::vector<std::string>& words)
 // SLURM_ARRAY_TASK_COUNT, _MIN and _MAX describe only the indices submitted.
 std::string slurmScript(const BatchPlan& plan, int tasks, const std::vector<int>& indices,
                         bool force, const std::string& strataBinary,
-                        const std::vector<std::string>& sbatchArgs);
+                        const std::vector<std::string>& sbatchArgs, const WorkBudget& budget);
 
 }  // namespace strata::app

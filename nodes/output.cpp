@@ -163,6 +163,16 @@ class OutputNode : public NodeImpl {
     for (const auto& [k, v] : ctx.upstreamSamples())
       samples += (samples.empty() ? "" : " ") + k + "=" + std::to_string(v);
     exr.attributes["strata:samples"] = samples;
+    // What rendered it and under which limits: the driver's measured loop limit (0: none) and
+    // the budgets its passes' chunks were planned with (strata info).
+    const gl::ContextInfo& gl = ctx.gpu().info();
+    exr.attributes["strata:gl_renderer"] = gl.renderer;
+    exr.attributes["strata:loop_limit"] = std::to_string(gl.loopLimit);
+    const WorkBudget budget = ctx.run().clampWorkToDriver
+                                  ? effectiveBudget(ctx.run().work, gl.loopLimit)
+                                  : ctx.run().work;
+    exr.attributes["strata:work_budget"] = "loop=" + std::to_string(budget.loopPasses) +
+                                           " dispatch=" + std::to_string(budget.dispatchPasses);
     // Facts for the header: the volume's orientation, a Denoise's filter settings, per node.
     for (const auto& [k, v] : ctx.upstreamNotes()) exr.attributes["strata:" + k] = v;
 
