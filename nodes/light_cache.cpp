@@ -71,9 +71,15 @@ class LightCacheNode : public NodeImpl {
     glProgramUniform3i(prog, glGetUniformLocation(prog, "uCacheDims"), dims.x, dims.y, dims.z);
 
     auto cache = std::make_shared<LightCacheResource>();
-    cache->coefficients = std::make_shared<gl::Texture>(
-        gl::Texture::create3D(GL_RGBA32F, dims.x, dims.y, dims.z * kShCoeffs));
-    ctx.gpu().countTexture();
+    // The sums are built in place over the chunks, so a frame the editor suspends between two
+    // of them must find them again: the texture is the node's, reused while nobody else holds it.
+    if (!coefficients_ || coefficients_.use_count() > 1 || coefficients_->width() != dims.x ||
+        coefficients_->height() != dims.y || coefficients_->depth() != dims.z * kShCoeffs) {
+      coefficients_ = std::make_shared<gl::Texture>(
+          gl::Texture::create3D(GL_RGBA32F, dims.x, dims.y, dims.z * kShCoeffs));
+      ctx.gpu().countTexture();
+    }
+    cache->coefficients = coefficients_;
     glBindImageTexture(0, cache->coefficients->id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_RGBA32F);
     // Directions in chunks (exec/chunked_work.h), each adding to the sums the chunk before
     // stored in the cache itself. In one long dispatch llvmpipe returned a cache that had lost
@@ -110,6 +116,7 @@ class LightCacheNode : public NodeImpl {
   ExtinctionBricks bricks_;
   SampleCounter counter_;
   ChunkedWork work_{0};  // the sums live in the cache itself
+  std::shared_ptr<gl::Texture> coefficients_;
 };
 
 }  // namespace

@@ -111,7 +111,8 @@ if(STRATA_WITH_EDITOR)
       CrashLeavesRecoveryThatTheNextStartOffers ErrorsShowOnTheirNodesWhileTheRestRenders
       BoxSelectDeleteMoveAndDropToAdd ScriptMistakesNameTheLine WithoutADisplayItSaysHowToGetOne
       SavingKeepsTheUsersText AStepOutOfViewFailsWithItsLineAndWhatIsVisible
-      ThePathPickerChoosesADicomFolder DenoisedToggleSmoothsTheViewportAndSavesNothing)
+      ThePathPickerChoosesADicomFolder DenoisedToggleSmoothsTheViewportAndSavesNothing
+      ALongFrameRendersInChunksBetweenUiFramesAndStops)
     add_test(NAME editor.${t}
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_editor>
         --gtest_filter=Editor.${t})

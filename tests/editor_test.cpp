@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "graph/graph_yaml.h"
@@ -485,4 +486,21 @@ TEST(Editor, ThePathPickerChoosesADicomFolder) {
   ASSERT_NE(path, nullptr) << read(s.graph);
   EXPECT_EQ(std::filesystem::path(std::get<std::string>(path->value)),
             std::filesystem::absolute(s.dir.file("ct")));
+}
+
+// A pass whose frame takes many UI frames (here 2^17 environment samples per pixel) renders in
+// chunks between them: the UI keeps running (the script's clicks land while the frame is in
+// progress), the node shows its progress, and Stop drops the frame part-way.
+TEST(Editor, ALongFrameRendersInChunksBetweenUiFramesAndStops) {
+  std::string g = kGraph;
+  const std::string counts = "diffuse_samples: 4, specular_samples: 4";
+  g.replace(g.find(counts), counts.size(), "diffuse_samples: 65536, specular_samples: 65536");
+  Session s(g.c_str());
+  std::string log;
+  ASSERT_EQ(s.edit("wait 6\nclick viewport.stop\nwait 2\n", &log), 0) << log;
+  EXPECT_NE(log.find("beauty: a frame of it takes longer than a UI frame"), std::string::npos)
+      << log;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("stopped: beauty at ([0-9]+)% of its frame"))) << "Stop did not land while the frame was in progress:\n" << log;
+  EXPECT_LT(std::stoi(m[1]), 100) << log;
 }

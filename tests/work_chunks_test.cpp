@@ -385,3 +385,81 @@ TEST(FullWork, ScatterAtAFineStepFallsAsOneOverN) {
                           "independent}\n"),
                   "layer", "scatter", 4, 12);
 }
+
+namespace {
+
+// Runs `exec` until no pass is suspended; returns how many runs that took.
+int runToTheEnd(Executor& exec, const RunSettings& rs) {
+  int runs = 0;
+  for (RunReport r; ++runs < 10000;) {
+    r = exec.run(rs);
+    if (r.suspended.empty()) break;
+    EXPECT_GE(r.suspendedFraction, 0.0);
+    EXPECT_LT(r.suspendedFraction, 1.0);
+  }
+  return runs;
+}
+
+std::vector<test::Pixels> layersOf(const Executor& exec) {
+  std::vector<test::Pixels> out;
+  for (const auto& [node, port] : kOutputs) out.push_back(test::readBack(*exec.output(node, port)));
+  return out;
+}
+
+}  // namespace
+
+// The editor's time slices: a frame stopped between chunks after every chunk and resumed run
+// after run is the same bits as the frame in one run.
+TEST(Slices, AFrameResumedRunAfterRunIsTheSameBitsAsOneRun) {
+  test::TempDir dir;
+  RunSettings rs;
+  rs.graphDir = rs.outputDir = dir.path().string();
+  rs.writeOutputs = false;
+  rs.work.loopPasses = 200;
+  rs.work.dispatchPasses = 64 * 200;
+  Executor whole(test::gpu(), builtinRegistry());
+  whole.setGraph(test::graphFromText(allPasses(), dir.path().string()));
+  whole.run(rs);
+
+  Executor sliced(test::gpu(), builtinRegistry());
+  sliced.setGraph(test::graphFromText(allPasses(), dir.path().string()));
+  RunSettings slice = rs;
+  slice.sliceMs = 1e-6;  // ends after every chunk
+  EXPECT_GT(runToTheEnd(sliced, slice), 20);
+  const auto a = layersOf(whole), b = layersOf(sliced);
+  for (size_t i = 0; i < a.size(); ++i)
+    EXPECT_EQ(a[i].rgba, b[i].rgba) << kOutputs[i].first << "." << kOutputs[i].second;
+}
+
+// A parameter change while a frame is in progress abandons its chunks: the frame is the new
+// parameters' from its first chunk, the same bits as a fresh render of the edited graph.
+TEST(Slices, AnEditAbandonsTheFrameInProgress) {
+  test::TempDir dir;
+  RunSettings rs;
+  rs.graphDir = rs.outputDir = dir.path().string();
+  rs.writeOutputs = false;
+  rs.work.loopPasses = 200;
+  rs.work.dispatchPasses = 64 * 200;
+  RunSettings slice = rs;
+  slice.sliceMs = 1e-6;
+  Executor exec(test::gpu(), builtinRegistry());
+  exec.setGraph(test::graphFromText(allPasses(), dir.path().string()));
+  RunReport r;
+  do r = exec.run(slice);
+  while (r.suspended != "sc" && !r.suspended.empty());
+  ASSERT_EQ(r.suspended, "sc") << "Scatter never ran over several slices";
+  r = exec.run(slice);  // a chunk or two further into sc's frame
+  ASSERT_EQ(r.suspended, "sc");
+
+  std::string edited = allPasses();
+  const std::string from = "primary: 5, secondary: 3}";
+  edited.replace(edited.find(from), from.size(), "primary: 6, secondary: 3}");
+  exec.setGraph(test::graphFromText(edited, dir.path().string()));
+  runToTheEnd(exec, slice);
+
+  Executor fresh(test::gpu(), builtinRegistry());
+  fresh.setGraph(test::graphFromText(edited, dir.path().string()));
+  fresh.run(rs);
+  EXPECT_EQ(test::readBack(*exec.output("sc", "scatter")).rgba,
+            test::readBack(*fresh.output("sc", "scatter")).rgba);
+}

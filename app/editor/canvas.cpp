@@ -231,6 +231,9 @@ void Canvas::drawNode(EditorContext& ctx, ImDrawList* dl, const NodeSpec& n, ImV
   } else if (waiting) {
     footer = "waits for " + st->waitingOn;
     footerColour = IM_COL32(220, 160, 80, 255);
+  } else if (st && st->progress >= 0) {
+    footer = std::to_string(int(100 * st->progress)) + "% of a frame";
+    if (d && d->stochastic) footer += "  " + std::to_string(ctx.live.frames(n.id)) + " fr";
   } else if (st && st->gpuMs >= 0) {
     footer = shortMs(st->gpuMs);
     if (d && d->stochastic) footer += "  " + std::to_string(ctx.live.frames(n.id)) + " fr";

@@ -134,6 +134,7 @@ void LiveRender::setGraph(const Graph& g, int revision, const std::string& viewN
   else
     denoised_.clear();
   editPending_ = true;  // the next render sets where each pass's refinement starts
+  stopped_ = false;     // an edit is a new thing to render
 
   std::map<std::string, std::string> waiting;
   compiled_ = false;
@@ -182,8 +183,26 @@ void LiveRender::setGraph(const Graph& g, int revision, const std::string& viewN
   settled_ = false;
 }
 
+void LiveRender::stop() {
+  if (stopped_) return;
+  stopped_ = true;
+  if (!inProgress_.empty()) {
+    const NodeStatus& st = status_[inProgress_];
+    log_.info("stopped: " + inProgress_ + " at " + std::to_string(int(100 * st.progress)) +
+              "% of its frame; refinement waits (Go on, or any edit, renders again)");
+    status_[inProgress_].progress = -1;
+    inProgress_.clear();
+  } else {
+    log_.info("stopped: refinement waits (Go on, or any edit, renders again)");
+  }
+}
+
 void LiveRender::render(bool refine) {
   executedLast_ = 0;
+  if (stopped_) {
+    settled_ = rendered_ = true;
+    return;
+  }
   if (!compiled_) {
     settled_ = rendered_ = true;
     return;
@@ -193,7 +212,8 @@ void LiveRender::render(bool refine) {
     const std::string& id = executor_.graph().nodes[cn.node].id;
     if (cn.decl->stochastic && executor_.frames(id) < framesAtEdit_[id] + maxFrames) room = true;
   }
-  if (refine && room) ++frame_;
+  // A frame in progress is finished first: the passes before it keep theirs meanwhile.
+  if (refine && room && inProgress_.empty()) ++frame_;
   RunSettings rs;
   rs.seed = 1;
   rs.frame = frame_;
@@ -202,6 +222,9 @@ void LiveRender::render(bool refine) {
   rs.graphName = graphName_;
   rs.continueOnError = true;
   rs.reuseAcrossViews = true;  // an orbit keeps what the passes' outputs may carry across
+  // A UI frame's worth of GPU time, in dispatches short enough to stop between.
+  rs.sliceMs = sliceMs;
+  rs.work.dispatchPasses = int64_t(1) << 22;
   const auto before = status_;
   RunReport r;
   try {
@@ -214,6 +237,15 @@ void LiveRender::render(bool refine) {
     return;
   }
   executedLast_ = r.executed;
+  if (!inProgress_.empty() && inProgress_ != r.suspended) status_[inProgress_].progress = -1;
+  inProgress_ = r.suspended;
+  if (!inProgress_.empty()) {
+    status_[inProgress_].progress = r.suspendedFraction;
+    if (!toldSliced_)
+      log_.info(inProgress_ + ": a frame of it takes longer than a UI frame, so it renders in "
+                "chunks over several (its progress on the node; Stop in the viewport)");
+    toldSliced_ = true;
+  }
   // Refinement goes on for maxFrames after each edit: from one frame after a reset, from what
   // an orbit carried across after a camera move.
   if (editPending_) {
@@ -242,6 +274,7 @@ void LiveRender::render(bool refine) {
   for (const auto& w : r.warnings) log_.add(LogLevel::Warning, w);
   settled_ = r.executed == 0 || !(refine && room);
   if (!r.failed.empty()) settled_ = true;
+  if (!r.suspended.empty()) settled_ = false;  // the rest of the frame comes next UI frame
   logChanges(before);
 }
 

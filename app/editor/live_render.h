@@ -18,6 +18,7 @@ struct NodeStatus {
   std::string waitingOn;   // the failed node upstream that keeps it from rendering
   double gpuMs = -1;       // of its last execution
   bool scheduled = false;  // part of what the current view or an Output needs
+  double progress = -1;    // 0..1 of a frame in progress over several UI frames; −1: none
 };
 
 class LiveRender {
@@ -52,6 +53,15 @@ class LiveRender {
     revision_ = -1;
   }
   int64_t maxFrames = 256;  // frames a pass refines after each edit (orbits carry history)
+  // GPU time one UI frame gives the passes: a longer frame of a pass is done in chunks over
+  // several UI frames (exec/chunked_work.h), with its progress on the node.
+  double sliceMs = 100;
+  // The pass whose frame is in progress over several UI frames ("" when none), and Stop: the
+  // frame in progress is abandoned and refinement waits until go() or the next edit.
+  const std::string& inProgress() const { return inProgress_; }
+  void stop();
+  void go() { stopped_ = false; }
+  bool stopped() const { return stopped_; }
   // The viewport's toggle: every stochastic layer the view or a Composite reads goes through a
   // Denoise guided by its pass's hit bundle — in the rendered copy only, never in the graph.
   bool denoise = false;
@@ -77,6 +87,9 @@ class LiveRender {
   std::map<std::string, int64_t> framesAtEdit_;
   bool compiled_ = false, settled_ = false, rendered_ = false, denoiseCompiled_ = false;
   bool editPending_ = false;
+  std::string inProgress_;
+  bool stopped_ = false;
+  bool toldSliced_ = false;  // the log said once that long frames come in chunks
   int frame_ = 0, executedLast_ = 0;
 };
 

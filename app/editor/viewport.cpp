@@ -147,6 +147,18 @@ void Viewport::draw(EditorContext& ctx) {
     status += std::string(status.empty() ? "" : " · ") + "last update ran " +
               std::to_string(ctx.live.executedLastRun()) + " node(s)";
   }
+  // Stop: abandons the frame in progress and pauses refinement; Go on renders again.
+  if (ctx.live.stopped()) {
+    if (ImGui::Button("Go on")) ctx.live.go();
+    marks().markLastItem("viewport.go");
+  } else {
+    if (ImGui::Button("Stop")) ctx.live.stop();
+    marks().markLastItem("viewport.stop");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("stop rendering: the frame in progress is dropped, the last finished "
+                        "one stays on screen");
+  }
+  ImGui::SameLine();
   ImGui::TextDisabled("%s", status.c_str());
 
   const ImVec2 avail = ImGui::GetContentRegionAvail();

@@ -1,5 +1,6 @@
 #include "exec/chunked_work.h"
 
+#include <chrono>
 #include <cstdint>
 #include <deque>
 #include <limits>
@@ -37,23 +38,33 @@ void ChunkedWork::run(ExecContext& ctx, GLuint program, const WorkShape& shape,
     glNamedBufferStorage(id, sizeof(GLuint), nullptr, GL_DYNAMIC_STORAGE_BIT);
   }
 
-  attempts_ = 0;
+  // The rest of a frame a time slice suspended, when this call asks for the same frame.
+  if (resumeAt_ > 0 && resumeKey_ == ctx.frameKey() && shape.samples == plan_.chunks.back().end) {
+    const size_t first = resumeAt_;
+    resumeAt_ = 0;
+    bindState(ctx);
+    bindCuts(false);
+    if (attempt(ctx, program, shape.samples, first)) return;
+    budget.loopPasses = std::max<int64_t>(1, plan_.passesPerInvocation / 2);
+  } else {
+    resumeAt_ = 0;
+    attempts_ = 0;
+  }
   for (;;) {
     plan_ = planWork(shape, budget);
     ++attempts_;
     bindState(ctx);
     if (beforeAttempt) beforeAttempt();
-    const GLuint zero = 0;
-    glNamedBufferSubData(cuts_.id(), 0, sizeof zero, &zero);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCutBinding, cuts_.id());
-    if (attempt(ctx, program, shape.samples)) return;
+    bindCuts(true);
+    if (attempt(ctx, program, shape.samples, 0)) return;
     if (!rs.splitCutWork || plan_.samplesPerChunk == 1) {
       const std::string sample = shape.sampleText.empty() ? "a sample" : shape.sampleText;
       ctx.fail("the driver cut its work short: invocations ran out of the loop limit (" +
-               driverLimitText(limit) + ") in chunks of " + std::to_string(plan_.samplesPerChunk) +
-               " of its " + std::to_string(shape.samples) + " samples per pixel (" + sample +
-               " costs up to " + std::to_string(shape.passesPerSample) +
-               " loop passes, the chunk up to " + std::to_string(plan_.passesPerInvocation) + ")" +
+               driverLimitText(limit) + ") in chunks of " +
+               std::to_string(plan_.samplesPerChunk) + " of its " +
+               std::to_string(shape.samples) + " samples per pixel (" + sample + " costs up to " +
+               std::to_string(shape.passesPerSample) + " loop passes, the chunk up to " +
+               std::to_string(plan_.passesPerInvocation) + ")" +
                (plan_.samplesPerChunk == 1
                     ? ", and one sample per chunk is as small as chunks get: make a sample "
                       "cheaper (a longer step, fewer steps or secondary rays)"
@@ -63,6 +74,14 @@ void ChunkedWork::run(ExecContext& ctx, GLuint program, const WorkShape& shape,
     // Half the loop passes per invocation, and the frame from its start.
     budget.loopPasses = std::max<int64_t>(1, plan_.passesPerInvocation / 2);
   }
+}
+
+void ChunkedWork::bindCuts(bool zero) {
+  if (zero) {
+    const GLuint none = 0;
+    glNamedBufferSubData(cuts_.id(), 0, sizeof none, &none);
+  }
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCutBinding, cuts_.id());
 }
 
 void ChunkedWork::bindState(ExecContext& ctx) {
@@ -78,13 +97,13 @@ void ChunkedWork::bindState(ExecContext& ctx) {
   glBindImageTexture(kStateUnit, state_->id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_RGBA32F);
 }
 
-bool ChunkedWork::attempt(ExecContext& ctx, GLuint program, int64_t samples) {
+bool ChunkedWork::attempt(ExecContext& ctx, GLuint program, int64_t samples, size_t first) {
   WorkObserver* observer = ctx.run().observer;
   const int64_t total = int64_t(plan_.chunks.size());
   // With an observer, a fence per chunk tells how far the GPU is; two chunks stay queued so it
   // never waits for the host.
   std::deque<GLsync> inFlight;
-  int64_t done = 0;
+  int64_t done = 0;  // chunks finished, for the observer
   auto retire = [&](size_t keep) {
     while (inFlight.size() > keep) {
       glClientWaitSync(inFlight.front(), GL_SYNC_FLUSH_COMMANDS_BIT, GLuint64(-1));
@@ -93,9 +112,14 @@ bool ChunkedWork::attempt(ExecContext& ctx, GLuint program, int64_t samples) {
       observer->progress(ctx.id(), ++done, total);
     }
   };
+  const auto sliceEnd = ctx.sliceEnd();
+  const bool sliced = sliceEnd != std::chrono::steady_clock::time_point{};
   glUseProgram(program);
   gl::setUniform(program, "uChunkSamples", int(samples));
-  for (const WorkChunk& c : plan_.chunks) {
+  gl::setUniform(program, "uWorkCanary", 2);
+  done = int64_t(first);
+  for (size_t i = first; i < plan_.chunks.size(); ++i) {
+    const WorkChunk& c = plan_.chunks[i];
     gl::setUniform(program, "uChunkBegin", int(c.begin));
     gl::setUniform(program, "uChunkEnd", int(c.end));
     glProgramUniform2i(program, glGetUniformLocation(program, "uTileOrigin"), c.x0, c.y0);
@@ -104,13 +128,21 @@ bool ChunkedWork::attempt(ExecContext& ctx, GLuint program, int64_t samples) {
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                     GL_TEXTURE_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     ++ctx.gpu().counters().dispatches;
-    if (!observer) continue;
-    inFlight.push_back(glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0));
-    retire(2);
-    if (observer->cancelled()) {
-      retire(0);
-      throw Cancelled("node '" + ctx.id() + "': stopped after " + std::to_string(done) + " of " +
-                      std::to_string(total) + " chunks; nothing was written");
+    if (observer) {
+      inFlight.push_back(glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0));
+      retire(sliced ? 0 : 2);
+      if (observer->cancelled()) {
+        retire(0);
+        throw Cancelled("node '" + ctx.id() + "': stopped after " + std::to_string(done) +
+                        " of " + std::to_string(total) + " chunks; nothing was written");
+      }
+    } else if (sliced) {
+      glFinish();  // the slice is GPU time: know it has been spent
+    }
+    if (sliced && i + 1 < plan_.chunks.size() && std::chrono::steady_clock::now() >= sliceEnd) {
+      resumeKey_ = ctx.frameKey();
+      resumeAt_ = i + 1;
+      throw Suspended(int64_t(i + 1), total);
     }
   }
   if (observer) retire(0);

@@ -27,7 +27,9 @@ class ChunkedWork {
   // uChunkBegin, uChunkEnd, uChunkSamples and uTileOrigin and dispatches the tile.
   // `beforeAttempt` runs before each attempt at the frame (a retry starts the frame over: reset
   // counters there). Throws Error on a cut it cannot split away, Cancelled when the run's
-  // observer asks.
+  // observer asks, and Suspended when the run's time slice ends between two chunks (the editor):
+  // the next call for the same frame (ExecContext::frameKey) goes on from that chunk, any other
+  // call abandons it.
   void run(ExecContext& ctx, GLuint program, const WorkShape& shape,
            const std::function<void()>& beforeAttempt = {});
 
@@ -37,14 +39,19 @@ class ChunkedWork {
 
  private:
   // Dispatches every chunk of plan_; true when no invocation reported a cut.
-  bool attempt(ExecContext& ctx, GLuint program, int64_t samples);
+  // From chunk `first` of plan_ on.
+  bool attempt(ExecContext& ctx, GLuint program, int64_t samples, size_t first);
   void bindState(ExecContext& ctx);
+  void bindCuts(bool zero);
 
   int slots_;
   std::unique_ptr<gl::Texture> state_;  // a tile's partial sums: tile size × slots
   gl::Buffer cuts_;                     // invocations whose loop budget ran out
   WorkPlan plan_;
   int attempts_ = 0;
+  // A frame suspended between chunks: its key and the chunk it goes on from (0: none).
+  uint64_t resumeKey_ = 0;
+  size_t resumeAt_ = 0;
 };
 
 }  // namespace strata

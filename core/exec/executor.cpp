@@ -112,7 +112,13 @@ RunReport Executor::run(const RunSettings& settings) {
   std::vector<Pending> timers;
   std::map<std::string, int64_t> samples;
   std::map<std::string, std::string> notes;
+  const auto sliceEnd =
+      settings.sliceMs > 0
+          ? std::chrono::steady_clock::now() +
+                std::chrono::microseconds(int64_t(settings.sliceMs * 1000))
+          : std::chrono::steady_clock::time_point{};
   for (const auto& cn : compiled_.order) {
+    if (!report.suspended.empty()) break;  // the slice is used up: the rest waits
     const NodeSpec& spec = graph_.nodes[cn.node];
     NodeState& st = states_[spec.id];
     st.type = spec.type;
@@ -170,16 +176,34 @@ RunReport Executor::run(const RunSettings& settings) {
       ExecContext ctx(spec, *cn.decl, gpu_, settings, std::move(inputs), samples);
       ctx.setAccumulatedFrames(accumulate || moved ? st.frames : 0);
       ctx.setViewMoved(moved);
+      ctx.setFrameKey(key ^ (uint64_t(ctx.accumulatedFrames()) * 0x9E3779B97F4A7C15ULL) ^
+                      (moved ? 0x5bd1e995ULL : 0));
+      ctx.setSliceEnd(sliceEnd);
       ctx.setUpstreamNotes(&notes);
       auto timer = std::make_unique<gl::TimerQuery>();
       const auto t0 = std::chrono::steady_clock::now();
       // Release the previous result first: nothing downstream keeps it, and a node that kept
       // its textures then gets them back from GpuServices::image instead of new ones each run.
+      // Interactive runs keep what the node published last, for the viewport while a frame of
+      // it is suspended (the node may then make new textures instead of reusing its own).
+      const bool wasValid = st.valid;
+      decltype(st.outputs) previous;
+      if (settings.sliceMs > 0) previous = std::move(st.outputs);
       st.valid = false;
       st.outputs.clear();
       timer->begin();
       try {
         st.impl->execute(ctx);
+      } catch (const Suspended& s) {
+        // Part of a frame is done; what the node published before stays what downstream and
+        // the viewport see until the frame is finished.
+        timer->end();
+        st.valid = wasValid;
+        st.outputs = std::move(previous);
+        report.suspended = spec.id;
+        report.suspendedFraction = s.total > 0 ? double(s.done) / double(s.total) : 0;
+        report.nodes.push_back(timing);
+        break;
       } catch (const Cancelled&) {
         timer->end();
         throw;  // the observer stopped the run: not a failure of the node, and never kept

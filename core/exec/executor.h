@@ -33,6 +33,10 @@ struct RunReport {
   // because something upstream failed.
   std::map<std::string, std::string> failed;
   std::vector<std::string> skipped;
+  // With RunSettings::sliceMs: the pass that used up the slice (its fraction of the frame's
+  // chunks done); it resumes at the next run, and nothing after it ran in this one.
+  std::string suspended;
+  double suspendedFraction = 0;
 };
 
 class Executor {

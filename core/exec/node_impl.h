@@ -1,6 +1,7 @@
 #pragma once
 // The pass contract: a node type's behaviour behind its declaration. `execute` reads inputs
 // and parameters through the context and publishes its outputs; the executor decides when.
+#include <chrono>
 #include <functional>
 #include <map>
 #include <memory>
@@ -46,6 +47,10 @@ struct RunSettings {
   bool splitCutWork = true;
   // Progress and cancel between chunks (the command line, the editor); null: none.
   WorkObserver* observer = nullptr;
+  // The editor's responsiveness: > 0 lets a run stop between chunks once it has run this many
+  // milliseconds (measured, so only for interactive use: batch results never depend on it);
+  // the pass is suspended and resumes at the next run (ExecContext::frameKey).
+  double sliceMs = 0;
 };
 
 struct LinkInput {
@@ -80,6 +85,13 @@ class ExecContext {
   // parameters that a node declares as view parameters changed upstream (NodeDecl::viewParams).
   bool viewMoved() const { return viewMoved_; }
   void setViewMoved(bool moved) { viewMoved_ = moved; }
+  // Which frame of which estimate this execution computes (the node's cache key, its frames so
+  // far, the view move): a pass suspended between chunks resumes only the same frame.
+  uint64_t frameKey() const { return frameKey_; }
+  void setFrameKey(uint64_t k) { frameKey_ = k; }
+  // When the run's time slice ends (RunSettings::sliceMs); the epoch when it has none.
+  std::chrono::steady_clock::time_point sliceEnd() const { return sliceEnd_; }
+  void setSliceEnd(std::chrono::steady_clock::time_point t) { sliceEnd_ = t; }
   // How the next frame of `output` joins its running estimate, from the run state and the
   // output's declared ViewReuse: what a pass hands its Accumulator.
   History history(const std::string& output) const;
@@ -148,6 +160,8 @@ class ExecContext {
   const std::map<std::string, std::string>* upstreamNotes_ = nullptr;
   int64_t accumulated_ = 0;
   bool viewMoved_ = false;
+  uint64_t frameKey_ = 0;
+  std::chrono::steady_clock::time_point sliceEnd_{};
 };
 
 class NodeImpl {
