@@ -6,7 +6,9 @@
 #include <zlib.h>
 
 #include <cmath>
+#include <cstring>
 #include <functional>
+#include <limits>
 
 #include "base/error.h"
 #include "io/volume_headers.h"
@@ -191,19 +193,16 @@ std::vector<Broken> cases() {
                "v.nii",
                [](auto& d) { nifti(d, "v.nii", [](Nifti& n) { n.voxOffset = 100; }); },
                {"vox_offset 100 is not a whole number of bytes at or after the 348-byte header"}});
-  c.push_back({"nifti_slope_nan",
-               "v.nii",
-               [](auto& d) { nifti(d, "v.nii", [](Nifti& n) { n.sclSlope = std::nanf(""); }); },
-               {"scl_slope is nan"}});
-  c.push_back({"nifti_slope_zero_with_intercept",
+  // (A slope of 0, NaN or ±Inf reads unscaled: NiftiUnusableSlopeReadsTheStoredValues.)
+  c.push_back({"nifti_inter_nan_with_slope",
                "v.nii",
                [](auto& d) {
                  nifti(d, "v.nii", [](Nifti& n) {
-                   n.sclSlope = 0;
-                   n.sclInter = 5;
+                   n.sclSlope = 2;
+                   n.sclInter = std::nanf("");
                  });
                },
-               {"scl_slope is 0", "scl_inter is 5", "ITK would add anyway"}});
+               {"scl_inter is nan (must be a finite number when scl_slope is 2)"}});
   c.push_back({"nifti_pixdim_zero",
                "v.nii",
                [](auto& d) { nifti(d, "v.nii", [](Nifti& n) { n.pixdim[2] = 0; }); },
@@ -427,6 +426,66 @@ TEST(StrictReaders, NiftiSlopeAndInterceptAreApplied) {
   n.sclInter = 0;
   test::writeBytes(dir.file("u.nii"), n.bytes());
   EXPECT_EQ(readVolumeFile(dir.file("u.nii"), gl2048()).voxels[3], float(3 * 10 - 100));
+}
+
+// nifti1.h scales only by a non-zero slope; niftilib and nibabel read a slope of 0, NaN or ±Inf
+// as no scaling, the intercept ignored. ITK 5.2 alone would add scl_inter (and return float),
+// so each case compares against the stored values bit for bit, with the warning that says so.
+TEST(StrictReaders, NiftiUnusableSlopeReadsTheStoredValues) {
+  struct Slope {
+    const char* name;
+    float slope, inter;
+    std::string warning;  // "" for none
+  };
+  const float nan = std::nanf(""), inf = std::numeric_limits<float>::infinity();
+  const Slope slopes[] = {
+      {"nan", nan, 0, "scl_slope is nan: read as no scaling, as niftilib and nibabel do"},
+      {"nan_inter", nan, 1000,
+       "scl_slope is nan: read as no scaling, as niftilib and nibabel do "
+       "(scl_inter 1000 ignored)"},
+      {"inf_inter", inf, 1000, "scl_slope is inf: read as no scaling"},
+      {"minus_inf_inter", -inf, 1000, "scl_slope is -inf: read as no scaling"},
+      {"zero_inter", 0, 1000,
+       "scl_slope is 0 with scl_inter 1000: read as no scaling (the intercept ignored), as "
+       "nifti1.h says and niftilib and nibabel do"},
+      {"zero", 0, 0, ""},
+  };
+  // int16 (which ITK would promote to float to rescale) and float32 voxels that x + 1000 − 1000
+  // rounds in float: subtracting what ITK added afterwards would not give them back.
+  std::vector<float> stored(24);
+  int rounded = 0;
+  for (int i = 0; i < 24; ++i) {
+    stored[i] = float(i) * 0.1f - 1.05f;
+    rounded += float(float(double(stored[i]) + 1000) - 1000.0f) != stored[i];
+  }
+  ASSERT_GT(rounded, 12);
+  test::TempDir dir;
+  for (const bool isFloat : {false, true})
+    for (const Slope& s : slopes) {
+      const std::string what = std::string(s.name) + (isFloat ? " float32" : " int16");
+      Nifti n = Nifti::ramp();
+      n.sclSlope = s.slope;
+      n.sclInter = s.inter;
+      if (isFloat) {
+        n.datatype = 16;
+        n.bitpix = 32;
+        const auto* b = reinterpret_cast<const unsigned char*>(stored.data());
+        n.data.assign(b, b + 24 * sizeof(float));
+      }
+      test::writeBytes(dir.file("s.nii"), n.bytes());
+      const VolumeData v = readVolumeFile(dir.file("s.nii"), gl2048());
+      for (int i = 0; i < 24; ++i)
+        ASSERT_EQ(v.voxels[i], isFloat ? stored[i] : float(i * 10 - 100)) << what << " voxel " << i;
+      EXPECT_EQ(v.slope, 1.0) << what;
+      EXPECT_EQ(v.intercept, 0.0) << what;
+      if (s.warning.empty()) {
+        EXPECT_TRUE(v.warnings.empty()) << what << ": " << v.warnings.front();
+      } else {
+        ASSERT_EQ(v.warnings.size(), 1u) << what;
+        EXPECT_NE(v.warnings[0].find(dir.file("s.nii") + ": " + s.warning), std::string::npos)
+            << what << ": " << v.warnings[0];
+      }
+    }
 }
 
 TEST(StrictReaders, SpacingInTheGraphOverridesABadOne) {

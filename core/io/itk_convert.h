@@ -48,27 +48,31 @@ inline void convertItkVoxels(itk::IOComponentEnum type, const char* buf, size_t 
   }
 }
 
-inline bool itkTypeIs(itk::IOComponentEnum c, VoxelType t) {
+inline itk::IOComponentEnum itkComponentOf(VoxelType t) {
   using C = itk::IOComponentEnum;
   switch (t) {
     case VoxelType::UInt8:
-      return c == C::UCHAR;
+      return C::UCHAR;
     case VoxelType::Int8:
-      return c == C::CHAR;
+      return C::CHAR;
     case VoxelType::UInt16:
-      return c == C::USHORT;
+      return C::USHORT;
     case VoxelType::Int16:
-      return c == C::SHORT;
+      return C::SHORT;
     case VoxelType::UInt32:
-      return c == C::UINT;
+      return C::UINT;
     case VoxelType::Int32:
-      return c == C::INT;
+      return C::INT;
     case VoxelType::Float32:
-      return c == C::FLOAT;
+      return C::FLOAT;
     case VoxelType::Float64:
-      return c == C::DOUBLE;
+      return C::DOUBLE;
   }
-  return false;
+  return C::UNKNOWNCOMPONENTTYPE;
+}
+
+inline bool itkTypeIs(itk::IOComponentEnum c, VoxelType t) {
+  return c == itkComponentOf(t);
 }
 
 }  // namespace strata::io

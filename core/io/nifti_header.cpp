@@ -164,16 +164,25 @@ VolumeHeader parseNiftiHeader(const unsigned char* bytes, size_t n, const std::s
   h.dataOffset = int64_t(voxOffset);
 
   const float slope = r.at<float>(112), inter = r.at<float>(116);
-  // nifti1.h: a scl_slope of 0 means the values are stored unscaled.
-  if (!std::isfinite(slope)) fail("scl_slope is " + num(slope) + " (must be a finite number)");
-  if (!std::isfinite(inter)) fail("scl_inter is " + num(inter) + " (must be a finite number)");
-  if (slope != 0) {
+  // nifti1.h scales only when scl_slope is non-zero; niftilib (FIXED_FLOAT turns a non-finite
+  // slope into 0) and nibabel read a slope of 0, NaN or ±Inf as no scaling at all, the
+  // intercept ignored. ITK 5.2 would still add scl_inter then: volume_itk.cpp tells it not to.
+  if (slope != 0 && std::isfinite(slope)) {
+    if (!std::isfinite(inter))
+      fail("scl_inter is " + num(inter) + " (must be a finite number when scl_slope is " +
+           num(slope) + ")");
     h.slope = slope;
     h.intercept = inter;
-  } else if (inter != 0) {
-    // ITK 5.2 adds scl_inter even then, so what it reads would not be what the file means.
-    fail("scl_slope is 0, which nifti1.h says means unscaled values, but scl_inter is " +
-         num(inter) + ", which ITK would add anyway; set scl_inter to 0 (or scl_slope to 1)");
+  } else {
+    h.itkMustNotScale = true;
+    if (!std::isfinite(slope))
+      h.warnings.push_back(path + ": scl_slope is " + num(slope) +
+                           ": read as no scaling, as niftilib and nibabel do" +
+                           (inter != 0 ? " (scl_inter " + num(inter) + " ignored)" : ""));
+    else if (inter != 0)
+      h.warnings.push_back(path + ": scl_slope is 0 with scl_inter " + num(inter) +
+                           ": read as no scaling (the intercept ignored), as nifti1.h says and " +
+                           "niftilib and nibabel do");
   }
   return h;
 }

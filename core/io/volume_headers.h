@@ -32,6 +32,9 @@ struct VolumeHeader {
   uint64_t compressedBytes = 0;       // MetaImage CompressedDataSize; 0 when not given
   double slope = 1, intercept = 0;    // value = slope · stored + intercept (NIfTI scl_*)
   std::vector<std::string> warnings;  // sound data, but the user should know
+  // NIfTI with scl_slope 0, NaN or ±Inf: strata reads the stored values unscaled, but ITK 5.2
+  // would add scl_inter (and return float), so its reader must be told not to scale.
+  bool itkMustNotScale = false;
 
   uint64_t voxelCount() const { return uint64_t(dims[0]) * uint64_t(dims[1]) * uint64_t(dims[2]); }
   uint64_t dataBytes() const { return voxelCount() * uint64_t(voxelBytes(type)); }

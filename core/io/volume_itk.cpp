@@ -68,6 +68,16 @@ VolumeData readVolumeFile(const std::string& path, const VolumeReadOptions& o) {
     io->SetFileName(path);
     io->ReadImageInformation();
     for (auto& w : checkItkMessages(messages, path)) v.warnings.push_back(w);
+    if (h.itkMustNotScale) {
+      // ITK 5.2 turns a scl_slope of 0 (niftilib's for NaN and ±Inf too) into 1 and adds
+      // scl_inter, in float; strata reads such a file unscaled, so ITK must copy the stored
+      // values as they are (undoing its addition afterwards would round float voxels).
+      auto* nifti = dynamic_cast<itk::NiftiImageIO*>(io.GetPointer());
+      if (!nifti) throw Error(path + ": NIfTI scaling rules for a reader that is not NIfTI's");
+      nifti->SetRescaleSlope(1);
+      nifti->SetRescaleIntercept(0);
+      io->SetComponentType(itkComponentOf(h.type));
+    }
     const unsigned nd = io->GetNumberOfDimensions();
     int64_t d[3] = {1, 1, 1};
     double sp[3] = {1, 1, 1};
