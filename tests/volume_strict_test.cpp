@@ -488,6 +488,54 @@ TEST(StrictReaders, NiftiUnusableSlopeReadsTheStoredValues) {
     }
 }
 
+// niftilib, inside ITK, sets every NaN and ±Inf float voxel to 0 as it reads; strata puts them
+// back (scaled), so a NIfTI's NaN is NaN as in every other format, not a value inside the data.
+TEST(StrictReaders, NiftiNanAndInfinityStayWhatTheFileHolds) {
+  const float nan = std::nanf(""), inf = std::numeric_limits<float>::infinity();
+  std::vector<double> stored(24);
+  for (int i = 0; i < 24; ++i) stored[i] = i * 0.5 - 3;
+  stored[2] = nan;
+  stored[9] = inf;
+  stored[17] = -inf;
+  struct Variant {
+    std::string file;
+    bool float64, big;
+    float slope, inter;
+  } variants[] = {
+      {"f.nii", false, false, 1, 0},     {"f.nii.gz", false, false, 1, 0},
+      {"b.nii", false, true, 1, 0},      {"d.nii", true, false, 1, 0},
+      {"s.nii.gz", false, false, -2, 1},
+  };
+  test::TempDir dir;
+  for (const Variant& w : variants) {
+    Nifti n = Nifti::ramp();
+    n.datatype = w.float64 ? 64 : 16;
+    n.bitpix = w.float64 ? 64 : 32;
+    n.bigEndian = w.big;
+    n.sclSlope = w.slope;
+    n.sclInter = w.inter;
+    n.data.clear();
+    for (double x : stored) {
+      unsigned char b[8];
+      const float f = float(x);
+      std::memcpy(b, w.float64 ? static_cast<const void*>(&x) : &f, n.bitpix / 8);
+      if (w.big) std::reverse(b, b + n.bitpix / 8);
+      n.data.insert(n.data.end(), b, b + n.bitpix / 8);
+    }
+    const Bytes bytes = n.bytes();
+    test::writeBytes(dir.file(w.file), w.file.ends_with(".gz") ? test::gzipBytes(bytes) : bytes);
+    const VolumeData v = readVolumeFile(dir.file(w.file), gl2048());
+    for (int i = 0; i < 24; ++i) {
+      const float want = float(w.slope * stored[i] + w.inter);
+      if (std::isnan(want))
+        EXPECT_TRUE(std::isnan(v.voxels[i])) << w.file << " voxel " << i << ": " << v.voxels[i];
+      else
+        EXPECT_EQ(v.voxels[i], want) << w.file << " voxel " << i;
+    }
+    EXPECT_TRUE(v.warnings.empty()) << w.file << ": " << v.warnings.front();
+  }
+}
+
 TEST(StrictReaders, SpacingInTheGraphOverridesABadOne) {
   test::TempDir dir;
   Nifti n = Nifti::ramp();

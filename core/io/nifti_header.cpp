@@ -1,5 +1,8 @@
 // NIfTI-1 (.nii, .nii.gz): the 348-byte header, checked field by field before ITK sees it.
 // Offsets and meanings: nifti1.h (NIfTI Data Format Working Group).
+#include <zlib.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -185,6 +188,62 @@ VolumeHeader parseNiftiHeader(const unsigned char* bytes, size_t n, const std::s
                            "niftilib and nibabel do");
   }
   return h;
+}
+
+uint64_t restoreNonFiniteNiftiVoxels(const VolumeHeader& h, std::vector<float>& voxels) {
+  if (h.type != VoxelType::Float32 && h.type != VoxelType::Float64) return 0;
+  const std::string& path = h.dataFile;
+  // gzread reads a plain file as it is, so one loop serves .nii and .nii.gz.
+  gzFile gz = gzopen(path.c_str(), "rb");
+  if (!gz) throw Error(path + ": cannot open");
+  const int b = voxelBytes(h.type);
+  const bool little = [] {
+    const uint16_t one = 1;
+    unsigned char c;
+    std::memcpy(&c, &one, 1);
+    return c == 1;
+  }();
+  const bool swap = h.bigEndian == little;
+  std::vector<unsigned char> chunk(size_t(1) << 20);
+  auto read = [&](uint64_t n) {
+    const int r = gzread(gz, chunk.data(), unsigned(n));
+    if (r != int(n)) {
+      gzclose(gz);
+      throw Error(path +
+                  ": cannot read the voxel data again (for its NaN and ±Inf, which niftilib "
+                  "sets to 0)");
+    }
+  };
+  for (uint64_t skipped = 0; skipped < uint64_t(h.dataOffset);) {
+    const uint64_t n = std::min<uint64_t>(chunk.size(), uint64_t(h.dataOffset) - skipped);
+    read(n);
+    skipped += n;
+  }
+  uint64_t restored = 0;
+  const uint64_t count = std::min<uint64_t>(h.voxelCount(), voxels.size());
+  for (uint64_t at = 0; at < count;) {
+    const uint64_t n = std::min<uint64_t>(chunk.size() / b, count - at);
+    read(n * b);
+    for (uint64_t i = 0; i < n; ++i) {
+      unsigned char* p = chunk.data() + i * b;
+      if (swap) std::reverse(p, p + b);
+      double x;
+      if (b == 4) {
+        float f;
+        std::memcpy(&f, p, 4);
+        x = f;
+      } else {
+        std::memcpy(&x, p, 8);
+      }
+      if (!std::isfinite(x)) {
+        voxels[at + i] = float(h.slope * x + h.intercept);
+        ++restored;
+      }
+    }
+    at += n;
+  }
+  gzclose(gz);
+  return restored;
 }
 
 }  // namespace strata::io

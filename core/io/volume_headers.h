@@ -67,6 +67,12 @@ StreamCheck inflateStream(const std::function<size_t(unsigned char*, size_t)>& r
                           DataEncoding encoding, const std::string& path, size_t keep,
                           uint64_t limit);
 
+// niftilib (ITK's NIfTI reader) sets every NaN and ±Inf float voxel to 0 as it reads, silently.
+// This reads a float NIfTI's stored voxels again (plain or gzip, streamed) and puts each one that
+// is not finite back into `voxels`, scaled as `h` says; other types are left alone. Returns how
+// many it put back. Throws Error naming the file.
+uint64_t restoreNonFiniteNiftiVoxels(const VolumeHeader& h, std::vector<float>& voxels);
+
 // Reads the header of a NIfTI (.nii, .nii.gz), NRRD (.nrrd, .nhdr) or MetaImage (.mha, .mhd)
 // file, parses it, and checks the voxel data against it. Throws Error naming the file.
 VolumeHeader checkVolumeFile(const std::string& path, const HeaderCheckOptions& o);

@@ -123,6 +123,11 @@ VolumeData readVolumeFile(const std::string& path, const VolumeReadOptions& o) {
     for (auto& w : checkItkMessages(messages, path)) v.warnings.push_back(w);
     v.voxels.resize(count);
     convertItkVoxels(type, buf.data(), count, v.voxels.data(), path);
+    // NaN must stay NaN (the window's low end), as in every other format, not become 0. Only a
+    // voxel that niftilib's 0 became (after ITK's scaling: the intercept) can be one.
+    if (h.format == "NIfTI-1" &&
+        std::find(v.voxels.begin(), v.voxels.end(), float(h.intercept)) != v.voxels.end())
+      restoreNonFiniteNiftiVoxels(h, v.voxels);
   } catch (const itk::ExceptionObject& e) {
     std::string what = e.GetDescription();
     while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
