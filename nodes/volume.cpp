@@ -164,6 +164,20 @@ io::VolumeData loadVolumeData(const ParamView& p, const std::string& path, int m
   return data;
 }
 
+// A volume without one finite value has no data range and nothing to draw: an empty image
+// with exit 0 would look like a render. (Some NaN voxels are fine: they read as the window's
+// low end.) `after` says what made it so ("" for the file as read).
+void checkSomeFinite(const io::VolumeData& d, const std::string& after) {
+  if (std::none_of(d.voxels.begin(), d.voxels.end(), [](float x) { return std::isfinite(x); }))
+    throw Error(d.source + ": has no finite voxel value" + after + " (every voxel is NaN or ±Inf)");
+}
+
+io::VolumeData loadCheckedVolumeData(const ParamView& p, const std::string& path, int maxDim) {
+  io::VolumeData data = loadVolumeData(p, path, maxDim);
+  checkSomeFinite(data, "");
+  return data;
+}
+
 std::string number(double x) {
   char b[32];
   std::snprintf(b, sizeof b, "%.6g", x);
@@ -178,13 +192,18 @@ class VolumeNode : public NodeImpl {
     const bool procedural = p.text("procedural") == "sphere";
     io::VolumeData data;
     try {
-      data = loadVolumeData(p, procedural ? "" : ctx.resolveInputPath(p.text("path")), maxDim);
+      data =
+          loadCheckedVolumeData(p, procedural ? "" : ctx.resolveInputPath(p.text("path")), maxDim);
       const uint64_t count = data.voxels.size();
       if (p.isSet("flip")) {
         io::checkMemoryBudget(data.source, "flipping", count * 8);
         flip(data, p.list("flip"));
       }
-      if (p.isSet("resample")) data = resample(data, p.list("resample"), maxDim);
+      if (p.isSet("resample")) {
+        data = resample(data, p.list("resample"), maxDim);
+        // A NaN voxel spreads to every resampled voxel whose neighbours include it.
+        checkSomeFinite(data, " after resampling to " + formatValue(p.get("resample")));
+      }
       // 16-bit texels beside the float voxels, and the texture (host memory on llvmpipe).
       io::checkMemoryBudget(data.source,
                             "uploading " + std::to_string(data.voxels.size()) + " voxels",
@@ -230,7 +249,8 @@ class VolumeNode : public NodeImpl {
         lo = std::min<double>(lo, x);
         hi = std::max<double>(hi, x);
       }
-    if (!(lo <= hi)) lo = hi = 0;  // no finite voxel at all
+    if (!(lo <= hi))  // execute() checked the file and the resample; nothing else may lose it
+      ctx.fail(d.source + ": has no finite voxel value (every voxel is NaN or ±Inf)");
     v->dataMin = lo;
     v->dataMax = hi;
     const std::vector<double> window = ctx.params().list("window");
@@ -310,7 +330,7 @@ void checkFiles(const NodeSpec& n, const ParamView& p, const std::string& dir, D
     } else if (p.isSet("path")) {
       std::filesystem::path f(p.text("path"));
       if (f.is_relative()) f = (std::filesystem::path(dir) / f).lexically_normal();
-      const io::VolumeData d = loadVolumeData(p, f.string(), 0);
+      const io::VolumeData d = loadCheckedVolumeData(p, f.string(), 0);
       voxels = d.voxels.size();
       source = d.source;
     }

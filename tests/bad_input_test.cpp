@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -41,6 +42,18 @@ struct Case {
   bool validate = false;  // `strata validate` must say the same (it reads what render reads)
   std::string env = "";   // environment for both ("STRATA_MEMORY_BUDGET_MB=1")
 };
+
+test::Bytes bytesOf(const std::vector<float>& v) {
+  const auto* b = reinterpret_cast<const unsigned char*>(v.data());
+  return test::Bytes(b, b + v.size() * sizeof(float));
+}
+
+// The NIfTI's voxels become float32 ones holding v (native byte order: little endian here).
+void float32(test::Nifti& n, const std::vector<float>& v) {
+  n.datatype = 16;
+  n.bitpix = 32;
+  n.data = bytesOf(v);
+}
 
 void writeBytes(const std::string& path, size_t n) {
   std::ofstream(path, std::ios::binary) << std::string(n, '\x05');
@@ -168,6 +181,28 @@ std::vector<Case> cases() {
   nifti("nifti_bitpix_disagrees", [](test::Nifti& n) { n.bitpix = 32; },
         {"bitpix is 32, but datatype 4 (int16) has 16 bits"});
   nifti("nifti_no_magic", [](test::Nifti& n) { n.magic = "    "; }, {"has no NIfTI magic"});
+  // No finite value at all: no data range, nothing to draw (an empty image with exit 0 before).
+  nifti("nifti_all_nan", [](test::Nifti& n) { float32(n, std::vector<float>(24, NAN)); },
+        {"v.nii: has no finite voxel value (every voxel is NaN or ±Inf)"});
+  nifti("nifti_all_inf",
+        [](test::Nifti& n) {
+          std::vector<float> v(24, INFINITY);
+          for (size_t i = 0; i < v.size(); i += 2) v[i] = -INFINITY;
+          v[5] = NAN;
+          float32(n, v);
+        },
+        {"v.nii: has no finite voxel value (every voxel is NaN or ±Inf)"});
+  // Half the voxels finite (a checkerboard of NaN) reads; halving it by trilinear resampling
+  // gives every new voxel a NaN neighbour. (validate does not resample.)
+  c.push_back({"raw_no_finite_voxel_after_resample",
+               withVolume("path: v.raw, dims: [8, 8, 8], voxel: float32, resample: [4, 4, 4]"),
+               [](const test::TempDir& d) {
+                 std::vector<float> v(512);
+                 for (int i = 0; i < 512; ++i) v[i] = (i % 8 + i / 8 % 8 + i / 64) % 2 ? NAN : 1.0f;
+                 test::writeBytes(d.file("v.raw"), bytesOf(v));
+               },
+               {"v.raw: has no finite voxel value after resampling to [4, 4, 4] (every voxel is "
+                "NaN or ±Inf)"}});
   c.push_back({"mha_data_short",
                withVolume("path: v.mha"),
                [](const test::TempDir& d) {

@@ -2,6 +2,8 @@
 // strata:<volume>.* attributes, and the warnings about sound data. Nothing is reoriented.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 
 #include "io/image_io.h"
@@ -77,4 +79,37 @@ TEST(VolumeReport, DicomRescaleAndSeriesAreReported) {
   EXPECT_NE(out.find("vol.spacing: 0.75 0.5 1.5"), std::string::npos) << out;
   // validate reads it too, and says nothing is wrong.
   EXPECT_EQ(test::runStrata("validate " + dir.file("g.yaml"), &out), 0) << out;
+}
+
+namespace {
+
+// A float32 NIfTI of dims d (1 mm voxels) holding v.
+test::Bytes floatNifti(std::array<int16_t, 3> d, const std::vector<float>& v) {
+  test::Nifti n = test::Nifti::ramp();
+  n.dim = {d[0], d[1], d[2], 1, 1, 1, 1};
+  n.pixdim = {1, 1, 1};
+  n.datatype = 16;
+  n.bitpix = 32;
+  const auto* b = reinterpret_cast<const unsigned char*>(v.data());
+  n.data.assign(b, b + v.size() * sizeof(float));
+  return n.bytes();
+}
+
+}  // namespace
+
+// NaN voxels among finite ones read as the window's low end: the volume renders, its range from
+// the finite voxels. (One with no finite voxel at all fails: bad_input_test.cpp.)
+TEST(VolumeReport, SomeNanVoxelsStillRender) {
+  test::TempDir dir;
+  std::vector<float> v(4 * 3 * 3);
+  for (size_t i = 0; i < v.size(); ++i) v[i] = float(i);
+  v[7] = NAN;
+  test::writeBytes(dir.file("v.nii"), floatNifti({4, 3, 3}, v));
+  test::writeText(dir.file("g.yaml"), graphFor("path: v.nii"));
+  std::string out;
+  ASSERT_EQ(test::runStrata("render " + dir.file("g.yaml") + " -o " + dir.file("out"), &out), 0)
+      << out;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("out/o.exr"))) << out;
+  // 3 voxels along every axis: enough for central differences, so no warning of any kind.
+  EXPECT_EQ(out.find("warning"), std::string::npos) << out;
 }
