@@ -214,6 +214,17 @@ std::vector<Case> cases() {
                {"v.mha", "holds 700 bytes of voxel data after its header",
                 "8x8x8 uint16 needs 1024 (cut off?)"}});
   c.back().validate = true;
+  c.push_back({"mha_2d",
+               withVolume("path: v.mha"),
+               [](const test::TempDir& d) {
+                 test::writeText(d.file("v.mha"),
+                                 "ObjectType = Image\nNDims = 2\nDimSize = 8 8\nElementType = "
+                                 "MET_UCHAR\nElementDataFile = LOCAL\n" +
+                                     std::string(64, 'x'));
+               },
+               {"v.mha: a 2-dimensional MetaImage is an image, not a volume (NDims = 2); strata "
+                "reads 3D volumes"}});
+  c.back().validate = true;
   // Limits before allocation: the GL's and the memory budget's.
   c.push_back({"environment_wider_than_gl",
                withVolume("procedural: sphere", "path: wide.exr"),

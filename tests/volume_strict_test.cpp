@@ -253,6 +253,17 @@ std::vector<Broken> cases() {
                  test::writeBytes(d.file("v.mha"), text(h) + rampBytes());
                },
                {"DimSize has 2 entries, but NDims is 3"}});
+  c.push_back({"mha_2d",
+               "v.mha",
+               [](auto& d) {
+                 std::string h = mha("LOCAL");
+                 h.replace(h.find("NDims = 3"), 9, "NDims = 2");
+                 h.replace(h.find("4 3 2"), 5, "4 3");
+                 h.replace(h.find("1 1 2"), 5, "1 1");
+                 test::writeBytes(d.file("v.mha"), text(h) + cut(rampBytes(), 24));
+               },
+               {"a 2-dimensional MetaImage is an image, not a volume (NDims = 2); strata reads "
+                "3D volumes"}});
   c.push_back({"mha_channels",
                "v.mha",
                [](auto& d) {

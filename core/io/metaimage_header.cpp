@@ -91,6 +91,10 @@ VolumeHeader parseMetaImageHeader(std::string_view text, const std::string& path
   if (!toInt(*ndims, nd) || nd < 1 || nd > 10)
     fail("NDims '" + *ndims + "' must be a whole number from 1 to 10");
   if (nd < 2) fail("a 1-dimensional MetaImage is not a volume");
+  if (nd == 2)
+    fail(
+        "a 2-dimensional MetaImage is an image, not a volume (NDims = 2); strata reads 3D "
+        "volumes");
   const auto sz = words(*dimSize);
   if (int64_t(sz.size()) != nd)
     fail("DimSize has " + std::to_string(sz.size()) + " entries, but NDims is " +
