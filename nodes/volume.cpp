@@ -178,6 +178,21 @@ io::VolumeData loadCheckedVolumeData(const ParamView& p, const std::string& path
   return data;
 }
 
+// Central differences read one voxel either side (clamped at the box's faces): along an axis of
+// 2 voxels every gradient is one-sided, along 1 it is zero. Sound data, so a warning.
+std::vector<std::string> thinAxes(const std::string& source, glm::ivec3 read, glm::ivec3 used) {
+  std::vector<std::string> w;
+  for (int i = 0; i < 3; ++i) {
+    const int n = std::min(read[i], used[i]);
+    if (n < 3)
+      w.push_back(source + ": is " + std::to_string(n) + (n == 1 ? " voxel" : " voxels") +
+                  " thin along " + "xyz"[i] +
+                  ": its gradients (central differences) along that axis are one-sided or "
+                  "zero, so normals there are unreliable");
+  }
+  return w;
+}
+
 std::string number(double x) {
   char b[32];
   std::snprintf(b, sizeof b, "%.6g", x);
@@ -191,9 +206,11 @@ class VolumeNode : public NodeImpl {
     const int maxDim = ctx.gpu().info().max3DTextureSize;
     const bool procedural = p.text("procedural") == "sphere";
     io::VolumeData data;
+    glm::ivec3 readDims(0);
     try {
       data =
           loadCheckedVolumeData(p, procedural ? "" : ctx.resolveInputPath(p.text("path")), maxDim);
+      readDims = data.dims;
       const uint64_t count = data.voxels.size();
       if (p.isSet("flip")) {
         io::checkMemoryBudget(data.source, "flipping", count * 8);
@@ -212,6 +229,7 @@ class VolumeNode : public NodeImpl {
       ctx.fail(e.what());
     }
     for (const auto& w : data.warnings) ctx.reportWarning(w);
+    for (const auto& w : thinAxes(data.source, readDims, data.dims)) ctx.reportWarning(w);
     report(ctx, data);
     ctx.setOutput("volume", upload(ctx, data));
   }

@@ -95,6 +95,13 @@ test::Bytes floatNifti(std::array<int16_t, 3> d, const std::vector<float>& v) {
   return n.bytes();
 }
 
+std::string thin(const std::string& file, int n, char axis) {
+  return "warning: node 'vol': " + file + ": is " + std::to_string(n) +
+         (n == 1 ? " voxel" : " voxels") + " thin along " + axis +
+         ": its gradients (central differences) along that axis are one-sided or zero, so "
+         "normals there are unreliable";
+}
+
 }  // namespace
 
 // NaN voxels among finite ones read as the window's low end: the volume renders, its range from
@@ -112,4 +119,44 @@ TEST(VolumeReport, SomeNanVoxelsStillRender) {
   EXPECT_TRUE(std::filesystem::exists(dir.file("out/o.exr"))) << out;
   // 3 voxels along every axis: enough for central differences, so no warning of any kind.
   EXPECT_EQ(out.find("warning"), std::string::npos) << out;
+}
+
+// Fewer than 3 voxels along an axis: sound data that renders, but its normals along that axis
+// cannot be trusted, and the render says so — in every format, and after a resample too.
+TEST(VolumeReport, ThinVolumesWarn) {
+  test::TempDir dir;
+  std::vector<float> slice(4 * 3);
+  for (size_t i = 0; i < slice.size(); ++i) slice[i] = float(i);
+  test::writeBytes(dir.file("one.nii"), floatNifti({4, 3, 1}, slice));
+  test::Bytes raw(reinterpret_cast<unsigned char*>(slice.data()),
+                  reinterpret_cast<unsigned char*>(slice.data() + slice.size()));
+  test::writeBytes(dir.file("one.raw"), raw);
+  const std::string h =
+      "NRRD0004\ntype: float\ndimension: 3\nsizes: 4 3 1\nendian: little\nencoding: raw\n\n";
+  test::Bytes nrrd(h.begin(), h.end());
+  nrrd.insert(nrrd.end(), raw.begin(), raw.end());
+  test::writeBytes(dir.file("one.nrrd"), nrrd);
+  test::writeBytes(dir.file("two.nii"), test::Nifti::ramp().bytes());  // 4x3x2
+  const struct {
+    std::string volume, file;
+    int n;
+  } cases[] = {
+      {"path: one.nii", "one.nii", 1},
+      {"path: one.raw, dims: [4, 3, 1], voxel: float32", "one.raw", 1},
+      {"path: one.nrrd", "one.nrrd", 1},
+      {"path: two.nii", "two.nii", 2},
+      {"procedural: sphere, dims: [8, 8, 8], resample: [8, 8, 2]", "", 2},
+  };
+  for (const auto& c : cases) {
+    test::writeText(dir.file("g.yaml"), graphFor(c.volume));
+    std::string out;
+    ASSERT_EQ(test::runStrata("render " + dir.file("g.yaml") + " -o " + dir.file("out"), &out), 0)
+        << c.volume << "\n"
+        << out;
+    const std::string source = c.file.empty() ? "procedural sphere" : dir.file(c.file);
+    EXPECT_NE(out.find(thin(source, c.n, 'z')), std::string::npos) << c.volume << "\n" << out;
+    // x (4 or 8 voxels) and y (3 or 8) are thick enough.
+    EXPECT_EQ(out.find("thin along x"), std::string::npos) << out;
+    EXPECT_EQ(out.find("thin along y"), std::string::npos) << out;
+  }
 }
