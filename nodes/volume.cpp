@@ -164,6 +164,35 @@ io::VolumeData loadVolumeData(const ParamView& p, const std::string& path, int m
   return data;
 }
 
+// A volume without one finite value has no data range and nothing to draw: an empty image
+// with exit 0 would look like a render. (Some NaN voxels are fine: they read as the window's
+// low end.) `after` says what made it so ("" for the file as read).
+void checkSomeFinite(const io::VolumeData& d, const std::string& after) {
+  if (std::none_of(d.voxels.begin(), d.voxels.end(), [](float x) { return std::isfinite(x); }))
+    throw Error(d.source + ": has no finite voxel value" + after + " (every voxel is NaN or ±Inf)");
+}
+
+io::VolumeData loadCheckedVolumeData(const ParamView& p, const std::string& path, int maxDim) {
+  io::VolumeData data = loadVolumeData(p, path, maxDim);
+  checkSomeFinite(data, "");
+  return data;
+}
+
+// Central differences read one voxel either side (clamped at the box's faces): along an axis of
+// 2 voxels every gradient is one-sided, along 1 it is zero. Sound data, so a warning.
+std::vector<std::string> thinAxes(const std::string& source, glm::ivec3 read, glm::ivec3 used) {
+  std::vector<std::string> w;
+  for (int i = 0; i < 3; ++i) {
+    const int n = std::min(read[i], used[i]);
+    if (n < 3)
+      w.push_back(source + ": is " + std::to_string(n) + (n == 1 ? " voxel" : " voxels") +
+                  " thin along " + "xyz"[i] +
+                  ": its gradients (central differences) along that axis are one-sided or "
+                  "zero, so normals there are unreliable");
+  }
+  return w;
+}
+
 std::string number(double x) {
   char b[32];
   std::snprintf(b, sizeof b, "%.6g", x);
@@ -177,14 +206,21 @@ class VolumeNode : public NodeImpl {
     const int maxDim = ctx.gpu().info().max3DTextureSize;
     const bool procedural = p.text("procedural") == "sphere";
     io::VolumeData data;
+    glm::ivec3 readDims(0);
     try {
-      data = loadVolumeData(p, procedural ? "" : ctx.resolveInputPath(p.text("path")), maxDim);
+      data =
+          loadCheckedVolumeData(p, procedural ? "" : ctx.resolveInputPath(p.text("path")), maxDim);
+      readDims = data.dims;
       const uint64_t count = data.voxels.size();
       if (p.isSet("flip")) {
         io::checkMemoryBudget(data.source, "flipping", count * 8);
         flip(data, p.list("flip"));
       }
-      if (p.isSet("resample")) data = resample(data, p.list("resample"), maxDim);
+      if (p.isSet("resample")) {
+        data = resample(data, p.list("resample"), maxDim);
+        // A NaN voxel spreads to every resampled voxel whose neighbours include it.
+        checkSomeFinite(data, " after resampling to " + formatValue(p.get("resample")));
+      }
       // 16-bit texels beside the float voxels, and the texture (host memory on llvmpipe).
       io::checkMemoryBudget(data.source,
                             "uploading " + std::to_string(data.voxels.size()) + " voxels",
@@ -193,6 +229,7 @@ class VolumeNode : public NodeImpl {
       ctx.fail(e.what());
     }
     for (const auto& w : data.warnings) ctx.reportWarning(w);
+    for (const auto& w : thinAxes(data.source, readDims, data.dims)) ctx.reportWarning(w);
     report(ctx, data);
     ctx.setOutput("volume", upload(ctx, data));
   }
@@ -230,7 +267,8 @@ class VolumeNode : public NodeImpl {
         lo = std::min<double>(lo, x);
         hi = std::max<double>(hi, x);
       }
-    if (!(lo <= hi)) lo = hi = 0;  // no finite voxel at all
+    if (!(lo <= hi))  // execute() checked the file and the resample; nothing else may lose it
+      ctx.fail(d.source + ": has no finite voxel value (every voxel is NaN or ±Inf)");
     v->dataMin = lo;
     v->dataMax = hi;
     const std::vector<double> window = ctx.params().list("window");
@@ -310,7 +348,7 @@ void checkFiles(const NodeSpec& n, const ParamView& p, const std::string& dir, D
     } else if (p.isSet("path")) {
       std::filesystem::path f(p.text("path"));
       if (f.is_relative()) f = (std::filesystem::path(dir) / f).lexically_normal();
-      const io::VolumeData d = loadVolumeData(p, f.string(), 0);
+      const io::VolumeData d = loadCheckedVolumeData(p, f.string(), 0);
       voxels = d.voxels.size();
       source = d.source;
     }

@@ -1,5 +1,8 @@
 // NIfTI-1 (.nii, .nii.gz): the 348-byte header, checked field by field before ITK sees it.
 // Offsets and meanings: nifti1.h (NIfTI Data Format Working Group).
+#include <zlib.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -164,18 +167,83 @@ VolumeHeader parseNiftiHeader(const unsigned char* bytes, size_t n, const std::s
   h.dataOffset = int64_t(voxOffset);
 
   const float slope = r.at<float>(112), inter = r.at<float>(116);
-  // nifti1.h: a scl_slope of 0 means the values are stored unscaled.
-  if (!std::isfinite(slope)) fail("scl_slope is " + num(slope) + " (must be a finite number)");
-  if (!std::isfinite(inter)) fail("scl_inter is " + num(inter) + " (must be a finite number)");
-  if (slope != 0) {
+  // nifti1.h scales only when scl_slope is non-zero; niftilib (FIXED_FLOAT turns a non-finite
+  // slope into 0) and nibabel read a slope of 0, NaN or ±Inf as no scaling at all, the
+  // intercept ignored. ITK 5.2 would still add scl_inter then: volume_itk.cpp tells it not to.
+  if (slope != 0 && std::isfinite(slope)) {
+    if (!std::isfinite(inter))
+      fail("scl_inter is " + num(inter) + " (must be a finite number when scl_slope is " +
+           num(slope) + ")");
     h.slope = slope;
     h.intercept = inter;
-  } else if (inter != 0) {
-    // ITK 5.2 adds scl_inter even then, so what it reads would not be what the file means.
-    fail("scl_slope is 0, which nifti1.h says means unscaled values, but scl_inter is " +
-         num(inter) + ", which ITK would add anyway; set scl_inter to 0 (or scl_slope to 1)");
+  } else {
+    h.itkMustNotScale = true;
+    if (!std::isfinite(slope))
+      h.warnings.push_back(path + ": scl_slope is " + num(slope) +
+                           ": read as no scaling, as niftilib and nibabel do" +
+                           (inter != 0 ? " (scl_inter " + num(inter) + " ignored)" : ""));
+    else if (inter != 0)
+      h.warnings.push_back(path + ": scl_slope is 0 with scl_inter " + num(inter) +
+                           ": read as no scaling (the intercept ignored), as nifti1.h says and " +
+                           "niftilib and nibabel do");
   }
   return h;
+}
+
+uint64_t restoreNonFiniteNiftiVoxels(const VolumeHeader& h, std::vector<float>& voxels) {
+  if (h.type != VoxelType::Float32 && h.type != VoxelType::Float64) return 0;
+  const std::string& path = h.dataFile;
+  // gzread reads a plain file as it is, so one loop serves .nii and .nii.gz.
+  gzFile gz = gzopen(path.c_str(), "rb");
+  if (!gz) throw Error(path + ": cannot open");
+  const int b = voxelBytes(h.type);
+  const bool little = [] {
+    const uint16_t one = 1;
+    unsigned char c;
+    std::memcpy(&c, &one, 1);
+    return c == 1;
+  }();
+  const bool swap = h.bigEndian == little;
+  std::vector<unsigned char> chunk(size_t(1) << 20);
+  auto read = [&](uint64_t n) {
+    const int r = gzread(gz, chunk.data(), unsigned(n));
+    if (r != int(n)) {
+      gzclose(gz);
+      throw Error(path +
+                  ": cannot read the voxel data again (for its NaN and ±Inf, which niftilib "
+                  "sets to 0)");
+    }
+  };
+  for (uint64_t skipped = 0; skipped < uint64_t(h.dataOffset);) {
+    const uint64_t n = std::min<uint64_t>(chunk.size(), uint64_t(h.dataOffset) - skipped);
+    read(n);
+    skipped += n;
+  }
+  uint64_t restored = 0;
+  const uint64_t count = std::min<uint64_t>(h.voxelCount(), voxels.size());
+  for (uint64_t at = 0; at < count;) {
+    const uint64_t n = std::min<uint64_t>(chunk.size() / b, count - at);
+    read(n * b);
+    for (uint64_t i = 0; i < n; ++i) {
+      unsigned char* p = chunk.data() + i * b;
+      if (swap) std::reverse(p, p + b);
+      double x;
+      if (b == 4) {
+        float f;
+        std::memcpy(&f, p, 4);
+        x = f;
+      } else {
+        std::memcpy(&x, p, 8);
+      }
+      if (!std::isfinite(x)) {
+        voxels[at + i] = float(h.slope * x + h.intercept);
+        ++restored;
+      }
+    }
+    at += n;
+  }
+  gzclose(gz);
+  return restored;
 }
 
 }  // namespace strata::io

@@ -32,6 +32,9 @@ struct VolumeHeader {
   uint64_t compressedBytes = 0;       // MetaImage CompressedDataSize; 0 when not given
   double slope = 1, intercept = 0;    // value = slope · stored + intercept (NIfTI scl_*)
   std::vector<std::string> warnings;  // sound data, but the user should know
+  // NIfTI with scl_slope 0, NaN or ±Inf: strata reads the stored values unscaled, but ITK 5.2
+  // would add scl_inter (and return float), so its reader must be told not to scale.
+  bool itkMustNotScale = false;
 
   uint64_t voxelCount() const { return uint64_t(dims[0]) * uint64_t(dims[1]) * uint64_t(dims[2]); }
   uint64_t dataBytes() const { return voxelCount() * uint64_t(voxelBytes(type)); }
@@ -63,6 +66,12 @@ struct StreamCheck {
 StreamCheck inflateStream(const std::function<size_t(unsigned char*, size_t)>& read,
                           DataEncoding encoding, const std::string& path, size_t keep,
                           uint64_t limit);
+
+// niftilib (ITK's NIfTI reader) sets every NaN and ±Inf float voxel to 0 as it reads, silently.
+// This reads a float NIfTI's stored voxels again (plain or gzip, streamed) and puts each one that
+// is not finite back into `voxels`, scaled as `h` says; other types are left alone. Returns how
+// many it put back. Throws Error naming the file.
+uint64_t restoreNonFiniteNiftiVoxels(const VolumeHeader& h, std::vector<float>& voxels);
 
 // Reads the header of a NIfTI (.nii, .nii.gz), NRRD (.nrrd, .nhdr) or MetaImage (.mha, .mhd)
 // file, parses it, and checks the voxel data against it. Throws Error naming the file.
