@@ -4,7 +4,8 @@ if(NOT CLI11_FOUND)
 endif()
 add_executable(strata main.cpp session.cpp cmd_render.cpp cmd_validate.cpp cmd_compare.cpp
   cmd_bench.cpp cmd_nodes.cpp cmd_reference.cpp tradeoff.cpp denoise_target.cpp
-  cmd_test.cpp golden.cpp golden_settings.cpp golden_report.cpp pass_progress.cpp cmd_info.cpp)
+  cmd_test.cpp golden.cpp golden_settings.cpp golden_report.cpp pass_progress.cpp cmd_info.cpp
+  work_scaling.cpp)
 target_link_libraries(strata PRIVATE strata_nodes)
 
 # strata batch: jobs files, shards, Slurm; its build id (git commit, uncommitted changes) is

@@ -14,6 +14,7 @@
 #include "nodes.h"
 #include "session.h"
 #include "tradeoff.h"
+#include "work_scaling.h"
 
 namespace strata::app {
 
@@ -133,8 +134,9 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
     int runs = 5, warmup = 1;
     double orbit = 0;
     int frames = 10;
-    bool tradeoff = false;
+    bool tradeoff = false, scaling = false;
     TradeoffOptions t;
+    ScalingOptions s;
     std::string against;
     DenoiseTargetOptions d;
   };
@@ -151,6 +153,11 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
                   "time whole frames (what an interactive user waits for)");
   cmd->add_option("--frames", o->frames, "timed frames of the camera path (default 10)")
       ->check(CLI::Range(1, 100000));
+  cmd->add_flag("--scaling", o->scaling,
+                "each stochastic pass's GPU time as its sample count doubles from 16 to "
+                "--scaling-max (full work: the time doubles; a pass cut short stays flat)");
+  cmd->add_option("--scaling-max", o->s.maxCount, "scaling: the largest count (default 4096)")
+      ->check(CLI::Range(16, 1 << 16));
   cmd->add_flag("--tradeoff", o->tradeoff,
                 "sweep each stochastic pass's sample counts (1, 2, 4, ...) and the composite's: "
                 "GPU time against error from a converged reference (CSV, table, plot)");
@@ -161,7 +168,7 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
   cmd->add_flag("--samplers", o->t.samplers,
                 "tradeoff: a curve per estimator x random source of each pass, all against an "
                 "unbiased reference (importance sampling, independent random numbers)");
-  cmd->add_option("--only", o->t.only, "tradeoff: sweep only this pass (node id)");
+  cmd->add_option("--only", o->t.only, "tradeoff, scaling: sweep only this pass (node id)");
   cmd->add_flag("--light-cache", o->t.lightCache,
                 "tradeoff: beside each curve of a pass that can read a LightCache, the same "
                 "reading its way out from one (built from the pass's inputs; its build time "
@@ -197,6 +204,12 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
     auto session = GpuSession::open();
     if (!session) {
       exitCode = 2;
+      return;
+    }
+    if (o->scaling) {
+      o->s.only = o->t.only;
+      o->s.runs = o->runs;
+      exitCode = runScaling(*g, *session, o->s);
       return;
     }
     if (o->tradeoff) {
