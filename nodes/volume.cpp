@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 
 #include "decl_helpers.h"
 #include "exec/node_impl.h"
@@ -56,7 +57,10 @@ void checkResampleBudget(const std::string& source, const std::vector<double>& d
 }
 
 // Trilinear resampling to new dims over the same box (benchmarks at a chosen size, e.g. 512³).
-io::VolumeData resample(const io::VolumeData& in, const std::vector<double>& dims, int maxDim) {
+// `slices(z, n)` after each of the n output slices: a long resample shows its progress and
+// stops on Ctrl-C (the observer's), outside any pass's chunks.
+io::VolumeData resample(const io::VolumeData& in, const std::vector<double>& dims, int maxDim,
+                        const std::function<void(int, int)>& slices) {
   io::checkVolumeDims(in.source + " (resampled)", int64_t(dims[0]), int64_t(dims[1]),
                       int64_t(dims[2]), maxDim);
   checkResampleBudget(in.source, dims, in.voxels.size());
@@ -79,7 +83,7 @@ io::VolumeData resample(const io::VolumeData& in, const std::vector<double>& dim
     return double(in.voxels[(size_t(z) * in.dims.y + y) * in.dims.x + x]);
   };
   size_t i = 0;
-  for (int z = 0; z < out.dims.z; ++z)
+  for (int z = 0; z < out.dims.z; ++z) {
     for (int y = 0; y < out.dims.y; ++y)
       for (int x = 0; x < out.dims.x; ++x) {
         const glm::dvec3 u =
@@ -94,6 +98,8 @@ io::VolumeData resample(const io::VolumeData& in, const std::vector<double>& dim
         }
         out.voxels[i++] = float(v);
       }
+    if (slices) slices(z + 1, out.dims.z);
+  }
   return out;
 }
 
@@ -217,7 +223,12 @@ class VolumeNode : public NodeImpl {
         flip(data, p.list("flip"));
       }
       if (p.isSet("resample")) {
-        data = resample(data, p.list("resample"), maxDim);
+        data = resample(data, p.list("resample"), maxDim, [&](int z, int n) {
+          if (WorkObserver* o = ctx.run().observer) {
+            o->progress(ctx.id() + " (resampling)", z, n);
+            if (o->cancelled()) throw Cancelled("node '" + ctx.id() + "': stopped resampling");
+          }
+        });
         // A NaN voxel spreads to every resampled voxel whose neighbours include it.
         checkSomeFinite(data, " after resampling to " + formatValue(p.get("resample")));
       }
@@ -225,6 +236,8 @@ class VolumeNode : public NodeImpl {
       io::checkMemoryBudget(data.source,
                             "uploading " + std::to_string(data.voxels.size()) + " voxels",
                             data.voxels.size() * (4 + 2 + 2));
+    } catch (const Cancelled&) {
+      throw;
     } catch (const Error& e) {
       ctx.fail(e.what());
     }
