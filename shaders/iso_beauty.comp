@@ -223,13 +223,11 @@ void main() {
   vec3 v = normalize(uEye - P.xyz);
   vec3 r = 2.0 * n * dot(n, v) - v;  // eq. 4
 
+  // Two loops, not one with a branch: a SIMD rasterizer would run both bodies masked.
   Sums s = loadSums();
-  for (int i = uChunkBegin; i < uChunkEnd; ++i) {
-    if (i < uDiffuseSamples)
-      diffuseSample(px, i, n, s);
-    else
-      specularSample(px, i - uDiffuseSamples, n, r, k, s);
-  }
+  for (int i = uChunkBegin; i < min(uChunkEnd, uDiffuseSamples); ++i) diffuseSample(px, i, n, s);
+  for (int i = max(uChunkBegin, uDiffuseSamples); i < uChunkEnd; ++i)
+    specularSample(px, i - uDiffuseSamples, n, r, k, s);
   if (lastChunk()) {
     vec3 diffuse, diffuseVariance, specular, specularVariance;
     finish(s, k, diffuse, diffuseVariance, specular, specularVariance);
