@@ -79,7 +79,7 @@ class FirstHitNode : public NodeImpl {
                     16, "a camera ray (up to " + std::to_string(steps) + " steps)"};
     work_.run(ctx, prog, shape, [&] { counter_.reset(); });
     // What empty-space skipping saves, per ray: reported with the sample counts.
-    const uint32_t samples = counter_.read();
+    const uint64_t samples = counter_.read();
     ctx.reportSamples("volume_samples_per_ray", (int64_t(samples) + w * h / 2) / (int64_t(w) * h));
 
     auto image = [&](const std::shared_ptr<gl::Texture>& t, PortType type) {

@@ -22,7 +22,7 @@ uniform int uSteps;
 uniform float uStepLength;  // world units
 uniform float uOffset;      // world units: start just off the surface
 // Volume samples taken, for the samples-per-ray report (what empty-space skipping saves).
-layout(std430, binding = 0) buffer SampleCount { uint uSamples; uint uRaysCast; };
+#include "common/sample_count.glsl"
 
 const uint kSaltAo = 3u;
 
@@ -71,8 +71,8 @@ void main() {
     }
     if (!blocked) open += 1.0;
   }
-  atomicAdd(uSamples, marched);
-  atomicAdd(uRaysCast, uint(uChunkEnd - uChunkBegin));
+  countSamples(marched);
+  countRays(uint(uChunkEnd - uChunkBegin));
   if (lastChunk()) {
     float ao = open / float(uRays);
     imageStore(uOut, px, vec4(vec3(ao), 1.0));

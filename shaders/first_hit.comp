@@ -30,7 +30,7 @@ int skipEmpty(Ray ray, float t0, int i, float prev) {
 const float kMissDepth = 1e10;
 
 // Volume samples taken by the march (refinement included), summed over all rays.
-layout(std430, binding = 0) buffer SampleCount { uint uSamples; };
+#include "common/sample_count.glsl"
 
 void main() {
   ivec2 px = workPixel();
@@ -80,7 +80,7 @@ void main() {
   }
 
   if (surface >= 0) marched += uint(uRefine);
-  atomicAdd(uSamples, marched);
+  countSamples(marched);
   workCheck();
   if (surface < 0) {
     imageStore(uPosition, px, vec4(0.0, 0.0, 0.0, -1.0));

@@ -30,7 +30,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 // the chunk before stored, in the same order as one loop: the same bits at any chunking.
 layout(rgba32f, binding = 0) uniform image3D uCache;
 // Volume samples taken and rays marched, for the samples-per-ray report.
-layout(std430, binding = 0) buffer SampleCount { uint uSamples; uint uRaysCast; };
+#include "common/sample_count.glsl"
 
 uniform ivec3 uCacheDims;
 uniform int uUniformDirections;
@@ -89,7 +89,7 @@ void main() {
   }
   for (int k = 0; k < kShCoeffs; ++k)
     imageStore(uCache, ivec3(g.xy, g.z + k * uCacheDims.z), c[k]);
-  atomicAdd(uSamples, gMarchSamples);
-  atomicAdd(uRaysCast, uint(uChunkEnd - uChunkBegin));
+  countSamples(gMarchSamples);
+  countRays(uint(uChunkEnd - uChunkBegin));
   workCheck();
 }

@@ -68,7 +68,7 @@ layout(binding = 2) uniform sampler2D uNormal;
 layout(rgba32f, binding = 0) uniform writeonly image2D uOut;
 layout(rgba32f, binding = 1) uniform writeonly image2D uAttenuation;
 // Volume samples taken and rays marched, for the samples-per-ray report.
-layout(std430, binding = 0) buffer SampleCount { uint uSamples; uint uRaysCast; };
+#include "common/sample_count.glsl"
 
 uniform ivec2 uImageSize;
 uniform vec3 uEye;
@@ -117,8 +117,8 @@ void writeResult(ivec2 px, vec3 layer, float attenuation, float coverage) {
 
 // Every chunk of every pixel reports its samples and rays, early exits included (zero).
 void countWork() {
-  atomicAdd(uSamples, gMarchSamples);
-  atomicAdd(uRaysCast, gRays);
+  countSamples(gMarchSamples);
+  countRays(gRays);
 }
 
 float transmittanceToExit(vec3 o, vec3 d) {

@@ -10,7 +10,9 @@
 #include <numeric>
 
 #include "exec/executor.h"
+#include "gl/shader_library.h"
 #include "nodes.h"
+#include "sample_counter.h"
 #include "support/scenes.h"
 #include "support/test_support.h"
 
@@ -376,9 +378,9 @@ TEST(FullWork, TransmissionFallsAsOneOverN) {
                   "layer", "transmission", 128, 12);
 }
 
-// A fine step: one (primary, secondary) pair marches a few hundred steps, so chunks hold a
-// few dozen pairs and start inside primaries (their first leg retraced); 32 × 24 pairs are
-// some four times the limit.
+// A fine step: one (primary, secondary) pair marches a few hundred steps, so a chunk holds
+// one primary's 24 pairs; 32 × 24 pairs are some four times the limit. (Chunks that start
+// inside a primary, retracing its first leg, are the bit-for-bit tests' finer budgets.)
 TEST(FullWork, ScatterAtAFineStepFallsAsOneOverN) {
   expectEightfold(closeUp("  layer: {type: Scatter, hit: hit, environment: sky, transfer: tf, "
                           "primary: COUNT, secondary: 24, step: 0.05, lobe: phong, random: "
@@ -406,17 +408,23 @@ std::vector<test::Pixels> layersOf(const Executor& exec) {
   return out;
 }
 
+// A few samples of each pass per chunk, one 8×8 tile per dispatch: many chunks to stop between.
+RunSettings fineChunks(const test::TempDir& dir) {
+  RunSettings rs;
+  rs.graphDir = rs.outputDir = dir.path().string();
+  rs.writeOutputs = false;
+  rs.work.loopPasses = 200;
+  rs.work.dispatchPasses = 64 * 200;
+  return rs;
+}
+
 }  // namespace
 
 // The editor's time slices: a frame stopped between chunks after every chunk and resumed run
 // after run is the same bits as the frame in one run.
 TEST(Slices, AFrameResumedRunAfterRunIsTheSameBitsAsOneRun) {
   test::TempDir dir;
-  RunSettings rs;
-  rs.graphDir = rs.outputDir = dir.path().string();
-  rs.writeOutputs = false;
-  rs.work.loopPasses = 200;
-  rs.work.dispatchPasses = 64 * 200;
+  const RunSettings rs = fineChunks(dir);
   Executor whole(test::gpu(), builtinRegistry());
   whole.setGraph(test::graphFromText(allPasses(), dir.path().string()));
   whole.run(rs);
@@ -435,11 +443,7 @@ TEST(Slices, AFrameResumedRunAfterRunIsTheSameBitsAsOneRun) {
 // parameters' from its first chunk, the same bits as a fresh render of the edited graph.
 TEST(Slices, AnEditAbandonsTheFrameInProgress) {
   test::TempDir dir;
-  RunSettings rs;
-  rs.graphDir = rs.outputDir = dir.path().string();
-  rs.writeOutputs = false;
-  rs.work.loopPasses = 200;
-  rs.work.dispatchPasses = 64 * 200;
+  const RunSettings rs = fineChunks(dir);
   RunSettings slice = rs;
   slice.sliceMs = 1e-6;
   Executor exec(test::gpu(), builtinRegistry());
@@ -462,4 +466,25 @@ TEST(Slices, AnEditAbandonsTheFrameInProgress) {
   fresh.run(rs);
   EXPECT_EQ(test::readBack(*exec.output("sc", "scatter")).rgba,
             test::readBack(*fresh.output("sc", "scatter")).rgba);
+}
+
+// The samples-per-ray counters are 64-bit in 32-bit atomics (common/sample_count.glsl): a
+// frame of final.yaml's Scatter at 512² takes about 10^10 samples, which a plain uint wrapped
+// (it reported 3 samples per ray). 64 invocations add 2^31 − 1 each: 1.4 · 10^11 in all.
+TEST(SampleCounter, CountsPast2To32) {
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.path() / "common");
+  std::filesystem::copy_file(std::string(STRATA_SOURCE_DIR) + "/shaders/common/sample_count.glsl",
+                             dir.path() / "common/sample_count.glsl");
+  test::writeText(dir.file("count.comp"),
+                  "#include \"common/sample_count.glsl\"\n"
+                  "layout(local_size_x = 8, local_size_y = 8) in;\n"
+                  "void main() { countSamples(0x7FFFFFFFu); countRays(3u); }\n");
+  gl::ShaderLibrary lib(dir.path().string());
+  auto program = lib.compute("count.comp", {}, "test");
+  nodes::SampleCounter counter;
+  counter.reset();
+  test::gpu().dispatch2D(program->id(), 8, 8);
+  EXPECT_EQ(counter.read(0), 64 * uint64_t(0x7FFFFFFF));
+  EXPECT_EQ(counter.read(1), 64 * uint64_t(3));
 }
