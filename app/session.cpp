@@ -81,7 +81,7 @@ void addWorkBudgetOptions(CLI::App* cmd, WorkBudget& budget) {
                       "; bounded by the driver's limit, see strata info)")
       ->check(CLI::Range(int64_t(16), int64_t(1) << 31));
   cmd->add_option("--dispatch-budget", budget.dispatchPasses,
-                  "loop passes one dispatch may run, all invocations together (default 2^27)")
+                  "loop passes one dispatch may run, all invocations together (default 2^30)")
       ->check(CLI::Range(int64_t(1) << 12, int64_t(1) << 40));
 }
 

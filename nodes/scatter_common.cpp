@@ -173,6 +173,7 @@ class ScatterNode : public NodeImpl {
       s.passesPerSample =
           std::max(march + 1 + (firstLeg + perPrimary - 1) / perPrimary, firstLeg + 1);
       s.passesPerChunk += firstLeg;
+      s.alignment = perPrimary;
       s.sampleText =
           "a (primary, secondary) pair (two marches of up to " + std::to_string(march) + " steps)";
     } else {

@@ -147,3 +147,24 @@ TEST(WorkBudget, BadBudgetsSayWhatIsValid) {
   EXPECT_NE(checkWorkBudget({1 << 20, 1 << 14}).find("at least the loop budget"),
             std::string::npos);
 }
+
+TEST(WorkPlan, ChunksHoldWholeGroupsOfSamplesThatShareWork) {
+  // 16 samples share work (a primary's secondaries). The loop budget allows 25: 16 per chunk.
+  const WorkShape s{4, 4, 64, 10, 0, "", 16};
+  const WorkPlan p = planWork(s, {256, 1 << 20});
+  EXPECT_EQ(p.samplesPerChunk, 16);
+  EXPECT_EQ(p.chunks.size(), 4u);
+  expectEachSampleOnce(p, s);
+  // On the whole 64² image the dispatch budget (2^14) leaves 4 passes per invocation, not one
+  // sample: chunks still hold a group of 16 (160 passes), and the tiles shrink instead:
+  // 2^14 / 160 = 102 invocations, less than 8 rows of 64, so 8 × 8 tiles.
+  const WorkShape wide{64, 64, 64, 10, 0, "", 16};
+  const WorkPlan q = planWork(wide, {256, 1 << 14});
+  EXPECT_EQ(q.samplesPerChunk, 16);
+  EXPECT_EQ(q.passesPerInvocation, 160);
+  EXPECT_EQ(q.tileWidth, 8);
+  EXPECT_EQ(q.tileHeight, 8);
+  expectEachSampleOnce(q, wide);
+  // Where the loop budget cannot hold a group, chunks are as large as it allows.
+  EXPECT_EQ(planWork(s, {100, 1 << 20}).samplesPerChunk, 10);
+}

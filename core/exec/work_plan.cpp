@@ -29,7 +29,10 @@ WorkPlan planWork(const WorkShape& s, const WorkBudget& b) {
   const int64_t byLoop = (b.loopPasses - perChunk) / perSample;
   const int64_t byDispatch = (b.dispatchPasses / pixels - perChunk) / perSample;
   plan.fits = byLoop >= 1;
-  plan.samplesPerChunk = std::clamp<int64_t>(std::min(byLoop, byDispatch), 1, samples);
+  int64_t n = std::min(byLoop, byDispatch);
+  const int64_t align = std::max<int64_t>(1, s.alignment);
+  if (align > 1 && byLoop >= align && samples > align) n = std::max(n, align) / align * align;
+  plan.samplesPerChunk = std::clamp<int64_t>(n, 1, samples);
   plan.passesPerInvocation = perChunk + plan.samplesPerChunk * perSample;
 
   // Tiles: whole rows while they fit the dispatch budget, else parts of a row; 8×8 at least.

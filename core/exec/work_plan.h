@@ -18,7 +18,7 @@ namespace strata {
 
 struct WorkBudget {
   static constexpr int64_t kDefaultLoopPasses = 32768;
-  static constexpr int64_t kDefaultDispatchPasses = int64_t(1) << 27;
+  static constexpr int64_t kDefaultDispatchPasses = int64_t(1) << 30;
   int64_t loopPasses = kDefaultLoopPasses;
   int64_t dispatchPasses = kDefaultDispatchPasses;
 };
@@ -33,6 +33,10 @@ struct WorkShape {
   int64_t passesPerSample = 1;
   int64_t passesPerChunk = 0;  // besides the samples: setup, a resumed state, the finish
   std::string sampleText;      // what one sample is, for errors ("a (primary, secondary) pair")
+  // Samples that share work when a chunk holds them all (Scatter's secondaries of one primary:
+  // a chunk that starts inside a primary retraces its first leg). Chunks hold whole multiples
+  // of it wherever the loop budget allows, and the image is tiled smaller for that instead.
+  int64_t alignment = 1;
 };
 
 struct WorkChunk {
