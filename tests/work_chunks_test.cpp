@@ -472,6 +472,7 @@ TEST(Slices, AnEditAbandonsTheFrameInProgress) {
 // frame of final.yaml's Scatter at 512² takes about 10^10 samples, which a plain uint wrapped
 // (it reported 3 samples per ray). 64 invocations add 2^31 − 1 each: 1.4 · 10^11 in all.
 TEST(SampleCounter, CountsPast2To32) {
+  GpuServices& gpu = test::gpu();  // the context, before any GL call of the test's own
   test::TempDir dir;
   std::filesystem::create_directories(dir.path() / "common");
   std::filesystem::copy_file(std::string(STRATA_SOURCE_DIR) + "/shaders/common/sample_count.glsl",
@@ -484,7 +485,7 @@ TEST(SampleCounter, CountsPast2To32) {
   auto program = lib.compute("count.comp", {}, "test");
   nodes::SampleCounter counter;
   counter.reset();
-  test::gpu().dispatch2D(program->id(), 8, 8);
+  gpu.dispatch2D(program->id(), 8, 8);
   EXPECT_EQ(counter.read(0), 64 * uint64_t(0x7FFFFFFF));
   EXPECT_EQ(counter.read(1), 64 * uint64_t(3));
 }

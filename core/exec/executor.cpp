@@ -118,7 +118,6 @@ RunReport Executor::run(const RunSettings& settings) {
                 std::chrono::microseconds(int64_t(settings.sliceMs * 1000))
           : std::chrono::steady_clock::time_point{};
   for (const auto& cn : compiled_.order) {
-    if (!report.suspended.empty()) break;  // the slice is used up: the rest waits
     const NodeSpec& spec = graph_.nodes[cn.node];
     NodeState& st = states_[spec.id];
     st.type = spec.type;
@@ -203,7 +202,7 @@ RunReport Executor::run(const RunSettings& settings) {
         report.suspended = spec.id;
         report.suspendedFraction = s.total > 0 ? double(s.done) / double(s.total) : 0;
         report.nodes.push_back(timing);
-        break;
+        break;  // the slice is used up: the nodes after this one wait for the next run
       } catch (const Cancelled&) {
         timer->end();
         throw;  // the observer stopped the run: not a failure of the node, and never kept
