@@ -501,6 +501,8 @@ TEST(Editor, ALongFrameRendersInChunksBetweenUiFramesAndStops) {
   EXPECT_NE(log.find("beauty: a frame of it takes longer than a UI frame"), std::string::npos)
       << log;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(log, m, std::regex("stopped: beauty at ([0-9]+)% of its frame"))) << "Stop did not land while the frame was in progress:\n" << log;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("stopped: beauty at ([0-9]+)% of its frame")))
+      << "Stop did not land while the frame was in progress:\n"
+      << log;
   EXPECT_LT(std::stoi(m[1]), 100) << log;
 }

@@ -242,7 +242,8 @@ void LiveRender::render(bool refine) {
   if (!inProgress_.empty()) {
     status_[inProgress_].progress = r.suspendedFraction;
     if (!toldSliced_)
-      log_.info(inProgress_ + ": a frame of it takes longer than a UI frame, so it renders in "
+      log_.info(inProgress_ +
+                ": a frame of it takes longer than a UI frame, so it renders in "
                 "chunks over several (its progress on the node; Stop in the viewport)");
     toldSliced_ = true;
   }

@@ -155,8 +155,9 @@ void Viewport::draw(EditorContext& ctx) {
     if (ImGui::Button("Stop")) ctx.live.stop();
     marks().markLastItem("viewport.stop");
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("stop rendering: the frame in progress is dropped, the last finished "
-                        "one stays on screen");
+      ImGui::SetTooltip(
+          "stop rendering: the frame in progress is dropped, the last finished "
+          "one stays on screen");
   }
   ImGui::SameLine();
   ImGui::TextDisabled("%s", status.c_str());

@@ -60,11 +60,10 @@ void ChunkedWork::run(ExecContext& ctx, GLuint program, const WorkShape& shape,
     if (!rs.splitCutWork || plan_.samplesPerChunk == 1) {
       const std::string sample = shape.sampleText.empty() ? "a sample" : shape.sampleText;
       ctx.fail("the driver cut its work short: invocations ran out of the loop limit (" +
-               driverLimitText(limit) + ") in chunks of " +
-               std::to_string(plan_.samplesPerChunk) + " of its " +
-               std::to_string(shape.samples) + " samples per pixel (" + sample + " costs up to " +
-               std::to_string(shape.passesPerSample) + " loop passes, the chunk up to " +
-               std::to_string(plan_.passesPerInvocation) + ")" +
+               driverLimitText(limit) + ") in chunks of " + std::to_string(plan_.samplesPerChunk) +
+               " of its " + std::to_string(shape.samples) + " samples per pixel (" + sample +
+               " costs up to " + std::to_string(shape.passesPerSample) +
+               " loop passes, the chunk up to " + std::to_string(plan_.passesPerInvocation) + ")" +
                (plan_.samplesPerChunk == 1
                     ? ", and one sample per chunk is as small as chunks get: make a sample "
                       "cheaper (a longer step, fewer steps or secondary rays)"
@@ -133,8 +132,8 @@ bool ChunkedWork::attempt(ExecContext& ctx, GLuint program, int64_t samples, siz
       retire(sliced ? 0 : 2);
       if (observer->cancelled()) {
         retire(0);
-        throw Cancelled("node '" + ctx.id() + "': stopped after " + std::to_string(done) +
-                        " of " + std::to_string(total) + " chunks; nothing was written");
+        throw Cancelled("node '" + ctx.id() + "': stopped after " + std::to_string(done) + " of " +
+                        std::to_string(total) + " chunks; nothing was written");
       }
     } else if (sliced) {
       glFinish();  // the slice is GPU time: know it has been spent

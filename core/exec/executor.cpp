@@ -112,11 +112,10 @@ RunReport Executor::run(const RunSettings& settings) {
   std::vector<Pending> timers;
   std::map<std::string, int64_t> samples;
   std::map<std::string, std::string> notes;
-  const auto sliceEnd =
-      settings.sliceMs > 0
-          ? std::chrono::steady_clock::now() +
-                std::chrono::microseconds(int64_t(settings.sliceMs * 1000))
-          : std::chrono::steady_clock::time_point{};
+  const auto sliceEnd = settings.sliceMs > 0
+                            ? std::chrono::steady_clock::now() +
+                                  std::chrono::microseconds(int64_t(settings.sliceMs * 1000))
+                            : std::chrono::steady_clock::time_point{};
   for (const auto& cn : compiled_.order) {
     const NodeSpec& spec = graph_.nodes[cn.node];
     NodeState& st = states_[spec.id];
