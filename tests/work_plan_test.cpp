@@ -168,3 +168,17 @@ TEST(WorkPlan, ChunksHoldWholeGroupsOfSamplesThatShareWork) {
   // Where the loop budget cannot hold a group, chunks are as large as it allows.
   EXPECT_EQ(planWork(s, {100, 1 << 20}).samplesPerChunk, 10);
 }
+
+TEST(WorkPlan, LargeImagesAreTiledRatherThanCutIntoSmallerSampleRanges) {
+  // 2048² pixels, 32 samples of 31 passes and 16 per chunk, the default budgets. Sized against
+  // 2^18 invocations the dispatch budget leaves (2^30 / 2^18 − 16) / 31 = 131 samples: all 32
+  // in one chunk (1008 passes), in tiles of 2^30 / 1008 = 1065220 invocations: 520 rows of 2048.
+  const WorkShape s{2048, 2048, 32, 31, 16, ""};
+  const WorkPlan p = planWork(s, {});
+  EXPECT_EQ(p.samplesPerChunk, 32);
+  EXPECT_EQ(p.passesPerInvocation, 1008);
+  EXPECT_EQ(p.tileWidth, 2048);
+  EXPECT_EQ(p.tileHeight, 520);
+  EXPECT_EQ(p.chunks.size(), 4u);  // 520, 520, 520, 488 rows
+  expectEachSampleOnce(p, s);
+}

@@ -10,6 +10,11 @@ namespace {
 // shaders/common/work.glsl) and the few fixed loops around its samples.
 constexpr int64_t kDriverMargin = 64;
 constexpr int kGroup = 8;  // the passes' work groups are 8×8
+// A dispatch this wide fills any GPU: larger images are tiled rather than cut into ever
+// smaller sample ranges, each of whose chunks repeats every pixel's setup (its hit, its first
+// sample, its partial sums). Measured: the preview's AO at 4096² in 32 full-image chunks of one
+// ray took 130× its 512² time for 64× the pixels.
+constexpr int64_t kWideDispatch = int64_t(1) << 18;
 
 int roundDownToGroup(int64_t v) {
   return int(std::max<int64_t>(kGroup, v / kGroup * kGroup));
@@ -27,7 +32,8 @@ WorkPlan planWork(const WorkShape& s, const WorkBudget& b) {
   // As many samples as the invocation budget allows, and no more than a full-image dispatch
   // within the dispatch budget holds; at least one.
   const int64_t byLoop = (b.loopPasses - perChunk) / perSample;
-  const int64_t byDispatch = (b.dispatchPasses / pixels - perChunk) / perSample;
+  const int64_t byDispatch =
+      (b.dispatchPasses / std::min(pixels, kWideDispatch) - perChunk) / perSample;
   plan.fits = byLoop >= 1;
   int64_t n = std::min(byLoop, byDispatch);
   const int64_t align = std::max<int64_t>(1, s.alignment);
