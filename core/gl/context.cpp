@@ -1,7 +1,9 @@
 #include "gl/context.h"
 
+#include <dlfcn.h>
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
+#include <link.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -67,6 +69,19 @@ void GLAPIENTRY debugCallback(GLenum, GLenum type, GLuint, GLenum severity, GLsi
   if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) return;
   std::fprintf(stderr, "strata: GL %s: %s\n", type == GL_DEBUG_TYPE_ERROR ? "error" : "warning",
                message);
+}
+
+// Mesa keeps a few process-wide caches in its driver module, filled the first time a shader
+// uses some features (our chunked compute passes reach one) and never frees them. eglTerminate
+// unloads the module, and LeakSanitizer, scanning at exit, then finds those blocks referenced by
+// nothing mapped: 128 bytes "leaked" per process from an unknown module. Keeping the driver
+// mapped until the process ends, as it would be in any process that rendered, leaves them
+// reachable; it costs nothing and hides nothing of ours.
+int keepDriverLoaded(dl_phdr_info* info, size_t, void*) {
+  const char* name = info->dlpi_name;
+  if (name && (std::strstr(name, "_dri.so") || std::strstr(name, "libgallium")))
+    dlopen(name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+  return 0;
 }
 
 }  // namespace
@@ -135,6 +150,7 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(bool debugOutput) {
       continue;  // the destructor releases it
     }
     if (debugOutput) enableDebugOutput();
+    dl_iterate_phdr(keepDriverLoaded, nullptr);
     return out;
   }
   throw Error("no usable OpenGL 4.5 core context through EGL (" + why.substr(0, why.size() - 2) +
