@@ -1,4 +1,5 @@
-# strata_core: graph model, compiler, executor, GL, sampling math, raw volumes. No format libraries.
+# strata_core: graph model, compiler, executor, GL, sampling math, raw volumes, the golden
+# statistics (stats/: no GL). No format libraries.
 add_library(strata_core STATIC
   base/atomic_file.cpp
   graph/diagnostics.cpp graph/value.cpp graph/node_decl.cpp graph/graph.cpp
@@ -12,7 +13,7 @@ add_library(strata_core STATIC
   sampling/paper_sampling.cpp
   io/volume_raw.cpp io/volume_check.cpp io/nifti_header.cpp io/nrrd_header.cpp
   io/metaimage_header.cpp io/dicom_meta.cpp io/image_compare.cpp
-  io/golden_stats.cpp io/student_t.cpp)
+  stats/reference_stats.cpp stats/reference_builder.cpp stats/layer_tests.cpp stats/student_t.cpp)
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_core PUBLIC PkgConfig::EPOXY yaml-cpp glm::glm ZLIB::ZLIB)
 if(LIBYAML_FOUND)
@@ -25,7 +26,7 @@ target_compile_definitions(strata_core PUBLIC STRATA_SHADER_DIR="${STRATA_SHADER
 # The jobs-file parser is its own translation unit, a pure function of the text (fuzzable alone).
 add_library(strata_batch STATIC
   batch/jobs_file.cpp batch/items.cpp batch/plan.cpp batch/content_hash.cpp batch/manifest.cpp
-  batch/resume.cpp batch/stale_temps.cpp)
+  batch/resume.cpp batch/stale_temps.cpp batch/slurm_args.cpp)
 target_link_libraries(strata_batch PUBLIC strata_core)
 
 # strata_io: the format libraries, each optional so the lean build stays possible.

@@ -24,7 +24,7 @@ endif()
 gtest_discover_tests(test_graph DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
 # Batch without GL: jobs files, items, shards, manifests, resume.
-add_executable(test_batch batch_jobs_test.cpp batch_manifest_test.cpp)
+add_executable(test_batch batch_jobs_test.cpp batch_manifest_test.cpp batch_slurm_args_test.cpp)
 target_link_libraries(test_batch PRIVATE strata_batch strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_batch DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
@@ -45,6 +45,14 @@ gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 add_executable(test_work work_chunks_test.cpp)
 target_link_libraries(test_work PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_work DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+
+# The README and docs/: every link and anchor resolves, every command shown exists with its flags.
+add_executable(test_docs docs_links_test.cpp)
+target_link_libraries(test_docs PRIVATE strata_test_support GTest::gtest_main)
+if(STRATA_WITH_EDITOR)
+  target_compile_definitions(test_docs PRIVATE STRATA_TEST_HAVE_EDITOR=1)
+endif()
+gtest_discover_tests(test_docs DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
 # GPU estimators against the double-precision CPU reference.
 add_executable(test_reference reference_test.cpp reference_samplers_test.cpp

@@ -7,14 +7,15 @@
 #include <cmath>
 
 #include "base/error.h"
-#include "io/golden_stats.h"
 #include "io/image_compare.h"
-#include "io/student_t.h"
 #include "sampling/rng.h"
+#include "stats/golden_stats.h"
+#include "stats/student_t.h"
 #include "support/test_support.h"
 
 using namespace strata;
 using namespace strata::io;
+using namespace strata::stats;
 
 namespace {
 

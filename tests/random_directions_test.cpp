@@ -11,8 +11,8 @@
 
 #include "exec/gpu_services.h"
 #include "gl/shader_library.h"
-#include "io/student_t.h"
 #include "shader_bindings.h"
+#include "stats/student_t.h"
 #include "support/test_support.h"
 
 using namespace strata;

@@ -27,7 +27,7 @@ struct Comparison {
 // reference mean of `estimates` independent estimates and `variance` their per-pixel variance.
 // Each pixel and channel gets z = pixelZ(...); a layer fails when more than
 // `maxOutlierFraction` of its values have |z| > zLimit. This catches local breakage; a bias
-// spread thinly over a whole layer is the layer-mean test's (io/golden_stats.h).
+// spread thinly over a whole layer is the layer-mean test's (stats/golden_stats.h).
 struct StatLayer {
   std::string layer;
   double outlierFraction = 0;

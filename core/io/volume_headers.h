@@ -78,8 +78,8 @@ uint64_t restoreNonFiniteNiftiVoxels(const VolumeHeader& h, std::vector<float>& 
 VolumeHeader checkVolumeFile(const std::string& path, const HeaderCheckOptions& o);
 
 // What ITK said while reading (its output window, or its libraries' std::cerr): is it a
-// warning about sound data, or does it mean the voxels cannot be trusted? The README's table
-// lists the cases. `text` has ITK's file/line prefix removed.
+// warning about sound data, or does it mean the voxels cannot be trusted? docs/graph-files.md's
+// table lists the cases. `text` has ITK's file/line prefix removed.
 enum class ItkSeverity { Warning, Error };
 ItkSeverity classifyItkMessage(const std::string& text);
 

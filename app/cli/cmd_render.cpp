@@ -1,0 +1,129 @@
+// strata render GRAPH... : batch rendering; one failing graph does not stop the others.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/pass_progress.h"
+#include "cli/session.h"
+#include "nodes.h"
+
+namespace strata::app {
+
+void addRenderCommand(CLI::App& cli, int& exitCode) {
+  struct Opts {
+    std::vector<std::string> graphs, sets;
+    std::string outDir, size;
+    uint32_t seed = 1;
+    int frames = 1;
+    bool profile = false;
+    WorkBudget budget;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* cmd = cli.add_subcommand("render", "Render graphs (batch) to their Output files");
+  cmd->add_option("graphs", o->graphs, "graph files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->outDir,
+                  "folder for relative output paths (created if missing)");
+  cmd->add_option("--set", o->sets, "override a parameter: node.param=value (repeatable)");
+  cmd->add_option("--seed", o->seed, "random seed (default 1)");
+  cmd->add_option("--size", o->size, "image size WxH for every Camera");
+  cmd->add_option("--frames", o->frames, "progressive frames: stochastic passes average this many")
+      ->check(CLI::Range(1, 100000000));
+  cmd->add_flag("--profile", o->profile, "print per-node GPU and CPU times");
+  addWorkBudgetOptions(cmd, o->budget);
+  cmd->callback([o, &exitCode] {
+    if (const std::string bad = checkWorkBudget(o->budget); !bad.empty()) {
+      std::cerr << "strata render: " << bad << "\n";
+      exitCode = 1;
+      return;
+    }
+    if (!o->outDir.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(o->outDir, ec);
+      if (ec || !std::filesystem::is_directory(o->outDir)) {
+        std::cerr << "strata: cannot create output folder '" << o->outDir
+                  << "': " << (ec ? ec.message() : "a file of that name exists") << "\n";
+        exitCode = 1;
+        return;
+      }
+    }
+    std::unique_ptr<GpuSession> session;
+    PassProgress progress;
+    int failed = 0;
+    const size_t n = o->graphs.size();
+    for (size_t i = 0; i < n; ++i) {
+      const std::string& path = o->graphs[i];
+      std::printf("[%zu/%zu] %s\n", i + 1, n, path.c_str());
+      std::fflush(stdout);
+      auto g = loadForRun(path, {o->sets, o->size});
+      if (!g) {
+        ++failed;
+        continue;
+      }
+      if (!session && !(session = GpuSession::open())) {
+        exitCode = 2;
+        return;
+      }
+      try {
+        const auto t0 = std::chrono::steady_clock::now();
+        Executor exec(session->gpu(), builtinRegistry());
+        RunSettings rs = runSettingsFor(*g, o->seed, o->outDir);
+        rs.work = o->budget;
+        rs.observer = &progress;
+        exec.setGraph(*g);
+        RunReport r;
+        for (int f = 0; f < o->frames; ++f) {
+          rs.frame = f;
+          rs.writeOutputs = f + 1 == o->frames;
+          const RunReport fr = exec.run(rs);
+          progress.clear();
+          if (o->frames > 1 && isatty(fileno(stderr)))
+            std::fprintf(stderr, "\r    frame %d/%d", f + 1, o->frames);
+          if (f == 0 || rs.writeOutputs) {
+            // Report the first frame's times (everything ran) and the last frame's files.
+            if (f == 0) r = fr;
+            if (rs.writeOutputs) {
+              r.files = fr.files;
+              r.samples = fr.samples;
+              r.notes = fr.notes;
+            }
+          }
+        }
+        if (o->frames > 1 && isatty(fileno(stderr))) std::fprintf(stderr, "\n");
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        std::printf("    ok: %zu nodes run", exec.compiled().order.size());
+        if (o->frames > 1) std::printf(", %d frames", o->frames);
+        if (!exec.compiled().pruned.empty()) {
+          std::printf(", pruned:");
+          for (const auto& p : exec.compiled().pruned) std::printf(" %s", p.c_str());
+        }
+        std::printf(", %.0f ms\n", ms);
+        for (const auto& w : r.warnings) std::fprintf(stderr, "    warning: %s\n", w.c_str());
+        // What the volumes are and how their axes lie: nothing is reoriented silently.
+        for (const auto& [k, v] : r.notes) std::printf("    %s: %s\n", k.c_str(), v.c_str());
+        for (const auto& f : r.files) std::printf("    wrote %s\n", f.c_str());
+        if (o->profile) printTimings(r);
+      } catch (const Cancelled& e) {
+        progress.clear();
+        std::cerr << "strata render: interrupted: " << e.what() << "\n";
+        std::printf("%zu rendered, %d failed, interrupted\n", i - failed, failed);
+        exitCode = kInterruptedExit;
+        return;
+      } catch (const std::exception& e) {
+        progress.clear();
+        std::cerr << e.what() << "\n";
+        ++failed;
+      }
+      std::fflush(stdout);
+    }
+    std::printf("%zu rendered, %d failed\n", n - failed, failed);
+    if (failed) exitCode = 1;
+  });
+}
+
+}  // namespace strata::app

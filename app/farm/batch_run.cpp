@@ -1,0 +1,276 @@
+// Rendering one shard of a batch: its items in order, in one GL context, one executor per graph
+// so that what the cache allows is reused (a gain sweep traces its passes once); a manifest
+// line when an item starts and when it ends, a log per item, a progress line, a closing summary.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "batch/resume.h"
+#include "batch/stale_temps.h"
+#include "cli/pass_progress.h"
+#include "cli/session.h"
+#include "exec/executor.h"
+#include "farm/batch.h"
+#include "nodes.h"
+
+namespace fs = std::filesystem;
+
+namespace strata::app {
+
+namespace {
+
+std::string hostName() {
+  char buf[256] = {};
+  if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+  return buf;
+}
+
+// The array task that runs us, as scancel names it; "" outside Slurm.
+std::string slurmTask() {
+  const char* job = std::getenv("SLURM_ARRAY_JOB_ID");
+  const char* task = std::getenv("SLURM_ARRAY_TASK_ID");
+  if (job && task) return std::string(job) + "_" + task;
+  const char* id = std::getenv("SLURM_JOB_ID");
+  return id ? id : "";
+}
+
+std::string seconds(double ms) {
+  char buf[32];
+  if (ms < 60e3)
+    std::snprintf(buf, sizeof buf, "%.1f s", ms / 1e3);
+  else
+    std::snprintf(buf, sizeof buf, "%dm%02ds", int(ms / 60e3), int(ms / 1e3) % 60);
+  return buf;
+}
+
+// The time the file system stamps now: what stale temporaries are compared with, so no clock
+// of another host takes part.
+fs::file_time_type fileSystemNow(const std::string& dir) {
+  const fs::path stamp = fs::path(dir) / (".clock-" + hostName() + "-" + std::to_string(getpid()));
+  std::ofstream(stamp) << "now";
+  std::error_code ec;
+  const auto t = fs::last_write_time(stamp, ec);
+  fs::remove(stamp, ec);
+  return t;
+}
+
+// Executed flags merged over an item's frames (a node ran if it ran in any), times summed.
+void merge(std::vector<batch::NodeRecord>& into, const RunReport& r) {
+  for (const auto& n : r.nodes) {
+    auto it = std::find_if(into.begin(), into.end(), [&](auto& x) { return x.id == n.id; });
+    if (it == into.end()) {
+      into.push_back({n.id, n.type, n.executed, n.gpuMs, n.cpuMs});
+      continue;
+    }
+    it->executed = it->executed || n.executed;
+    it->gpuMs += n.gpuMs;
+    it->cpuMs += n.cpuMs;
+  }
+}
+
+class Progress {
+ public:
+  explicit Progress(size_t total) : total_(total), tty_(isatty(fileno(stderr))) {}
+  void show(size_t at, const std::string& item, int frame, int frames) {
+    if (!tty_) return;
+    std::string eta;
+    if (rendered_ > 0 && at < total_) {
+      const double left = renderMs_ / rendered_ * double(total_ - at);
+      eta = ", ~" + seconds(left) + " left";
+    }
+    std::fprintf(
+        stderr, "\r\033[K[%zu/%zu] %s  frame %d/%d  (%d rendered, %d skipped, %d failed%s)", at + 1,
+        total_, item.c_str(), frame, frames, rendered_, skipped_, failed_, eta.c_str());
+    std::fflush(stderr);
+  }
+  void clear() {
+    if (tty_) std::fprintf(stderr, "\r\033[K");
+  }
+  int rendered_ = 0, skipped_ = 0, failed_ = 0;
+  double renderMs_ = 0;
+
+ private:
+  size_t total_;
+  bool tty_;
+};
+
+}  // namespace
+
+int renderShard(const BatchPlan& plan, batch::Shard shard, bool force, const WorkBudget& budget) {
+  const batch::Range range = batch::shardRange(plan.items.size(), shard);
+  const size_t count = range.last - range.first;
+  const std::string shardText = std::to_string(shard.index) + "/" + std::to_string(shard.count);
+  const fs::path logs = fs::path(plan.batchDir) / "logs";
+  std::error_code ec;
+  fs::create_directories(logs, ec);
+  for (size_t i = range.first; i < range.last; ++i)
+    for (const auto& f : plan.items[i].files) fs::create_directories(fs::path(f).parent_path(), ec);
+  std::unique_ptr<batch::ManifestWriter> manifest;
+  try {
+    manifest = std::make_unique<batch::ManifestWriter>(
+        batch::manifestPath(plan.batchDir, shard.index, shard.count));
+  } catch (const std::exception& e) {
+    std::cerr << "strata: " << e.what() << "\n";
+    return 1;
+  }
+  const std::vector<batch::Entry> earlier = batch::readManifests(plan.batchDir);
+  // A killed run's temporaries, of this shard's files only, go before anything renders.
+  std::vector<std::string> mine;
+  for (size_t i = range.first; i < range.last; ++i)
+    mine.insert(mine.end(), plan.items[i].files.begin(), plan.items[i].files.end());
+  const std::vector<std::string> removed =
+      batch::removeStaleTemporaries(mine, fileSystemNow(plan.batchDir));
+  const std::string host = hostName(), slurm = slurmTask();
+  std::printf("batch %s: shard %s, items %zu..%zu of %zu, output %s\n", plan.jobs.name.c_str(),
+              shardText.c_str(), range.first, range.last == 0 ? 0 : range.last - 1,
+              plan.items.size(), plan.outputDir.c_str());
+  for (const auto& f : removed)
+    std::printf("removed a killed run's temporary file %s\n", f.c_str());
+  std::fflush(stdout);
+
+  std::unique_ptr<GpuSession> session;
+  std::unique_ptr<Executor> exec;
+  size_t execGraph = size_t(-1);
+  batch::FileHashes hashes;
+  Progress progress(count);
+  PassProgress passes("  ");
+  std::vector<std::string> failures;
+  int64_t tick = 0;  // a new `frame` for every run of the executor, across items
+  const auto t0 = std::chrono::steady_clock::now();
+  for (size_t i = range.first; i < range.last; ++i) {
+    const PlannedItem& it = plan.items[i];
+    const size_t at = i - range.first;
+    batch::Entry e;
+    e.item = it.item.name;
+    e.index = i;
+    e.shard = shardText;
+    e.host = host;
+    e.pid = getpid();
+    e.slurm = slurm;
+    e.key = itemKeyOf(it, plan, hashes, &e.inputs);
+    const batch::Verdict v = batch::decide(it.item.name, e.key, earlier, plan.outputDir);
+    if (v.upToDate && !force) {
+      ++progress.skipped_;
+      progress.clear();
+      std::printf("[%zu/%zu] %s: skipped (up to date)\n", at + 1, count, it.item.name.c_str());
+      std::fflush(stdout);
+      continue;
+    }
+    if (!session && !(session = GpuSession::open())) return 2;
+    e.event = "started";
+    e.time = batch::manifestTime();
+    manifest->append(e);
+    std::ofstream log(logs / (it.item.name + ".log"));
+    log << "item " << it.item.name << " (" << i << " of " << plan.items.size() << "), shard "
+        << shardText << "\nhost " << host << ", pid " << getpid()
+        << (slurm.empty() ? "" : ", slurm " + slurm) << ", started " << e.time << "\n"
+        << "graph " << it.graph.file << "\nbuild " << plan.build << "\nkey " << e.key << " ("
+        << (force ? "forced" : v.why) << ")\nseed " << it.item.seed << ", frames " << it.item.frames
+        << "\n";
+    for (const auto& o : it.overrides) log << "set " << o << "\n";
+    for (const auto& [f, h] : e.inputs) log << "input " << f << " " << h << "\n";
+    for (const auto& f : removed)
+      for (const auto& target : it.files)
+        if (fs::path(f).parent_path() == fs::path(target).parent_path() &&
+            batch::isTemporaryOf(fs::path(f).filename().string(), target))
+          log << "removed a killed run's temporary file " << f << "\n";
+    log.flush();
+
+    const auto started = std::chrono::steady_clock::now();
+    e.graph = it.graph.file;
+    e.build = plan.build;
+    e.overrides = it.overrides;
+    e.seed = it.item.seed;
+    e.frames = it.item.frames;
+    e.size = it.item.size;
+    try {
+      log << "gl " << session->info().platform << ", " << session->info().renderer << "\n";
+      if (!exec || execGraph != it.item.graph) {
+        exec = std::make_unique<Executor>(session->gpu(), builtinRegistry());
+        execGraph = it.item.graph;
+      }
+      exec->setGraph(it.graph);
+      RunSettings rs = runSettingsFor(it.graph, it.item.seed, plan.outputDir);
+      rs.frameTarget = it.item.frames;
+      rs.work = budget;
+      rs.observer = &passes;
+      RunReport last;
+      for (int f = 0; f < it.item.frames; ++f) {
+        progress.show(at, it.item.name, f + 1, it.item.frames);
+        rs.frame = int(tick++ % 1000000000);
+        rs.writeOutputs = f + 1 == it.item.frames;
+        last = exec->run(rs);
+        passes.clear();
+        merge(e.nodes, last);
+      }
+      e.samples = last.samples;
+      for (const auto& f : last.files) e.outputs.push_back(batch::recordOf(f, plan.outputDir));
+      e.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+                 .count();
+      e.event = "done";
+      e.time = batch::manifestTime();
+      manifest->append(e);
+      ++progress.rendered_;
+      progress.renderMs_ += e.ms;
+      int ran = 0;
+      for (const auto& n : e.nodes) ran += n.executed;
+      progress.clear();
+      std::printf("[%zu/%zu] %s: ok, %s, %d of %zu nodes ran\n", at + 1, count,
+                  it.item.name.c_str(), seconds(e.ms).c_str(), ran, e.nodes.size());
+      log << "node             type               executed     gpu ms     cpu ms\n";
+      for (const auto& n : e.nodes) {
+        char line[160];
+        std::snprintf(line, sizeof line, "%-16s %-18s %-8s %10.2f %10.2f\n", n.id.c_str(),
+                      n.type.c_str(), n.executed ? "yes" : "cached", n.gpuMs, n.cpuMs);
+        log << line;
+      }
+      for (const auto& f : e.outputs) log << "wrote " << f.path << " (" << f.bytes << " bytes)\n";
+      log << "done in " << seconds(e.ms) << "\n";
+    } catch (const Cancelled& ex) {
+      // Left as started: the manifest reads it as interrupted, like a killed run.
+      passes.clear();
+      progress.clear();
+      std::printf("[%zu/%zu] %s: interrupted (Ctrl-C): %s\n", at + 1, count, it.item.name.c_str(),
+                  ex.what());
+      log << "interrupted (Ctrl-C): " << ex.what() << "\n";
+      std::printf("%d rendered, %d skipped (up to date), %d failed, interrupted; shard %s\n",
+                  progress.rendered_, progress.skipped_, progress.failed_, shardText.c_str());
+      std::fflush(stdout);
+      return kInterruptedExit;
+    } catch (const std::exception& ex) {
+      passes.clear();
+      e.error = ex.what();
+      e.event = "failed";
+      e.time = batch::manifestTime();
+      e.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+                 .count();
+      manifest->append(e);
+      ++progress.failed_;
+      progress.clear();
+      std::printf("[%zu/%zu] %s: FAILED: %s\n", at + 1, count, it.item.name.c_str(), ex.what());
+      log << "FAILED: " << ex.what() << "\n";
+      failures.push_back(it.item.name + ": " + ex.what() + " (log " +
+                         (logs / (it.item.name + ".log")).string() + ")");
+      // Whatever the failed node left behind is dropped with its executor; the next item
+      // starts clean.
+      exec.reset();
+    }
+    std::fflush(stdout);
+  }
+  progress.clear();
+  const double total =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("%d rendered, %d skipped (up to date), %d failed; shard %s, %s\n", progress.rendered_,
+              progress.skipped_, progress.failed_, shardText.c_str(), seconds(total).c_str());
+  for (const auto& f : failures) std::printf("  failed %s\n", f.c_str());
+  std::fflush(stdout);
+  return progress.failed_ ? 1 : 0;
+}
+
+}  // namespace strata::app
