@@ -1,5 +1,5 @@
 # final.yaml's scene and layers with the scattering estimator that reaches its Scatter error
-# soonest (issue 9; measured by scripts/bench-scatter.sh, README "Scatter at a tenth of its
+# soonest (issue 9; measured by scripts/bench-scatter.sh, docs/performance.md, "Scatter at a tenth of its
 # cost"): the way out read from a LightCache (built once, kept across orbits, gains and frames)
 # instead of traced; the paper's lobe for the first leg, MIS of the light with the lobe for the
 # rays that see the sky straight through the skin (where the forest's sun made final.yaml's

@@ -1,6 +1,6 @@
 # The preview stack (graphs/preview.yaml) with every stochastic layer denoised: one frame of it
 # is as close to the converged preview as 32 frames of the undenoised one, in well under a
-# sixteenth of their time (README, "Denoised layers"; `bash scripts/bench-denoise.sh`). Each
+# sixteenth of their time (docs/denoising.md; `bash scripts/bench-denoise.sh`). Each
 # layer has its own Denoise, so the Composite still re-balances them without re-running
 # anything upstream. The estimators trade the paper's random vectors for R2 sequences and
 # IsoBeauty's for importance sampling; each filter's settings were chosen per layer at 128².
@@ -24,7 +24,7 @@ nodes:
   # Scatter's variance comes from the spread between frames (from the fourth): at one frame the
   # filter estimates it from the neighbourhood,
   # and clamps the rare paths that reach the sun to 10 σ above their neighbours (at 128² this
-  # halves the spread between seeds for a little bias: README, "Denoised layers").
+  # halves the spread between seeds for a little bias: docs/denoising.md).
   sss_dn: {type: Denoise, layer: sss, hit: hit, iterations: 4, sigma_normal: 32, sigma_luminance: 16, firefly: 10}
   comp:
     type: Composite

@@ -147,7 +147,7 @@ NodeDecl lightCacheDecl() {
       boolParam("skip_empty", false,
                 "jump over bricks of 8³ voxels the transfer function gives no extinction (same "
                 "result bit for bit, fewer samples); off by default: on llvmpipe the divergent "
-                "rays make it slower (README)"),
+                "rays make it slower (docs/performance.md)"),
   };
   d.inputs = {
       inputPort("volume", {PortType::Volume}, "the scalar field"),

@@ -304,7 +304,7 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
       "skip_empty", false,
       "jump over bricks of 8³ voxels with no extinction (and, marching to 'to', no crossing of "
       "it): same result bit for bit, fewer samples; off by default: on llvmpipe the divergent "
-      "rays make it slower (README)"));
+      "rays make it slower (docs/performance.md)"));
   if (mode != ScatterMode::Transmission) {
     d.params.push_back(intParam("to", 1, "the surface the transmitted ray scatters on", 0, 7));
     d.params.push_back(enumParam("miss", "environment", {"environment", "none"},

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The denoise target (README, "Denoised layers"): graphs/preview-denoised.yaml after one frame
+# The denoise target (docs/denoising.md): graphs/preview-denoised.yaml after one frame
 # against graphs/preview.yaml after 32, side by side in one run per size — composite RMSE in
 # linear HDR over the whole image and GPU time of every pass, over several seeds — against the
 # preview after 256 frames. Writes out/denoise/SIZE/{denoise.md,denoise.csv,denoise.png} and

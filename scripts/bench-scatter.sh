@@ -12,7 +12,7 @@
 # and beside it the layer's mean over the reference's (a cache's bias hides under RMSE's noise).
 # The other passes run with one sample (their layers are not measured).
 #
-# Prints the README's table (time and error of each variant, the time it needs to reach the
+# Prints docs/performance.md's table (time and error of each variant, the time it needs to reach the
 # paper's error and the error it reaches in the paper's time, from err² = bias² + c/time fitted
 # to its points) and writes results.csv, table.md and tradeoff.png (gnuplot) to --out.
 #
@@ -27,7 +27,7 @@
 #   --scenes: mri, ct or both (default).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ -x build/app/strata ] || { echo "build first (README: Quick start)"; exit 1; }
+[ -x build/app/strata ] || { echo "build first (bash scripts/build.sh)"; exit 1; }
 command -v python3 >/dev/null || { echo "needs python3 (scripts/setup.sh installs it)"; exit 1; }
 exec python3 - "$@" <<'PY'
 import csv, math, os, re, statistics, subprocess, sys, time

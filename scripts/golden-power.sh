@@ -2,7 +2,7 @@
 # The golden tests' power, measured: every test in tests/golden/ over 20 independent runs of the
 # unchanged graph (each must pass: the false-alarm check) and every perturbation its settings
 # list (each must turn its layers red) over 5 runs, all variants of a graph in one process.
-# Writes build/golden-power/power.md (the README's table) and power.xml (JUnit); exits non-zero
+# Writes build/golden-power/power.md (the table in docs/golden-tests.md) and power.xml (JUnit); exits non-zero
 # when a false alarm or a missed perturbation occurs. Rerun whenever references change. About
 # an hour on 2 llvmpipe cores (final.yaml's Scatter dominates); fewer runs:
 #   bash scripts/golden-power.sh --runs 5 --perturb-runs 2 [tests/golden/preview.golden.yaml]

@@ -1,4 +1,4 @@
-// What the README says about the passes and the executor, checked with this test's own math:
+// What the docs say about the passes and the executor, checked with this test's own math:
 // AO where it is partial (the inner wall of a sphere), Transmission's attenuation straight and
 // refracted by Snell's law, total internal reflection, Composite's multiply at other gains,
 // accumulation of varying frames against a double-precision mean, and the cache noticing that

@@ -1,4 +1,4 @@
-// What the README says about the scene, checked with this test's own math and never through
+// What the docs say about the scene, checked with this test's own math and never through
 // the code under test: where the camera puts a world point (azimuth, elevation, distance, fov,
 // target and the image's aspect), where a raw volume's voxels sit in the world, what Output's
 // N, P and depth.Z channels hold, the environment map's layout, `rotate` and `intensity`, and
