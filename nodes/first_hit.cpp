@@ -70,9 +70,7 @@ class FirstHitNode : public NodeImpl {
     bindStorage(4, *hit->albedo);
     // A camera ray crosses the box once: each step a crossing test per surface (and, skipping,
     // a brick test), then its refinement.
-    const int64_t steps = int64_t(std::ceil(glm::length(vol->boxMax - vol->boxMin) /
-                                            (p.number("step") * vol->minVoxelWorld()))) +
-                          2;
+    const int64_t steps = vol->marchSteps(p.number("step"));
     const int64_t surfaces = surf->count();
     WorkShape shape{w,  h,
                     1,  steps * (1 + surfaces * (skip ? 2 : 1)) + surfaces * p.integer("refine"),

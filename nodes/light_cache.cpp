@@ -86,9 +86,7 @@ class LightCacheNode : public NodeImpl {
     // part of its sums (under a gradient sky the scatter layer's mean was 0.138 at 64 and 1024
     // directions but 0.051 at 4096): its loop limiter (65535 loop passes per invocation) had
     // stopped the march loops; the chunks' check now catches any such cut.
-    const glm::vec3 box = vol->boxMax - vol->boxMin;
-    const int64_t march =
-        int64_t(std::ceil(glm::length(box) / (p.number("step") * vol->minVoxelWorld()))) + 2;
+    const int64_t march = vol->marchSteps(p.number("step"));
     WorkShape shape{
         dims.x,     dims.y * dims.z,
         directions, march + 1 + 2 * kShCoeffs,

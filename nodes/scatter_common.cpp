@@ -149,9 +149,7 @@ class ScatterNode : public NodeImpl {
   // passes are bounded by the longest march through the box at this step.
   WorkShape workShape(const HitResource& hit, const ParamView& p, int primary, int secondary,
                       bool cache, bool irradiance, bool mis) const {
-    const glm::vec3 box = hit.volume->boxMax - hit.volume->boxMin;
-    const double step = p.number("step") * hit.volume->minVoxelWorld();
-    const int64_t march = int64_t(std::ceil(glm::length(box) / step)) + 2;
+    const int64_t march = hit.volume->marchSteps(p.number("step"));
     const int64_t firstLeg = march + 8 + 2;  // the march to `to`, its refinement, the gradient
     const int64_t harmonics = cache || irradiance ? 40 : 0;
     WorkShape s;

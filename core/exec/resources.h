@@ -2,6 +2,9 @@
 // What flows along links at run time. Resource nodes build these once; passes read them.
 // Every payload is immutable once published, so a cached result can be shared safely.
 #include <glm/glm.hpp>
+
+#include <cmath>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +41,12 @@ struct VolumeResource : Resource {
     return std::min(v.x, std::min(v.y, v.z));
   }
   double normalize(double raw) const { return (raw - windowLo) / (windowHi - windowLo); }
+  // The most steps a straight march takes through the box at `stepVoxels` voxels per step
+  // (the shaders' step is that many times the smallest voxel side): the diagonal, plus the
+  // jittered start and the step that leaves. What a pass declares as its loop passes per ray.
+  int64_t marchSteps(double stepVoxels) const {
+    return int64_t(std::ceil(glm::length(boxMax - boxMin) / (stepVoxels * minVoxelWorld()))) + 2;
+  }
 };
 
 // Opacity (per reference step) and colour over the normalized value, as a 1D RGBA lookup.

@@ -89,11 +89,16 @@ std::string formatReferenceStats(const ReferenceStats& s) {
 ReferenceStats parseReferenceStats(const std::string& text, const std::string& label) {
   ReferenceStats s;
   auto fail = [&](const YAML::Node& n, const std::string& what) -> Error {
+    // Appended, not summed: GCC 12 warns falsely (-Wrestrict) on `"..." + std::string&&` once
+    // this lambda is inlined.
     const auto m = n.Mark();
-    return Error(
-        label +
-        (m.line >= 0 ? ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) : "") +
-        ": " + what);
+    std::string where = label;
+    if (m.line >= 0)
+      where.append(":")
+          .append(std::to_string(m.line + 1))
+          .append(":")
+          .append(std::to_string(m.column + 1));
+    return Error(where.append(": ").append(what));
   };
   YAML::Node root;
   try {
