@@ -175,6 +175,7 @@ class OutputNode : public NodeImpl {
                                            " dispatch=" + std::to_string(budget.dispatchPasses);
     // Facts for the header: the volume's orientation, a Denoise's filter settings, per node.
     for (const auto& [k, v] : ctx.upstreamNotes()) exr.attributes["strata:" + k] = v;
+    for (const auto& [k, v] : ctx.run().header) exr.attributes["strata:" + k] = v;
 
     // Check both destinations before writing either, so a bad one leaves no file at all.
     std::vector<std::string> targets;

@@ -13,7 +13,8 @@ add_dependencies(strata_test_support strata)
 # Structural tests: no GL anywhere.
 add_executable(test_graph graph_load_test.cpp graph_compile_test.cpp graph_save_test.cpp
   graph_editor_test.cpp graph_text_save_test.cpp denoise_validation_test.cpp
-  sampling_test.cpp compare_test.cpp golden_stats_test.cpp work_plan_test.cpp anim_curve_test.cpp)
+  sampling_test.cpp compare_test.cpp golden_stats_test.cpp work_plan_test.cpp anim_curve_test.cpp
+  graph_animation_test.cpp)
 target_link_libraries(test_graph PRIVATE strata_test_support GTest::gtest_main)
 # The editor's script parser builds without ImGui (GLFW's header for key codes only).
 find_path(STRATA_GLFW_HEADER GLFW/glfw3.h)
@@ -78,7 +79,7 @@ gtest_discover_tests(test_io DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
 # The command line as a user meets it: bad input, batch behaviour, compare exit codes.
 add_executable(test_cli cli_test.cpp bad_input_test.cpp batch_cli_test.cpp volume_report_test.cpp
-  golden_cli_test.cpp)
+  golden_cli_test.cpp shot_cli_test.cpp)
 target_link_libraries(test_cli PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_cli DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 

@@ -2,6 +2,11 @@
 // file and a heading that exist (by GitHub's heading-to-anchor rule), and every
 // `strata SUBCOMMAND --flag` the docs show names a subcommand that exists and flags its --help
 // lists. A page renamed, a heading reworded or a flag renamed turns this red, without a network.
+// GCC 12 at -O1 (the sanitizer build) warns falsely that <regex>'s std::function members may
+// be used uninitialized; the pragma must come before the first header that brings them in.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/pass_progress.h"
+#include "cli/render_shot.h"
 #include "cli/session.h"
 #include "nodes.h"
 
@@ -21,6 +22,8 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
     int frames = 1;
     bool profile = false;
     WorkBudget budget;
+    bool shot = false;
+    ShotRequest shotRequest;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = cli.add_subcommand("render", "Render graphs (batch) to their Output files");
@@ -33,8 +36,21 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
   cmd->add_option("--frames", o->frames, "progressive frames: stochastic passes average this many")
       ->check(CLI::Range(1, 100000000));
   cmd->add_flag("--profile", o->profile, "print per-node GPU and CPU times");
+  cmd->add_flag("--shot", o->shot,
+                "render the graph's animation: one file per frame (NAME.0001.exr, or the "
+                "Output path's #### / %04d), each frame's seed from --seed and its number");
+  cmd->add_option("--range", o->shotRequest.range,
+                  "with --shot: the frames to render, FIRST-LAST or one frame (default: the "
+                  "animation's frames)");
+  cmd->add_option("--step", o->shotRequest.step, "with --shot: every Nth frame of the range")
+      ->check(CLI::Range(int64_t(1), int64_t(1000000)));
   addWorkBudgetOptions(cmd, o->budget);
   cmd->callback([o, &exitCode] {
+    if (!o->shot && (!o->shotRequest.range.empty() || o->shotRequest.step != 1)) {
+      std::cerr << "strata render: --range and --step go with --shot\n";
+      exitCode = 1;
+      return;
+    }
     if (const std::string bad = checkWorkBudget(o->budget); !bad.empty()) {
       std::cerr << "strata render: " << bad << "\n";
       exitCode = 1;
@@ -68,31 +84,19 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
         return;
       }
       try {
+        if (o->shot) {
+          const RenderRequest req{o->seed, o->frames, o->outDir, o->budget, o->profile};
+          if (!renderShot(*g, req, o->shotRequest, session->gpu(), progress)) ++failed;
+          std::fflush(stdout);
+          continue;
+        }
         const auto t0 = std::chrono::steady_clock::now();
         Executor exec(session->gpu(), builtinRegistry());
         RunSettings rs = runSettingsFor(*g, o->seed, o->outDir);
         rs.work = o->budget;
         rs.observer = &progress;
         exec.setGraph(*g);
-        RunReport r;
-        for (int f = 0; f < o->frames; ++f) {
-          rs.frame = f;
-          rs.writeOutputs = f + 1 == o->frames;
-          const RunReport fr = exec.run(rs);
-          progress.clear();
-          if (o->frames > 1 && isatty(fileno(stderr)))
-            std::fprintf(stderr, "\r    frame %d/%d", f + 1, o->frames);
-          if (f == 0 || rs.writeOutputs) {
-            // Report the first frame's times (everything ran) and the last frame's files.
-            if (f == 0) r = fr;
-            if (rs.writeOutputs) {
-              r.files = fr.files;
-              r.samples = fr.samples;
-              r.notes = fr.notes;
-            }
-          }
-        }
-        if (o->frames > 1 && isatty(fileno(stderr))) std::fprintf(stderr, "\n");
+        const RunReport r = renderImage(exec, rs, o->frames, progress);
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count();

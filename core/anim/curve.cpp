@@ -162,6 +162,8 @@ double Curve::at(double frame) const {
   const Key& a = keys_[i];
   if (a.interp == Interp::Constant) return a.value;
   const double t = (frame - a.frame) / (keys_[i + 1].frame - a.frame);
+  if (a.interp == Interp::Linear)
+    return a.value + (keys_[i + 1].value - a.value) * easeTime(a.ease, t);
   double p[4];
   bernstein(i, p);
   return bernsteinAt(p, easeTime(a.ease, t));

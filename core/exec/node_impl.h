@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "exec/accumulator.h"
@@ -51,6 +52,9 @@ struct RunSettings {
   // milliseconds (measured, so only for interactive use: batch results never depend on it);
   // the pass is suspended and resumes at the next run (ExecContext::frameKey).
   double sliceMs = 0;
+  // More facts for every file written, as strata:KEY header attributes: a shot's frame and
+  // each track's value at it.
+  std::vector<std::pair<std::string, std::string>> header;
 };
 
 struct LinkInput {

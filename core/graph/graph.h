@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "anim/animation.h"
 #include "graph/diagnostics.h"
 #include "graph/value.h"
 
@@ -63,6 +64,8 @@ struct Graph {
   std::string file;  // where it was loaded from; relative paths resolve against its folder
   std::vector<NodeSpec> nodes;
   std::vector<EditorPosition> editor;  // ignored by batch rendering
+  // The shot (`animation:`): none for a still, which renders exactly as it always has.
+  std::optional<anim::Animation> animation;
 
   NodeSpec* find(const std::string& id);
   const NodeSpec* find(const std::string& id) const;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "graph/graph_animation.h"
 #include "graph/graph_yaml.h"
 #include "graph/graph_yaml_values.h"
 
@@ -191,10 +192,11 @@ struct Loader {
     if (g.name.empty()) g.name = std::filesystem::path(file).stem().string();
     for (const auto& kv : root) {
       const std::string key = kv.first.Scalar();
-      if (key != "strata" && key != "name" && key != "nodes" && key != "editor")
+      if (key != "strata" && key != "name" && key != "nodes" && key != "editor" &&
+          key != "animation")
         diags.error(locOf(kv.first, file), "",
                     "unknown top-level key '" + key + "'" +
-                        suggestion(key, {"strata", "name", "nodes", "editor"}));
+                        suggestion(key, {"strata", "name", "nodes", "editor", "animation"}));
     }
     const YAML::Node nodes = root["nodes"];
     if (!nodes || !nodes.IsMap()) {
@@ -210,6 +212,8 @@ struct Loader {
       parseNode(id, kv.second, g);
     }
     if (auto ed = root["editor"]; ed && ed.IsMap()) parseEditor(ed, g);
+    // Tracks name nodes and parameters: they are checked once the nodes have loaded cleanly.
+    if (auto an = root["animation"]; an && diags.ok()) parseAnimation(an, file, reg, g, diags);
     return g;
   }
 };

@@ -121,6 +121,7 @@ std::string saveGraph(const Graph& g, const Registry& reg) {
     e << YAML::EndMap;
   }
   e << YAML::EndMap;
+  if (g.animation) e << YAML::Key << "animation" << YAML::Value << YAML::Load(g.animation->yaml);
   if (!g.editor.empty()) {
     e << YAML::Key << "editor" << YAML::Value << YAML::BeginMap;
     e << YAML::Key << "positions" << YAML::Value << YAML::BeginMap;

@@ -1,0 +1,110 @@
+#include "cli/render_shot.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "anim/animation.h"
+#include "cli/session.h"
+#include "graph/graph_animation.h"
+#include "nodes.h"
+
+namespace strata::app {
+
+RunReport renderImage(Executor& exec, RunSettings rs, int passes, PassProgress& progress) {
+  RunReport r;
+  for (int f = 0; f < passes; ++f) {
+    rs.frame = f;
+    rs.writeOutputs = f + 1 == passes;
+    const RunReport fr = exec.run(rs);
+    progress.clear();
+    if (passes > 1 && isatty(fileno(stderr)))
+      std::fprintf(stderr, "\r    frame %d/%d", f + 1, passes);
+    if (f == 0) r = fr;
+    if (rs.writeOutputs) {
+      r.files = fr.files;
+      r.samples = fr.samples;
+      r.notes = fr.notes;
+    }
+  }
+  if (passes > 1 && isatty(fileno(stderr))) std::fprintf(stderr, "\n");
+  return r;
+}
+
+namespace {
+
+std::string seconds(double s) {
+  char buf[32];
+  if (s < 90)
+    std::snprintf(buf, sizeof buf, "%.1f s", s);
+  else
+    std::snprintf(buf, sizeof buf, "%d min %02d s", int(s) / 60, int(s) % 60);
+  return buf;
+}
+
+}  // namespace
+
+bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, GpuServices& gpu,
+                PassProgress& progress) {
+  if (!g.animation) {
+    std::cerr << g.file << ": --shot needs an 'animation:' section (the graph is a still)\n";
+    return false;
+  }
+  const anim::Animation& a = *g.animation;
+  std::vector<int64_t> frames;
+  if (const std::string e = anim::shotFrames(a, s.range, s.step, frames); !e.empty()) {
+    std::cerr << g.file << ": " << e << "\n";
+    return false;
+  }
+  const Registry& reg = builtinRegistry();
+  Executor exec(gpu, reg);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const int64_t frame = frames[i];
+    Graph gf = g;
+    std::vector<std::pair<std::string, std::string>> values;
+    if (const std::string e = applyAnimationFrame(gf, reg, frame, &values); !e.empty()) {
+      std::cerr << g.file << ": " << e << "\n";
+      return false;
+    }
+    for (auto& n : gf.nodes) {
+      if (n.type != "Output") continue;
+      for (const char* key : {"path", "png"})
+        if (const ParamSpec* p = n.param(key))
+          if (const auto* text = std::get_if<std::string>(&p->value))
+            n.setParam(key, anim::framePath(*text, frame));
+    }
+    RunSettings rs = runSettingsFor(gf, anim::frameSeed(r.seed, frame), r.outDir);
+    rs.work = r.budget;
+    rs.observer = &progress;
+    rs.header = {{"frame", std::to_string(frame)},
+                 {"shot", std::to_string(a.first) + "-" + std::to_string(a.last)},
+                 {"fps", formatValue(Value(a.fps))},
+                 {"render_seed", std::to_string(r.seed)}};
+    for (const auto& [target, value] : values) rs.header.push_back({"track:" + target, value});
+    try {
+      exec.setGraph(gf);
+      const RunReport rep = renderImage(exec, rs, r.passes, progress);
+      const double spent =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double left = spent / double(i + 1) * double(frames.size() - i - 1);
+      std::printf("    frame %lld (%zu/%zu): %s so far, %s left\n", static_cast<long long>(frame),
+                  i + 1, frames.size(), seconds(spent).c_str(), seconds(left).c_str());
+      for (const auto& w : rep.warnings) std::fprintf(stderr, "    warning: %s\n", w.c_str());
+      for (const auto& f : rep.files) std::printf("    wrote %s\n", f.c_str());
+      if (r.profile) printTimings(rep);
+      std::fflush(stdout);
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const std::exception& e) {
+      progress.clear();
+      std::cerr << g.file << ": frame " << frame << ": " << e.what() << "\n";
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace strata::app

@@ -1,0 +1,36 @@
+#pragma once
+// Rendering one image (a still, or one frame of a shot) with its progressive frames, and a
+// graph's whole shot frame by frame: `strata render GRAPH --shot [--range A-B] [--step N]`.
+#include <string>
+
+#include "cli/pass_progress.h"
+#include "exec/executor.h"
+
+namespace strata::app {
+
+struct RenderRequest {
+  uint32_t seed = 1;
+  int passes = 1;  // progressive frames per image (`--frames`)
+  std::string outDir;
+  WorkBudget budget;
+  bool profile = false;
+};
+
+// The progressive loop of one image: `passes` runs, the outputs written after the last. The
+// report holds the first run's times (everything ran) and the last run's files and samples.
+RunReport renderImage(Executor& exec, RunSettings rs, int passes, PassProgress& progress);
+
+struct ShotRequest {
+  std::string range;  // "A-B" or "A"; "" = the animation's frames
+  int64_t step = 1;
+};
+
+// Every frame of the graph's shot: its tracks applied at the frame, its Output paths numbered
+// (anim::framePath), its seed anim::frameSeed(seed, frame), its frame and track values in the
+// EXR header. One executor for the shot keeps what a frame's values do not touch. Prints a
+// line per frame with the shot's time left; false (after saying why) when a frame failed or
+// the graph has no shot. Throws Cancelled on Ctrl-C (nothing of that frame is written).
+bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, GpuServices& gpu,
+                PassProgress& progress);
+
+}  // namespace strata::app

@@ -1,0 +1,47 @@
+#pragma once
+// A graph's shot: the frame range, the frame rate, and tracks that key any value `--set` can
+// reach (`cam.azimuth`, `comp.layers[sss].gain`, a vector or colour as a whole). GL-free; the
+// graph file's `animation:` section loads into it (graph/graph_animation.h) and `strata render
+// --shot` renders it frame by frame.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "anim/curve.h"
+#include "graph/diagnostics.h"
+
+namespace strata::anim {
+
+struct Track {
+  std::string target;         // as `--set` names it
+  std::vector<Curve> curves;  // one per component: 1 for a number, 2 to 4 for a vector
+  SourceLoc loc;              // of the target's key in the file
+
+  // The track's value at `frame` as YAML text (`0.5`, `[1, 0.25, 0]`), what `--set` parses.
+  std::string valueText(double frame) const;
+};
+
+struct Animation {
+  int64_t first = 1, last = 1;  // the shot's frames, inclusive
+  double fps = 24;
+  std::vector<Track> tracks;
+  SourceLoc loc;
+  std::string yaml;  // the section as written, saved back whole by the saver's own layout
+};
+
+// The frames of a shot to render: [first, last] of the animation or `range` ("A-B" or "A"),
+// every `step`th from its start. "" or what is wrong (a range outside the animation, a step
+// below 1, a malformed range).
+std::string shotFrames(const Animation& a, const std::string& range, int64_t step,
+                       std::vector<int64_t>& frames);
+
+// The seed of one frame of a shot: a hash of the render's seed and the frame number alone, so
+// a frame rendered alone is the frame rendered within its shot, whatever order frames run in.
+uint32_t frameSeed(uint32_t seed, int64_t frame);
+
+// A file name for one frame: `####` (any number of #) or `%0Nd` in `path` becomes the frame
+// number padded to that width; otherwise `.NNNN` (four digits, more when needed) goes before
+// the extension: `head.exr` -> `head.0001.exr`.
+std::string framePath(const std::string& path, int64_t frame);
+
+}  // namespace strata::anim

@@ -1,0 +1,105 @@
+// strata render --shot as an animator runs it: one file per frame, numbered last before the
+// extension; a frame rendered alone equals that frame rendered within the shot, bit for bit
+// (its seed comes from the render's seed and its number, never from what ran before it); the
+// frame and each track's value in its header; ranges and steps; and the errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "io/image_io.h"
+#include "support/test_support.h"
+
+using namespace strata;
+
+namespace {
+
+const char* kShot =
+    "strata: 1\n"
+    "name: spin\n"
+    "nodes:\n"
+    "  ball: {type: Volume, procedural: sphere, dims: [24, 24, 24]}\n"
+    "  sky: {type: Environment, kind: gradient}\n"
+    "  cam: {type: Camera, width: 16, height: 16, elevation: 20}\n"
+    "  surf: {type: Surfaces, iso: [0.5], kd: 0.8, ks: 0.4}\n"
+    "  hit: {type: FirstHit, volume: ball, camera: cam, surfaces: surf}\n"
+    "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 4, "
+    "specular_samples: 4}\n"
+    "  comp: {type: Composite, layers: [{input: beauty.diffuse}, {input: beauty.specular}]}\n"
+    "  out: {type: Output, image: comp, path: spin.exr}\n"
+    "animation:\n"
+    "  frames: [1, 4]\n"
+    "  tracks:\n"
+    "    cam.azimuth: [[1, 0, linear], [4, 30]]\n"
+    "    comp.layers[beauty.specular].gain: [[1, 1, linear], [4, 0.5]]\n";
+
+std::vector<std::string> names(const std::filesystem::path& dir) {
+  std::vector<std::string> out;
+  if (std::filesystem::is_directory(dir))
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+TEST(ShotCli, EveryFrameIsAFileAndAFrameAloneIsTheFrameInTheShot) {
+  test::TempDir dir;
+  test::writeText(dir.file("spin.yaml"), kShot);
+  std::string out;
+  ASSERT_EQ(
+      test::runStrata("render " + dir.file("spin.yaml") + " --shot -o " + dir.file("all"), &out), 0)
+      << out;
+  EXPECT_NE(out.find("frame 4 (4/4)"), std::string::npos) << out;
+  for (const char* f : {"spin.0001.exr", "spin.0002.exr", "spin.0003.exr", "spin.0004.exr"})
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "all" / f)) << f << "\n" << out;
+  ASSERT_EQ(
+      test::runStrata("render " + dir.file("spin.yaml") + " --shot --range 3 -o " + dir.file("one"),
+                      &out),
+      0)
+      << out;
+  EXPECT_EQ(names(dir.path() / "one"), (std::vector<std::string>{"spin.0003.exr"}));
+  const io::Image inShot = io::readImage(dir.file("all/spin.0003.exr"));
+  const io::Image alone = io::readImage(dir.file("one/spin.0003.exr"));
+  EXPECT_EQ(inShot.pixels, alone.pixels);
+  EXPECT_EQ(inShot.attributes.at("strata:frame"), "3");
+  EXPECT_EQ(inShot.attributes.at("strata:track:cam.azimuth"), "20");
+  EXPECT_EQ(inShot.attributes.at("strata:track:comp.layers[beauty.specular].gain"),
+            "0.666666666666667");
+  EXPECT_EQ(inShot.attributes.at("strata:shot"), "1-4");
+  // Each frame has a seed of its own, and the camera moved between them.
+  const io::Image second = io::readImage(dir.file("all/spin.0002.exr"));
+  EXPECT_NE(second.attributes.at("strata:seed"), inShot.attributes.at("strata:seed"));
+  EXPECT_NE(second.pixels, inShot.pixels);
+}
+
+TEST(ShotCli, StepsRangesAndTheirErrors) {
+  test::TempDir dir;
+  test::writeText(dir.file("spin.yaml"), kShot);
+  std::string out;
+  ASSERT_EQ(test::runStrata("render " + dir.file("spin.yaml") + " --shot --range 1-4 --step 2 -o " +
+                                dir.file("odd"),
+                            &out),
+            0)
+      << out;
+  EXPECT_EQ(names(dir.path() / "odd"),
+            (std::vector<std::string>{"spin.0001.exr", "spin.0003.exr"}));
+  EXPECT_EQ(
+      test::runStrata(
+          "render " + dir.file("spin.yaml") + " --shot --range 3-9 -o " + dir.file("bad"), &out),
+      1);
+  EXPECT_NE(out.find("--range 3-9 is outside the animation's frames 1-4"), std::string::npos)
+      << out;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad" / "spin.0003.exr"));
+  EXPECT_EQ(
+      test::runStrata("render " + dir.file("spin.yaml") + " --range 2 -o " + dir.file("x"), &out),
+      1);
+  EXPECT_NE(out.find("--range and --step go with --shot"), std::string::npos) << out;
+  // A still has no shot to render.
+  const std::string still = std::string(kShot).substr(0, std::string(kShot).find("animation:"));
+  test::writeText(dir.file("still.yaml"), still);
+  EXPECT_EQ(
+      test::runStrata("render " + dir.file("still.yaml") + " --shot -o " + dir.file("s"), &out), 1);
+  EXPECT_NE(out.find("--shot needs an 'animation:' section"), std::string::npos) << out;
+}
