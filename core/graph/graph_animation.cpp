@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <optional>
 
 #include "graph/graph_editor.h"
@@ -45,6 +47,12 @@ class AnimationLoader {
         !toInt(frames[1], last)) {
       error(frames ? frames : node, "",
             "'frames' is the shot's first and last frame, [FIRST, LAST] (whole numbers)");
+    } else if (std::abs(first) > 1000000000 || std::abs(last) > 1000000000) {
+      error(frames, "", "'frames' are frame numbers within ±1000000000");
+    } else if (last - first >= 1000000) {
+      error(frames, "",
+            "'frames' spans " + std::to_string(last - first + 1) +
+                " frames; a shot holds at most 1000000");
     } else if (last < first) {
       error(frames, "",
             "'frames' ends (" + std::to_string(last) + ") before it starts (" +
@@ -201,8 +209,9 @@ class AnimationLoader {
     for (const auto& k : t.curves[0].keys()) frames.push_back(k.frame);
     for (const auto& c : t.curves) {
       const anim::ValueRange r = c.range();
-      frames.push_back(r.minFrame);
-      frames.push_back(r.maxFrame);
+      // Keys whose values overflow a double make NaN between them: the keys' own check says so.
+      for (double f : {r.minFrame, r.maxFrame})
+        if (std::isfinite(f)) frames.push_back(f);
     }
     std::sort(frames.begin(), frames.end());
     frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
