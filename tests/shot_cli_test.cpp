@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <set>
+#include <sstream>
 
 #include "io/image_io.h"
 #include "support/test_support.h"
@@ -102,4 +104,54 @@ TEST(ShotCli, StepsRangesAndTheirErrors) {
   EXPECT_EQ(
       test::runStrata("render " + dir.file("still.yaml") + " --shot -o " + dir.file("s"), &out), 1);
   EXPECT_NE(out.find("--shot needs an 'animation:' section"), std::string::npos) << out;
+}
+
+namespace {
+
+// The nodes a frame of `strata render --shot --profile` took from the cache, from its table.
+std::set<std::string> cachedIn(const std::string& out, int frame) {
+  const size_t at = out.find("    frame " + std::to_string(frame) + " (");
+  if (at == std::string::npos) return {};
+  const size_t end = out.find("    frame ", at + 1);
+  std::stringstream section(out.substr(at, end == std::string::npos ? end : end - at));
+  std::set<std::string> ids;
+  for (std::string line; std::getline(section, line);) {
+    std::stringstream words(line);
+    std::string id, type, gpu;
+    if (words >> id >> type >> gpu && gpu == "cached") ids.insert(id);
+  }
+  return ids;
+}
+
+}  // namespace
+
+TEST(ShotCli, AFrameRerunsOnlyWhatItsValuesTouchAndTheNewSamples) {
+  test::TempDir dir;
+  // A still camera: only a gain is keyed, so after the first frame the volume, the environment,
+  // the camera, the surfaces and FirstHit come from the cache; IsoBeauty takes the frame's new
+  // samples (its seed), the Composite and the Output run.
+  std::string still = kShot;
+  still = still.substr(0, still.find("    cam.azimuth:")) +
+          "    comp.layers[beauty.specular].gain: [[1, 1, linear], [4, 0.5]]\n";
+  test::writeText(dir.file("still.yaml"), still);
+  std::string out;
+  ASSERT_EQ(test::runStrata(
+                "render " + dir.file("still.yaml") + " --shot --profile -o " + dir.file("a"), &out),
+            0)
+      << out;
+  EXPECT_TRUE(cachedIn(out, 1).empty()) << out;
+  for (int f : {2, 3, 4})
+    EXPECT_EQ(cachedIn(out, f), (std::set<std::string>{"ball", "sky", "cam", "surf", "hit"}))
+        << "frame " << f << "\n"
+        << out;
+  // A camera path: FirstHit follows the camera; the volume and the environment stay.
+  test::writeText(dir.file("spin.yaml"), kShot);
+  ASSERT_EQ(test::runStrata(
+                "render " + dir.file("spin.yaml") + " --shot --profile -o " + dir.file("b"), &out),
+            0)
+      << out;
+  for (int f : {2, 3, 4})
+    EXPECT_EQ(cachedIn(out, f), (std::set<std::string>{"ball", "sky", "surf"}))
+        << "frame " << f << "\n"
+        << out;
 }
