@@ -1,7 +1,7 @@
 #include "anim/animation.h"
 
+#include <cctype>
 #include <cstdio>
-#include <regex>
 
 namespace strata::anim {
 
@@ -13,6 +13,21 @@ std::string num(double x) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.15g", x);
   return buf;
+}
+
+// An integer of 1 to 12 digits with an optional minus at s[i]; advances i past it.
+bool readInt(const std::string& s, size_t& i, int64_t& out) {
+  size_t j = i;
+  const bool negative = j < s.size() && s[j] == '-';
+  if (negative) ++j;
+  const size_t digits = j;
+  int64_t v = 0;
+  while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j])) && j - digits < 12)
+    v = v * 10 + (s[j++] - '0');
+  if (j == digits || (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j])))) return false;
+  out = negative ? -v : v;
+  i = j;
+  return true;
 }
 
 }  // namespace
@@ -30,12 +45,12 @@ std::string shotFrames(const Animation& a, const std::string& range, int64_t ste
   if (step < 1) return "--step must be 1 or more, got " + std::to_string(step);
   int64_t first = a.first, last = a.last;
   if (!range.empty()) {
-    static const std::regex re(R"((-?\d{1,12})(?:-(-?\d{1,12}))?)");
-    std::smatch m;
-    if (!std::regex_match(range, m, re))
+    size_t i = 0;
+    bool ok = readInt(range, i, first);
+    last = first;
+    if (ok && i < range.size()) ok = range[i++] == '-' && readInt(range, i, last);
+    if (!ok || i != range.size())
       return "--range expects FIRST-LAST or one frame (e.g. 1-240 or 12), got '" + range + "'";
-    first = std::stoll(m[1]);
-    last = m[2].matched ? std::stoll(m[2]) : first;
     if (last < first) return "--range " + range + " ends before it starts";
     if (first < a.first || last > a.last)
       return "--range " + range + " is outside the animation's frames " + std::to_string(a.first) +
@@ -46,11 +61,15 @@ std::string shotFrames(const Animation& a, const std::string& range, int64_t ste
 }
 
 uint32_t frameSeed(uint32_t seed, int64_t frame) {
-  // SplitMix64's finalizer over both: neighbouring frames and seeds get unrelated streams.
-  uint64_t z = (uint64_t(seed) << 32) ^ uint64_t(frame) ^ 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
+  // SplitMix64's step, once over the seed and once more with the frame mixed in: neighbouring
+  // frames and seeds get unrelated streams, and no (seed, frame) pair aliases another's bits.
+  auto mix = [](uint64_t z) {
+    z += 0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  const uint64_t z = mix(mix(seed) ^ uint64_t(frame));
   return uint32_t(z ^ (z >> 32));
 }
 
@@ -69,12 +88,15 @@ std::string framePath(const std::string& path, int64_t frame) {
     while (end < path.size() && path[end] == '#') ++end;
     return path.substr(0, hashes) + padded(end - hashes) + path.substr(end);
   }
-  static const std::regex printfPad(R"(%0?(\d?)d)");
-  std::smatch m;
   const std::string name = path.substr(nameStart);
-  if (std::regex_search(name, m, printfPad)) {
-    const size_t width = m[1].length() ? size_t(std::stoi(m[1])) : 1;
-    return path.substr(0, nameStart) + m.prefix().str() + padded(width) + m.suffix().str();
+  // printf's %d, %4d or %04d: the number padded with zeros to that width.
+  if (const size_t pct = name.find('%'); pct != std::string::npos) {
+    size_t j = pct + 1, width = 1;
+    if (j < name.size() && name[j] == '0') ++j;
+    if (j < name.size() && std::isdigit(static_cast<unsigned char>(name[j])))
+      width = size_t(name[j++] - '0');
+    if (j < name.size() && name[j] == 'd')
+      return path.substr(0, nameStart) + name.substr(0, pct) + padded(width) + name.substr(j + 1);
   }
   const size_t dot = name.find_last_of('.');
   const size_t at = dot == std::string::npos || dot == 0 ? path.size() : nameStart + dot;
