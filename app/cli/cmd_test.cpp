@@ -16,6 +16,7 @@
 #include "base/atomic_file.h"
 #include "cli/commands.h"
 #include "cli/session.h"
+#include "graph/graph_animation.h"
 #include "graph/graph_yaml.h"
 #include "measure/golden.h"
 #include "nodes.h"
@@ -266,6 +267,24 @@ void addTestCommand(CLI::App& cli, int& exitCode) {
         cases.push_back({s.name, "graph " + s.graph + " does not load", "", 0});
         ++failed;
         continue;
+      }
+      if (s.shotFrame) {
+        std::string why;
+        if (!g->animation)
+          why = "shot_frame " + std::to_string(*s.shotFrame) + ": the graph " + s.graph +
+                " has no animation";
+        else if (*s.shotFrame < g->animation->first || *s.shotFrame > g->animation->last)
+          why = "shot_frame " + std::to_string(*s.shotFrame) +
+                " is outside the animation's frames " + std::to_string(g->animation->first) + "-" +
+                std::to_string(g->animation->last);
+        else
+          why = applyAnimationFrame(*g, builtinRegistry(), *s.shotFrame);
+        if (!why.empty()) {
+          std::printf("FAIL  %s: %s\n", s.name.c_str(), why.c_str());
+          cases.push_back({s.name, why, "", 0});
+          ++failed;
+          continue;
+        }
       }
       if (!session && !(session = GpuSession::open())) {
         exitCode = 2;

@@ -41,6 +41,9 @@ struct GoldenSettings {
   int estimates = 64;
   int testEstimates = 8;  // R: independent estimates a run averages
   int frames = 1;
+  // A shot's graph: the frame of its animation the test renders (its tracks applied); none
+  // renders the graph's own values.
+  std::optional<int64_t> shotFrame;
   double trim = 0.02;  // the trimmed mean's cut at each end
   uint32_t seed = 7;
   uint32_t referenceSeed = 1000;

@@ -46,7 +46,7 @@ std::vector<std::string> stringList(const std::string& file, const YAML::Node& n
 const std::vector<std::string> kSettingsKeys = {
     "strata_test", "graph", "size",         "estimates",      "test_estimates",
     "frames",      "trim",  "seed",         "reference_seed", "false_alarm",
-    "power",       "z",     "max_outliers", "perturbations"};
+    "power",       "z",     "max_outliers", "perturbations",  "shot_frame"};
 const std::vector<std::string> kPerturbationKeys = {"name", "set", "fails", "quick"};
 
 void checkKeys(const std::string& file, const YAML::Node& map,
@@ -138,6 +138,11 @@ GoldenSettings loadGoldenSettings(const std::string& path) {
   integer("frames", 1, 1000000, s.frames);
   integer("seed", 0, 2147483647, s.seed);
   integer("reference_seed", 0, 2147483647, s.referenceSeed);
+  if (root["shot_frame"]) {
+    int64_t frame = 0;
+    integer("shot_frame", -1000000000, 1000000000, frame);
+    s.shotFrame = frame;
+  }
   number("false_alarm", 0, 1, true, s.falseAlarm);
   number("power", 0, 1, true, s.power);
   number("z", 0, 1e6, true, s.z);
