@@ -10,7 +10,7 @@ add_executable(strata cli/main.cpp cli/session.cpp cli/pass_progress.cpp cli/cmd
   cli/cmd_validate.cpp cli/cmd_compare.cpp cli/cmd_bench.cpp cli/cmd_nodes.cpp
   cli/cmd_reference.cpp cli/cmd_test.cpp cli/cmd_info.cpp cli/render_shot.cpp
   measure/tradeoff.cpp measure/denoise_target.cpp measure/golden.cpp measure/golden_settings.cpp
-  measure/golden_report.cpp measure/work_scaling.cpp)
+  measure/golden_report.cpp measure/work_scaling.cpp measure/test_reports.cpp)
 target_include_directories(strata PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata PRIVATE strata_nodes)
 

@@ -158,6 +158,20 @@ TEST(StrataTest, BadSettingsAreClearErrors) {
   EXPECT_EQ(test::runStrata("test " + dir.file("ball.golden.yaml") + " -o " + dir.file("o"), &out),
             1);
   EXPECT_NE(out.find("no references in"), std::string::npos) << out;
+  // A shot frame for a graph without a shot, and one outside its frames.
+  test::writeText(dir.file("ball.golden.yaml"), "strata_test: 1\nsize: 8x8\nshot_frame: 3\n");
+  EXPECT_EQ(test::runStrata("test " + dir.file("ball.golden.yaml") + " -o " + dir.file("o"), &out),
+            1);
+  EXPECT_NE(out.find("shot_frame 3: the graph"), std::string::npos) << out;
+  EXPECT_NE(out.find("has no animation"), std::string::npos) << out;
+  test::writeText(dir.file("ball.yaml"),
+                  sphere(0.8) +
+                      "animation:\n  frames: [1, 2]\n  tracks:\n    cam.azimuth: "
+                      "[[1, 0], [2, 10]]\n");
+  EXPECT_EQ(test::runStrata("test " + dir.file("ball.golden.yaml") + " -o " + dir.file("o"), &out),
+            1);
+  EXPECT_NE(out.find("shot_frame 3 is outside the animation's frames 1-2"), std::string::npos)
+      << out;
   EXPECT_EQ(test::runStrata("test --help", &out), 0);
   EXPECT_NE(out.find("--junit"), std::string::npos) << out;
 }
