@@ -20,6 +20,8 @@ extern "C" void onInterrupt(int) {
   }
 }
 
+}  // namespace
+
 std::string duration(double s) {
   char buf[32];
   if (s < 90)
@@ -30,8 +32,6 @@ std::string duration(double s) {
     std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
   return buf;
 }
-
-}  // namespace
 
 PassProgress::PassProgress(std::string indent)
     : indent_(std::move(indent)), tty_(isatty(fileno(stderr))) {

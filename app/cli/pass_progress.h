@@ -33,6 +33,9 @@ class PassProgress : public WorkObserver {
   bool shown_ = false;
 };
 
+// "12 s", "4 min", "1.5 h": a time left or spent, as the progress lines say it.
+std::string duration(double seconds);
+
 // The exit status of a command stopped by Ctrl-C (128 + SIGINT, as shells report it).
 constexpr int kInterruptedExit = 130;
 

@@ -33,19 +33,6 @@ RunReport renderImage(Executor& exec, RunSettings rs, int passes, PassProgress& 
   return r;
 }
 
-namespace {
-
-std::string seconds(double s) {
-  char buf[32];
-  if (s < 90)
-    std::snprintf(buf, sizeof buf, "%.1f s", s);
-  else
-    std::snprintf(buf, sizeof buf, "%d min %02d s", int(s) / 60, int(s) % 60);
-  return buf;
-}
-
-}  // namespace
-
 bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, GpuServices& gpu,
                 PassProgress& progress) {
   if (!g.animation) {
@@ -91,7 +78,7 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double left = spent / double(i + 1) * double(frames.size() - i - 1);
       std::printf("    frame %lld (%zu/%zu): %s so far, %s left\n", static_cast<long long>(frame),
-                  i + 1, frames.size(), seconds(spent).c_str(), seconds(left).c_str());
+                  i + 1, frames.size(), duration(spent).c_str(), duration(left).c_str());
       for (const auto& w : rep.warnings) std::fprintf(stderr, "    warning: %s\n", w.c_str());
       for (const auto& f : rep.files) std::printf("    wrote %s\n", f.c_str());
       if (r.profile) printTimings(rep);

@@ -2,19 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "base/error.h"
+#include "graph/value.h"
 
 namespace strata::anim {
 
 namespace {
-
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
 
 double bernsteinAt(const double p[4], double u) {
   const double v = 1 - u;
@@ -96,10 +90,10 @@ std::string Curve::check(const std::vector<Key>& keys) {
     if (!std::isfinite(keys[i].frame) || !std::isfinite(keys[i].value))
       return "key " + std::to_string(i) + ": frame and value must be finite numbers";
     if (i > 0 && !(keys[i].frame > keys[i - 1].frame))
-      return "key " + std::to_string(i) + " (frame " + num(keys[i].frame) + ") " +
+      return "key " + std::to_string(i) + " (frame " + formatValue(Value(keys[i].frame)) + ") " +
              (keys[i].frame == keys[i - 1].frame ? "repeats the frame of key "
                                                  : "comes before key ") +
-             std::to_string(i - 1) + " (frame " + num(keys[i - 1].frame) +
+             std::to_string(i - 1) + " (frame " + formatValue(Value(keys[i - 1].frame)) +
              "): keys are listed by strictly increasing frame";
   }
   return "";

@@ -221,8 +221,7 @@ class AnimationLoader {
       if (const std::string e = editor.setByName(t.target, value); !e.empty()) {
         const bool atKey = std::any_of(t.curves[0].keys().begin(), t.curves[0].keys().end(),
                                        [&](const anim::Key& k) { return k.frame == f; });
-        char at[64];
-        std::snprintf(at, sizeof at, "%g", f);
+        const std::string at = formatValue(Value(f));
         diags_.error(t.loc, "",
                      "track '" + t.target + "' " +
                          (atKey ? "at its key of frame " : "between its keys, at frame ") + at +
