@@ -1,4 +1,5 @@
 // AmbientOcclusion: the fraction of hemisphere rays from each hit that never meet a surface.
+#include "cut_bindings.h"
 #include "decl_helpers.h"
 #include "exec/accumulator.h"
 #include "exec/chunked_work.h"
@@ -28,10 +29,12 @@ class AmbientOcclusionNode : public NodeImpl {
                         {"BRICK_SIZE", std::to_string(VolumeResource::kBrickSize)},
                         {"WORK_SLOTS", "1"}};
     for (auto& d : randomDefines(p.text("random"))) defines.push_back(d);
+    for (auto& d : cutDefines(*hit->volume, cut::View::Light)) defines.push_back(d);
     auto program = ctx.gpu().shaders().compute("ambient_occlusion.comp", defines, ctx.id());
     const GLuint prog = program->id();
     const float voxel = hit->volume->minVoxelWorld();
     bindVolume(prog, *hit->volume);
+    bindCut(prog, *hit->volume, cut::View::Light);
     bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.accumulatedFrames()));
     gl::setUniform(prog, "uRays", int(p.integer("rays")));
     gl::setUniform(prog, "uSteps", int(p.integer("steps")));
@@ -51,10 +54,12 @@ class AmbientOcclusionNode : public NodeImpl {
     // A ray: `steps` steps, each a crossing test per surface (and, skipping, a brick test).
     const int64_t surfaces = hit->surfaces->count();
     const int64_t steps = p.integer("steps");
+    // A physical cut: per step and surface two or three distances.
+    const int64_t cutPasses = 3 * cutLoopPasses(*hit->volume, cut::View::Light);
     WorkShape shape{w,
                     h,
                     p.integer("rays"),
-                    1 + steps * (1 + surfaces * (skip ? 2 : 1)),
+                    1 + steps * (1 + surfaces * ((skip ? 2 : 1) + cutPasses)),
                     16,
                     "a ray of " + std::to_string(steps) + " steps"};
     work_.run(ctx, prog, shape, [&] { counter_.reset(); });

@@ -5,7 +5,8 @@ namespace strata {
 void registerBuiltinNodes(Registry& reg) {
   using namespace nodes;
   for (auto make :
-       {volumeDecl, transferFunctionDecl, environmentDecl, cameraDecl, surfacesDecl, firstHitDecl,
+       {volumeDecl, transferFunctionDecl, environmentDecl, cameraDecl, surfacesDecl, cutPlaneDecl,
+        cutSphereDecl, cutBoxDecl, cutawayDecl, firstHitDecl,
         isoBeautyDecl, shadeDecl, ambientOcclusionDecl, scatterDecl, fastScatterDecl,
         transmissionDecl, lightCacheDecl, denoiseDecl, compositeDecl, outputDecl})
     reg.add(make());

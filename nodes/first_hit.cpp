@@ -1,5 +1,7 @@
 // FirstHit: the G-buffer of the first isosurface every other pass reads.
 #include <cmath>
+#include "cut_bindings.h"
+#include "cut_links.h"
 #include "decl_helpers.h"
 
 #include "exec/chunked_work.h"
@@ -24,16 +26,13 @@ class FirstHitNode : public NodeImpl {
     hit->volume = vol;
     hit->camera = cam;
     hit->surfaces = surf;
-    for (float iso : surf->iso) {
-      const double raw = surf->units == SurfacesResource::Units::Raw
-                             ? iso
-                             : vol->windowLo + iso * (vol->windowHi - vol->windowLo);
-      if (surf->units == SurfacesResource::Units::Raw && (raw < vol->dataMin || raw > vol->dataMax))
-        ctx.fail("isovalue " + formatValue(double(iso)) + " is outside the data range [" +
-                 formatValue(vol->dataMin) + ", " + formatValue(vol->dataMax) + "] of " +
-                 vol->source + " (Surfaces takes raw values unless units: normalized)");
-      hit->isoNormalized.push_back(float(vol->normalize(raw)));
-    }
+    if (surf->units == SurfacesResource::Units::Raw)
+      for (float iso : surf->iso)
+        if (iso < vol->dataMin || iso > vol->dataMax)
+          ctx.fail("isovalue " + formatValue(double(iso)) + " is outside the data range [" +
+                   formatValue(vol->dataMin) + ", " + formatValue(vol->dataMax) + "] of " +
+                   vol->source + " (Surfaces takes raw values unless units: normalized)");
+    hit->isoNormalized = normalizedIso(*vol, *surf);
     const int w = cam->width, h = cam->height;
     // Reuse last run's textures when nobody else holds them (same size).
     hit->position = ctx.gpu().image(w, h, std::move(position_));
@@ -41,15 +40,18 @@ class FirstHitNode : public NodeImpl {
     hit->depth = ctx.gpu().image(w, h, std::move(depth_));
     hit->mask = ctx.gpu().image(w, h, std::move(mask_));
     hit->albedo = ctx.gpu().image(w, h, std::move(albedo_));
+    hit->cap = ctx.gpu().image(w, h, std::move(cap_));
 
     const bool skip = p.flag("skip_empty");
-    const gl::Defines defines{{"NUM_SURFACES", std::to_string(surf->count())},
-                              {"SKIP_EMPTY", skip ? "1" : "0"},
-                              {"BRICK_SIZE", std::to_string(VolumeResource::kBrickSize)}};
+    gl::Defines defines{{"NUM_SURFACES", std::to_string(surf->count())},
+                        {"SKIP_EMPTY", skip ? "1" : "0"},
+                        {"BRICK_SIZE", std::to_string(VolumeResource::kBrickSize)}};
+    for (auto& d : cutDefines(*vol, cut::View::Camera)) defines.push_back(d);
     auto program = ctx.gpu().shaders().compute("first_hit.comp", defines, ctx.id());
     const GLuint prog = program->id();
     bindCamera(prog, *cam);
     bindVolume(prog, *vol);
+    bindCut(prog, *vol, cut::View::Camera);
     if (skip) {
       glBindTextureUnit(kUnitBricks, vol->bricks->id());
       gl::setUniform(prog, "uBricks", kUnitBricks);
@@ -68,12 +70,18 @@ class FirstHitNode : public NodeImpl {
     bindStorage(2, *hit->depth);
     bindStorage(3, *hit->mask);
     bindStorage(4, *hit->albedo);
+    bindStorage(5, *hit->cap);
     // A camera ray crosses the box once: each step a crossing test per surface (and, skipping,
     // a brick test), then its refinement.
     const int64_t steps = vol->marchSteps(p.number("step"));
     const int64_t surfaces = surf->count();
+    // A cut: per step and surface two distances (the step's, the crossing's), and a cap's
+    // bisection on the distance.
+    const int64_t cutPasses = cutLoopPasses(*vol, cut::View::Camera);
+    const int64_t perStep = 1 + surfaces * (skip ? 2 : 1) + surfaces * 3 * cutPasses;
+    const int64_t refine = p.integer("refine");
     WorkShape shape{w,  h,
-                    1,  steps * (1 + surfaces * (skip ? 2 : 1)) + surfaces * p.integer("refine"),
+                    1,  steps * perStep + surfaces * refine * (1 + cutPasses),
                     16, "a camera ray (up to " + std::to_string(steps) + " steps)"};
     work_.run(ctx, prog, shape, [&] { counter_.reset(); });
     // What empty-space skipping saves, per ray: reported with the sample counts.
@@ -91,16 +99,18 @@ class FirstHitNode : public NodeImpl {
     ctx.setOutput("depth", image(hit->depth, PortType::Depth));
     ctx.setOutput("mask", image(hit->mask, PortType::Scalar));
     ctx.setOutput("albedo", image(hit->albedo, PortType::Color));
+    ctx.setOutput("cap", image(hit->cap, PortType::Scalar));
     position_ = hit->position;
     normal_ = hit->normal;
     depth_ = hit->depth;
     mask_ = hit->mask;
     albedo_ = hit->albedo;
+    cap_ = hit->cap;
     ctx.setOutput("hit", hit);
   }
 
  private:
-  std::shared_ptr<gl::Texture> position_, normal_, depth_, mask_, albedo_;
+  std::shared_ptr<gl::Texture> position_, normal_, depth_, mask_, albedo_, cap_;
   ChunkedWork work_{0};
   SampleCounter counter_;
 };
@@ -134,7 +144,12 @@ NodeDecl firstHitDecl() {
       {"albedo", PortType::Color,
        "diffuse albedo k_d · colour of the surface hit (what a Denoise divides out and "
        "multiplies back); 0 elsewhere"},
+      {"cap", PortType::Scalar,
+       "1 where the hit is a cut's capped face (a Cutaway upstream), 0 elsewhere: the mask "
+       "that isolates the cut faces in compositing"},
   };
+  d.checkLinks = [](const NodeSpec& n, const ParamView&, const NodeDecl::Upstream& up,
+                    Diagnostics& diags) { checkFirstHitCuts(n, up, diags); };
   d.create = [] { return std::make_unique<FirstHitNode>(); };
   return d;
 }

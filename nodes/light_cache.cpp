@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cut_bindings.h"
 #include "decl_helpers.h"
 #include "exec/chunked_work.h"
 #include "exec/node_impl.h"
@@ -49,9 +50,11 @@ class LightCacheNode : public NodeImpl {
     gl::Defines defines{{"SKIP_EMPTY", skip ? "1" : "0"},
                         {"BRICK_SIZE", std::to_string(VolumeResource::kBrickSize)}};
     for (auto& d : environmentDefines(*env)) defines.push_back(d);
+    for (auto& d : cutDefines(*vol, cut::View::Light)) defines.push_back(d);
     auto program = ctx.gpu().shaders().compute("light_cache.comp", defines, ctx.id());
     const GLuint prog = program->id();
     bindVolume(prog, *vol);
+    bindCut(prog, *vol, cut::View::Light);
     bindEnvironment(prog, *env);
     bindEnvironmentSampling(prog, *env);
     glBindTextureUnit(kUnitTransfer, tf->lut->id());
@@ -86,7 +89,8 @@ class LightCacheNode : public NodeImpl {
     // part of its sums (under a gradient sky the scatter layer's mean was 0.138 at 64 and 1024
     // directions but 0.051 at 4096): its loop limiter (65535 loop passes per invocation) had
     // stopped the march loops; the chunks' check now catches any such cut.
-    const int64_t march = vol->marchSteps(p.number("step"));
+    const int64_t march =
+        vol->marchSteps(p.number("step")) * (1 + cutPassesPerSample(*vol, cut::View::Light));
     WorkShape shape{
         dims.x,     dims.y * dims.z,
         directions, march + 1 + 2 * kShCoeffs,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cut_bindings.h"
+#include "cut_links.h"
 #include "decl_helpers.h"
 #include "exec/accumulator.h"
 #include "exec/chunked_work.h"
@@ -56,6 +58,7 @@ class ScatterNode : public NodeImpl {
                         {"MODE", std::to_string(int(mode_))},
                         {"REFRACTION", refraction ? "1" : "0"}};
     for (auto& d : environmentDefines(*env)) defines.push_back(d);
+    for (auto& d : cutDefines(*hit->volume, cut::View::Light)) defines.push_back(d);
     for (auto& d : randomDefines(p.text("random"))) defines.push_back(d);
     defines.push_back({"LOBE", phong ? "1" : "0"});
     defines.push_back({"SAMPLER", std::to_string(estimator)});
@@ -74,6 +77,7 @@ class ScatterNode : public NodeImpl {
     }
     const float voxel = hit->volume->minVoxelWorld();
     bindVolume(prog, *hit->volume);
+    bindCut(prog, *hit->volume, cut::View::Light);
     bindEnvironment(prog, *env);
     if (estimator == 2) {
       bindEnvironmentSampling(prog, *env);
@@ -149,7 +153,9 @@ class ScatterNode : public NodeImpl {
   // passes are bounded by the longest march through the box at this step.
   WorkShape workShape(const HitResource& hit, const ParamView& p, int primary, int secondary,
                       bool cache, bool irradiance, bool mis) const {
-    const int64_t march = hit.volume->marchSteps(p.number("step"));
+    // A physical cut costs its distances at every step.
+    const int64_t march = hit.volume->marchSteps(p.number("step")) *
+                          (1 + cutPassesPerSample(*hit.volume, cut::View::Light));
     const int64_t firstLeg = march + 8 + 2;  // the march to `to`, its refinement, the gradient
     const int64_t harmonics = cache || irradiance ? 40 : 0;
     WorkShape s;
@@ -344,6 +350,7 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
                         Diagnostics& diags) {
     checkSurfaceCount(mode, n, p, up, diags);
     checkLightCache(n, up, diags);
+    checkLightCacheCut(n, up, diags);
   };
   d.create = [mode] { return std::make_unique<ScatterNode>(mode); };
   return d;

@@ -1,7 +1,9 @@
 // AmbientOcclusion (paper, section 6): from each first hit, rays over the hemisphere around the
 // normal, a few long steps each; a ray is blocked when it crosses any surface of the set. The
 // layer is the fraction of rays that are never blocked. Rays come in chunks (common/work.glsl):
-// slot 0 holds the open rays counted so far.
+// slot 0 holds the open rays counted so far. With a physical cut (CUT_SHAPES > 0), a crossing
+// inside what the cut removes does not block, and a cap (the cut face of a surface's material)
+// does: light comes in through the opening.
 #include "common/volume.glsl"
 #include "common/surfaces.glsl"
 #include "common/sample_source.glsl"
@@ -25,6 +27,37 @@ uniform float uOffset;      // world units: start just off the surface
 #include "common/sample_count.glsl"
 
 const uint kSaltAo = 3u;
+
+#if CUT_SHAPES > 0
+// Surface k's material: a value above its isovalue and below every larger one (cut.glsl's rule).
+bool isMaterialOf(float v, int k) {
+  if (!(v > uIso[k])) return false;
+  for (int j = 0; j < NUM_SURFACES; ++j)
+    if (uIso[j] > uIso[k] && uIso[j] < v) return false;
+  return true;
+}
+
+// Whether the segment from sample j − 1 (value a, cut distances dPrev) to sample j (value b)
+// meets surface k where the cut leaves it: a crossing outside the removed region, or a cap.
+bool cutBlocks(vec3 origin, vec3 d, int j, float a, float b, int k, float dPrev, float dNow) {
+  float t0 = float(j - 1) * uStepLength, t1 = float(j) * uStepLength;
+  if (crosses(a, b, uIso[k])) {
+    float fa = a - uIso[k], fb = b - uIso[k];
+    float tc = t0 + (t1 - t0) * (fa == fb ? 0.5 : clamp(fa / (fa - fb), 0.0, 1.0));
+    if (cutDistance(origin + d * tc, k) >= 0.0) return true;
+  }
+#if CUT_CAPS
+  if ((dPrev < 0.0) != (dNow < 0.0)) {
+    float tb = t0 + (t1 - t0) * clamp(dPrev / (dPrev - dNow), 0.0, 1.0);
+    int group;
+    cutDistance(origin + d * tb, k, group);
+    if (group >= 0 && uCutGroupCaps[group] != 0 && isMaterialOf(sampleVolume(origin + d * tb), k))
+      return true;
+  }
+#endif
+  return false;
+}
+#endif
 
 #if SKIP_EMPTY
 #include "common/empty_space.glsl"
@@ -50,6 +83,10 @@ void main() {
     vec3 d = foldToHemisphere(sphereSample(px, i, uRays, kSaltAo), n);
     bool blocked = false;
     float prev = start;
+#if CUT_SHAPES > 0
+    float prevCut[NUM_SURFACES];
+    for (int k = 0; k < NUM_SURFACES; ++k) prevCut[k] = cutDistance(origin, k);
+#endif
     for (int j = 1; j <= uSteps && !blocked; ++j) {
       vec3 p = origin + d * (float(j) * uStepLength);
       vec3 u = toTexture(p);
@@ -61,12 +98,24 @@ void main() {
         j = last;
         prev = sampleVolume(origin + d * (float(j) * uStepLength));
         ++marched;
+#if CUT_SHAPES > 0
+        for (int k = 0; k < NUM_SURFACES; ++k)
+          prevCut[k] = cutDistance(origin + d * (float(j) * uStepLength), k);
+#endif
         continue;
       }
 #endif
       float s = sampleVolume(p);
       ++marched;
+#if CUT_SHAPES > 0
+      for (int k = 0; k < NUM_SURFACES; ++k) {
+        float dk = cutDistance(p, k);
+        blocked = blocked || cutBlocks(origin, d, j, prev, s, k, prevCut[k], dk);
+        prevCut[k] = dk;
+      }
+#else
       for (int k = 0; k < NUM_SURFACES; ++k) blocked = blocked || crosses(prev, s, uIso[k]);
+#endif
       prev = s;
     }
     if (!blocked) open += 1.0;

@@ -1,5 +1,8 @@
 // FirstHit: march each camera ray to the first isosurface of the set, refine the crossing by
-// bisection plus a final secant step, and write the G-buffer every other pass reads.
+// bisection plus a final secant step, and write the G-buffer every other pass reads. With a cut
+// (CUT_SHAPES > 0), a crossing inside what the cut removes for its surface does not count, and
+// with caps the cut's boundary where it passes through a surface's own material is a hit too:
+// the cap, with the cut's normal, flagged in uCap.
 #include "common/camera.glsl"
 #include "common/volume.glsl"
 #include "common/surfaces.glsl"
@@ -14,11 +17,22 @@ layout(rgba32f, binding = 1) uniform writeonly image2D uNormal;
 layout(rgba32f, binding = 2) uniform writeonly image2D uDepth;
 layout(rgba32f, binding = 3) uniform writeonly image2D uMask;
 layout(rgba32f, binding = 4) uniform writeonly image2D uAlbedoOut;
+layout(rgba32f, binding = 5) uniform writeonly image2D uCap;  // 1 where the hit is a cut's cap
 
 uniform float uIso[NUM_SURFACES];
 uniform float uStep;  // world units
 uniform int uRefine;
 uniform vec3 uAlbedo[NUM_SURFACES];  // k_d · colour
+
+#if CUT_SHAPES > 0
+// Surface k's material: a value above its isovalue and below every larger one (cut.glsl's rule).
+bool isMaterialOf(float v, int k) {
+  if (!(v > uIso[k])) return false;
+  for (int j = 0; j < NUM_SURFACES; ++j)
+    if (uIso[j] > uIso[k] && uIso[j] < v) return false;
+  return true;
+}
+#endif
 
 #if SKIP_EMPTY
 #include "common/empty_space.glsl"
@@ -39,6 +53,7 @@ void main() {
 
   float tHit = -1.0;
   int surface = -1;
+  bool cap = false;
   uint marched = 0u;
   float tNear, tFar;
   if (intersectBox(ray.o, ray.d, tNear, tFar)) {
@@ -46,6 +61,10 @@ void main() {
     float prev = sampleVolume(ray.o + ray.d * t0);
     float prevT = t0;
     marched = 1;
+#if CUT_SHAPES > 0
+    float prevCut[NUM_SURFACES];
+    for (int k = 0; k < NUM_SURFACES; ++k) prevCut[k] = cutDistance(ray.o + ray.d * t0, k);
+#endif
     int steps = int(ceil((tFar - t0) / uStep));
     for (int i = 1; i <= steps && surface < 0; ++i) {
 #if SKIP_EMPTY
@@ -56,6 +75,9 @@ void main() {
         prevT = t0 + float(i) * uStep;
         prev = sampleVolume(ray.o + ray.d * prevT);
         ++marched;
+#if CUT_SHAPES > 0
+        for (int k = 0; k < NUM_SURFACES; ++k) prevCut[k] = cutDistance(ray.o + ray.d * prevT, k);
+#endif
         continue;
       }
 #endif
@@ -68,11 +90,35 @@ void main() {
         float fb = s - uIso[k];
         if (fa == fb || fa * fb > 0.0) continue;
         float tk = fa == 0.0 ? prevT : refineCrossing(ray.o, ray.d, prevT, t, fa, fb, uIso[k], uRefine);
+#if CUT_SHAPES > 0
+        if (cutDistance(ray.o + ray.d * tk, k) < 0.0) continue;  // removed for this surface
+#endif
         if (tk < best) {
           best = tk;
           surface = k;
+          cap = false;
         }
       }
+#if CUT_SHAPES > 0
+      for (int k = 0; k < NUM_SURFACES; ++k) {
+        float dk = cutDistance(ray.o + ray.d * t, k);
+        float dPrev = prevCut[k];
+        prevCut[k] = dk;
+#if CUT_CAPS
+        if ((dPrev < 0.0) == (dk < 0.0)) continue;
+        float tb = refineCut(ray.o, ray.d, prevT, t, dPrev, dk, k, uRefine);
+        if (tb >= best) continue;
+        int group;
+        cutDistance(ray.o + ray.d * tb, k, group);
+        if (group < 0 || uCutGroupCaps[group] == 0) continue;
+        ++marched;
+        if (!isMaterialOf(sampleVolume(ray.o + ray.d * tb), k)) continue;
+        best = tb;
+        surface = k;
+        cap = true;
+#endif
+      }
+#endif
       if (surface >= 0) tHit = best;
       prev = s;
       prevT = t;
@@ -88,6 +134,7 @@ void main() {
     imageStore(uDepth, px, vec4(vec3(kMissDepth), 0.0));
     imageStore(uMask, px, vec4(0.0));
     imageStore(uAlbedoOut, px, vec4(0.0));
+    imageStore(uCap, px, vec4(0.0));
     return;
   }
   vec3 p = ray.o + ray.d * tHit;
@@ -95,6 +142,9 @@ void main() {
   float len = length(g);
   // Facing the side the ray came from; a zero gradient (plateau) faces the viewer.
   vec3 n = len > 1e-20 ? g / len : -ray.d;
+#if CUT_SHAPES > 0
+  if (cap) n = cutNormal(p, surface);
+#endif
   if (dot(n, ray.d) > 0.0) n = -n;
   float z = tHit * dot(ray.d, uCamForward);
   imageStore(uPosition, px, vec4(p, float(surface)));
@@ -102,4 +152,5 @@ void main() {
   imageStore(uDepth, px, vec4(vec3(z), 1.0));
   imageStore(uMask, px, vec4(1.0));
   imageStore(uAlbedoOut, px, vec4(uAlbedo[surface], 1.0));
+  imageStore(uCap, px, vec4(vec3(cap ? 1.0 : 0.0), 1.0));
 }

@@ -28,6 +28,8 @@ ImU32 portColor(PortType t) {
       return IM_COL32(200, 160, 120, 255);
     case PortType::LightCache:
       return IM_COL32(240, 210, 120, 255);
+    case PortType::Cut:
+      return IM_COL32(235, 70, 70, 255);
   }
   return IM_COL32(255, 255, 255, 255);
 }

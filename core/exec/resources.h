@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cut/cut_geometry.h"
 #include "gl/objects.h"
 #include "graph/node_decl.h"
 
@@ -35,6 +36,10 @@ struct VolumeResource : Resource {
   static constexpr int kBrickSize = 8;
   std::shared_ptr<gl::Texture> bricks;
   glm::ivec3 brickDims{0};
+  // What Cutaway nodes between the Volume and the reader removed (null: nothing). The passes
+  // that march this volume compile the cut in (shaders/common/cut.glsl) only when it is set.
+  std::shared_ptr<const cut::CutSet> cut;
+  cut::Box box() const { return {glm::dvec3(boxMin), glm::dvec3(boxMax)}; }
   glm::vec3 voxelWorld() const { return (boxMax - boxMin) / glm::vec3(dims); }
   float minVoxelWorld() const {
     const glm::vec3 v = voxelWorld();
@@ -46,6 +51,30 @@ struct VolumeResource : Resource {
   // jittered start and the step that leaves. What a pass declares as its loop passes per ray.
   int64_t marchSteps(double stepVoxels) const {
     return int64_t(std::ceil(glm::length(boxMax - boxMin) / (stepVoxels * minVoxelWorld()))) + 2;
+  }
+};
+
+// One cut shape as its node gave it, resolved to world units by the Cutaway that reads it (a
+// shape in volume-box fractions needs the volume's box).
+struct CutShapeResource : Resource {
+  cut::Kind kind = cut::Kind::Plane;
+  glm::dvec3 a{0}, b{0};  // plane: point, normal; sphere: centre; box: min, max
+  double radius = 0;
+  double offset = 0;  // plane: along its normal, in world units
+  bool invert = false, inBox = true;
+  cut::Shape resolve(const cut::Box& box) const {
+    switch (kind) {
+      case cut::Kind::Plane: {
+        cut::Shape s = cut::plane(a, b, invert, inBox, box);
+        s.point += offset * s.normal;
+        return s;
+      }
+      case cut::Kind::Sphere:
+        return cut::sphere(a, radius, invert, inBox, box);
+      case cut::Kind::Box:
+        break;
+    }
+    return cut::box(a, b, invert, inBox, box);
   }
 };
 
@@ -93,6 +122,7 @@ struct HitResource : Resource {
   std::shared_ptr<gl::Texture> depth;     // r: camera-space Z (1e10 where nothing was hit)
   std::shared_ptr<gl::Texture> mask;      // rgb = a = 1 on hits, 0 elsewhere
   std::shared_ptr<gl::Texture> albedo;    // rgb = k_d · colour of the surface hit, a = mask
+  std::shared_ptr<gl::Texture> cap;       // rgb = a = 1 where the hit is a cut's capped face
   std::shared_ptr<const VolumeResource> volume;
   std::shared_ptr<const SurfacesResource> surfaces;
   std::shared_ptr<const CameraResource> camera;

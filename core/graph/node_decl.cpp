@@ -30,6 +30,8 @@ const char* toString(PortType t) {
       return "Position";
     case PortType::LightCache:
       return "LightCache";
+    case PortType::Cut:
+      return "Cut";
   }
   return "?";
 }

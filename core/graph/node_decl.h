@@ -32,6 +32,7 @@ enum class PortType {
   Position,  // world-space position in RGB
   // light arriving through the volume on a coarse grid (the LightCache node)
   LightCache,
+  Cut,  // a cut-away shape (CutPlane, CutSphere, CutBox) for a Cutaway to apply
 };
 const char* toString(PortType t);
 bool isImageType(PortType t);

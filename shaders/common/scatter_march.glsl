@@ -12,6 +12,10 @@
 // depth and no crossing, so jumping to that sample gives the same result bit for bit. llvmpipe
 // guarantees it (tested); a GPU compiler that contracts or reorders the float arithmetic of the
 // two loop bodies differently may not.
+//
+// A physical cut (CUT_SHAPES > 0 in a light ray's program) removes material: no extinction where
+// it is removed, no arrival at `to` where `to` is removed, and bricks it wholly removes are
+// clear. The cut face is not a surface for these marches: light reaches the inside through it.
 
 uniform float uStep;  // world units
 #ifdef NUM_SURFACES
@@ -19,7 +23,15 @@ uniform int uRefine;
 uniform int uTo;
 #endif
 
-uint gMarchSamples = 0u;  // volume samples this invocation took, for the samples-per-ray report
+uint gMarchSamples = 0u;
+
+// The extinction of the material at p, of value v: none where a cut removed it.
+float sigmaAt(vec3 p, float v) {
+#if CUT_SHAPES > 0
+  if (cutRemovesMaterial(p, v)) return 0.0;
+#endif
+  return extinction(v);
+}  // volume samples this invocation took, for the samples-per-ray report
 
 #if SKIP_EMPTY
 uniform sampler3D uBricks;           // RG: min, max value of each brick (common/empty_space.glsl)
@@ -34,16 +46,27 @@ int brickSpan(vec3 o, vec3 d, int i, float iso, float prev, out bool clear) {
   vec3 p = o + d * (float(i) * uStep);
   vec3 cell = toTexture(p) * vec3(uDims) / float(BRICK_SIZE);
   ivec3 b = clamp(ivec3(floor(cell)), ivec3(0), uBrickDims - 1);
+  vec3 voxel = (uBoxMax - uBoxMin) / vec3(uDims);
+  vec3 lo = uBoxMin + vec3(b * BRICK_SIZE) * voxel;
+  vec3 hi = min(uBoxMin + vec3((b + 1) * BRICK_SIZE) * voxel, uBoxMax);
   clear = texelFetch(uBrickExtinction, b, 0).r == 0.0;
-  if (clear && iso >= 0.0) {
+  bool removedTo = false;
+#if CUT_SHAPES > 0
+  // A ball a step beyond the brick that the cut wholly removes holds no extinction and, for
+  // `to`, no crossing that counts.
+  vec3 centre = 0.5 * (lo + hi);
+  float reach = 0.5 * length(hi - lo) + uStep;
+  clear = clear || cutDistanceAllMaterials(centre) < -reach;
+#ifdef NUM_SURFACES
+  removedTo = iso >= 0.0 && cutDistance(centre, uTo) < -reach;
+#endif
+#endif
+  if (clear && iso >= 0.0 && !removedTo) {
     vec2 mm = texelFetch(uBricks, b, 0).rg;
     bool below = iso < mm.x - kBrickMargin && prev > iso;
     bool above = iso > mm.y + kBrickMargin && prev < iso;
     clear = below || above;
   }
-  vec3 voxel = (uBoxMax - uBoxMin) / vec3(uDims);
-  vec3 lo = uBoxMin + vec3(b * BRICK_SIZE) * voxel;
-  vec3 hi = min(uBoxMin + vec3((b + 1) * BRICK_SIZE) * voxel, uBoxMax);
   vec3 inv = 1.0 / d;
   vec3 tb = max((lo - o) * inv, (hi - o) * inv);
   float tExit = min(min(tb.x, tb.y), tb.z);
@@ -58,7 +81,7 @@ float depthToExit(vec3 o, vec3 d) {
   if (!intersectBox(o, d, tn, tf)) return 0.0;
   int steps = int(ceil(tf / uStep));
   float tau = 0.0;
-  float prevSigma = extinction(sampleVolume(o));
+  float prevSigma = sigmaAt(o, sampleVolume(o));
   float prevT = 0.0;
   ++gMarchSamples;
   int known = 0;  // steps up to here lie in a brick already found not clear
@@ -74,13 +97,13 @@ float depthToExit(vec3 o, vec3 d) {
     if (last > i) {
       i = last;
       prevT = min(float(i) * uStep, tf);
-      prevSigma = extinction(sampleVolume(o + d * prevT));
+      prevSigma = sigmaAt(o + d * prevT, sampleVolume(o + d * prevT));
       ++gMarchSamples;
       continue;
     }
 #endif
     float t = min(float(i) * uStep, tf);
-    float sigma = extinction(sampleVolume(o + d * t));
+    float sigma = sigmaAt(o + d * t, sampleVolume(o + d * t));
     ++gMarchSamples;
     tau += 0.5 * (prevSigma + sigma) * (t - prevT);
     prevSigma = sigma;
@@ -104,7 +127,7 @@ bool marchToSurface(vec3 o, vec3 d, out float tHit, out float tau) {
   int steps = int(ceil(tf / uStep));
   float iso = uIso[uTo];
   float prev = sampleVolume(o);
-  float prevSigma = extinction(prev);
+  float prevSigma = sigmaAt(o, prev);
   float prevT = 0.0;
   ++gMarchSamples;
   int known = 0;
@@ -120,21 +143,29 @@ bool marchToSurface(vec3 o, vec3 d, out float tHit, out float tau) {
       i = last;
       prevT = min(float(i) * uStep, tf);
       prev = sampleVolume(o + d * prevT);
-      prevSigma = extinction(prev);
+      prevSigma = sigmaAt(o + d * prevT, prev);
       ++gMarchSamples;
       continue;
     }
 #endif
     float t = min(float(i) * uStep, tf);
     float s = sampleVolume(o + d * t);
-    float sigma = extinction(s);
+    float sigma = sigmaAt(o + d * t, s);
     ++gMarchSamples;
     if (crosses(prev, s, iso)) {
-      tHit = refineCrossing(o, d, prevT, t, prev - iso, s - iso, iso, uRefine);
-      float sh = extinction(sampleVolume(o + d * tHit));
-      gMarchSamples += uint(uRefine) + 1u;
-      tau += 0.5 * (prevSigma + sh) * (tHit - prevT);
-      return true;
+      float tc = refineCrossing(o, d, prevT, t, prev - iso, s - iso, iso, uRefine);
+      gMarchSamples += uint(uRefine);
+#if CUT_SHAPES > 0
+      if (cutDistance(o + d * tc, uTo) >= 0.0)
+#endif
+      {
+        tHit = tc;
+        vec3 ph = o + d * tHit;
+        float sh = sigmaAt(ph, sampleVolume(ph));
+        gMarchSamples += 1u;
+        tau += 0.5 * (prevSigma + sh) * (tHit - prevT);
+        return true;
+      }
     }
     tau += 0.5 * (prevSigma + sigma) * (t - prevT);
     if (tau > kOpaqueDepth) return false;

@@ -1,4 +1,5 @@
-// The scalar field: a 3D texture in a world-space box, sampled trilinearly.
+// The scalar field: a 3D texture in a world-space box, sampled trilinearly; with CUT_SHAPES > 0
+// (a Cutaway upstream), the cut's distances too (common/cut.glsl).
 uniform sampler3D uVolume;
 uniform vec3 uBoxMin;
 uniform vec3 uBoxMax;
@@ -30,3 +31,10 @@ vec3 volumeGradient(vec3 p) {
   vec3 voxel = (uBoxMax - uBoxMin) / vec3(uDims);
   return vec3(dx, dy, dz) / (2.0 * voxel);
 }
+
+#ifndef CUT_SHAPES
+#define CUT_SHAPES 0
+#endif
+#if CUT_SHAPES > 0
+#include "common/cut.glsl"
+#endif
