@@ -14,49 +14,16 @@
 #include "io/image_io.h"
 #include "nodes.h"
 #include "sampling/rng.h"
+#include "support/scene_run.h"
 #include "support/test_support.h"
 
 using namespace strata;
 
 namespace {
 
-struct Scene {
-  test::TempDir dir;
-  Executor exec{test::gpu(), builtinRegistry()};
-  RunSettings rs;
-  explicit Scene(const std::string& nodes, const std::string& camera, int size = 33) {
-    exec.setGraph(
-        test::graphFromText("strata: 1\nname: s\nnodes:\n"
-                            "  vol: {type: Volume, procedural: sphere, dims: [96, 96, 96]}\n"
-                            "  cam: {type: Camera, width: " +
-                                std::to_string(size) + ", height: " + std::to_string(size) + ", " +
-                                camera + "}\n" + nodes,
-                            dir.path().string()));
-    rs.graphDir = rs.outputDir = dir.path().string();
-    exec.run(rs);
-  }
-  test::Pixels image(const std::string& node, const std::string& port) {
-    return test::readBack(*exec.output(node, port));
-  }
-  std::shared_ptr<const HitResource> hit() {
-    return std::dynamic_pointer_cast<const HitResource>(exec.output("hit", "hit"));
-  }
-};
-
-// Distance from p along unit d to the exit of the volume's box [−0.5, 0.5]³ (p inside).
-double boxExit(const glm::dvec3& p, const glm::dvec3& d) {
-  double t = 1e30;
-  for (int a = 0; a < 3; ++a)
-    if (d[a] != 0) t = std::min(t, ((d[a] > 0 ? 0.5 : -0.5) - p[a]) / d[a]);
-  return t;
-}
-
-// The orbit camera's eye (README: azimuth 0 looks from +Y, 90 from +X; Z up).
-glm::dvec3 eyeAt(double azDeg, double elDeg, double distance) {
-  const double az = azDeg * M_PI / 180, el = elDeg * M_PI / 180;
-  return distance *
-         glm::dvec3(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el));
-}
+using test::boxExit;
+using test::eyeAt;
+using test::Scene;
 
 }  // namespace
 
