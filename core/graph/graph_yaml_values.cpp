@@ -126,7 +126,11 @@ std::string parseValue(const YAML::Node& n, const ParamDecl& d, Value& out) {
       if (!n.IsSequence()) return expect(d, n);
       std::vector<double> v;
       if (auto e = parseNumbers(n, d, v); !e.empty()) return e;
-      if ((d.type != ParamType::FloatList && v.size() != 3) || v.empty()) return expect(d, n);
+      // An empty list only where the declaration's default is one (a Cutaway's 'only': all).
+      const auto* def = std::get_if<std::vector<double>>(&d.def);
+      const bool emptyMeans = d.type == ParamType::FloatList && def && def->empty();
+      if ((d.type != ParamType::FloatList && v.size() != 3) || (v.empty() && !emptyMeans))
+        return expect(d, n);
       out = std::move(v);
       return "";
     }
