@@ -14,7 +14,7 @@ add_library(strata_core STATIC
   io/volume_raw.cpp io/volume_check.cpp io/nifti_header.cpp io/nrrd_header.cpp
   io/metaimage_header.cpp io/dicom_meta.cpp io/image_compare.cpp
   anim/curve.cpp anim/animation.cpp graph/graph_animation.cpp
-  cut/cut_geometry.cpp
+  cut/cut_geometry.cpp cut/cut_view.cpp
   stats/reference_stats.cpp stats/reference_builder.cpp stats/layer_tests.cpp stats/student_t.cpp)
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_core PUBLIC PkgConfig::EPOXY yaml-cpp glm::glm ZLIB::ZLIB)

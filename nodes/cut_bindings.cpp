@@ -40,10 +40,35 @@ gl::Defines cutDefines(const VolumeResource& vol, cut::View view) {
   }
   if (shapes == 0) return {{"CUT_SHAPES", "0"}};
   const bool perSurface = vol.cut->perSurface();
+  // The structure as straight-line GLSL (common/cut.glsl's cutDistance) and the caps flags.
+  std::string body =
+      "float cutDistance(vec3 p, int k, out int group) { float best = kCutNone; "
+      "group = -1; float d; ";
+  std::string capsOf;
+  int shape = 0;
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const cut::Group& grp = *groups[g];
+    body += "if (((" + std::to_string(grp.surfaces & 0x7fffffffu) + " >> k) & 1) != 0) { ";
+    for (size_t j = 0; j < grp.shapes.size(); ++j, ++shape) {
+      const cut::Kind kind = grp.shapes[j].kind;
+      const std::string e = std::string(kind == cut::Kind::Plane    ? "cutPlane"
+                                        : kind == cut::Kind::Sphere ? "cutSphere"
+                                                                    : "cutBox") +
+                            "(p, " + std::to_string(shape) + ")";
+      body += j == 0 ? "d = " + e + "; "
+                     : std::string("d = ") + (grp.combine == cut::Combine::Union ? "min" : "max") +
+                           "(d, " + e + "); ";
+    }
+    body += "if (d < best) { best = d; group = " + std::to_string(g) + "; } } ";
+    capsOf += std::string(capsOf.empty() ? "" : ", ") + (grp.caps ? "true" : "false");
+  }
+  body += "return best; }";
   return {{"CUT_SHAPES", std::to_string(shapes)},
           {"CUT_GROUPS", std::to_string(groups.size())},
           {"CUT_MATERIALS", std::to_string(perSurface ? vol.cut->iso.size() : 0)},
-          {"CUT_CAPS", caps ? "1" : "0"}};
+          {"CUT_CAPS", caps ? "1" : "0"},
+          {"CUT_GROUP_CAPS", capsOf},
+          {"CUT_DISTANCE_FUNCTION", body}};
 }
 
 int64_t cutLoopPasses(const VolumeResource& vol, cut::View view) {
@@ -61,11 +86,11 @@ int64_t cutPassesPerSample(const VolumeResource& vol, cut::View view) {
 void bindCut(GLuint p, const VolumeResource& vol, cut::View view) {
   const auto groups = visible(vol, view);
   if (groups.empty()) return;
-  std::vector<GLint> kind, groupEnd, groupUnion, groupSurfaces, groupCaps;
   std::vector<GLfloat> point, vec, radius, sign;
+  int count = 0;
   for (const cut::Group* g : groups) {
     for (const cut::Shape& s : g->shapes) {
-      kind.push_back(s.kind == cut::Kind::Plane ? 0 : s.kind == cut::Kind::Sphere ? 1 : 2);
+      ++count;
       const glm::dvec3 v = s.kind == cut::Kind::Plane ? s.normal : s.halfSize;
       for (int c = 0; c < 3; ++c) {
         point.push_back(float(s.point[c]));
@@ -74,21 +99,9 @@ void bindCut(GLuint p, const VolumeResource& vol, cut::View view) {
       radius.push_back(float(s.radius));
       sign.push_back(s.invert ? -1.0f : 1.0f);
     }
-    groupEnd.push_back(GLint(kind.size()));
-    groupUnion.push_back(g->combine == cut::Combine::Union ? 1 : 0);
-    groupSurfaces.push_back(GLint(g->surfaces & 0x7fffffffu));
-    groupCaps.push_back(g->caps ? 1 : 0);
   }
-  auto ints = [p](const char* name, const std::vector<GLint>& v) {
-    glProgramUniform1iv(p, glGetUniformLocation(p, name), GLsizei(v.size()), v.data());
-  };
-  ints("uCutKind", kind);
-  ints("uCutGroupEnd", groupEnd);
-  ints("uCutGroupUnion", groupUnion);
-  ints("uCutGroupSurfaces", groupSurfaces);
-  ints("uCutGroupCaps", groupCaps);
-  glProgramUniform3fv(p, glGetUniformLocation(p, "uCutPoint"), GLsizei(kind.size()), point.data());
-  glProgramUniform3fv(p, glGetUniformLocation(p, "uCutVec"), GLsizei(kind.size()), vec.data());
+  glProgramUniform3fv(p, glGetUniformLocation(p, "uCutPoint"), count, point.data());
+  glProgramUniform3fv(p, glGetUniformLocation(p, "uCutVec"), count, vec.data());
   gl::setUniformArray(p, "uCutRadius", radius);
   gl::setUniformArray(p, "uCutSign", sign);
   if (vol.cut->perSurface()) gl::setUniformArray(p, "uCutIso", vol.cut->iso);

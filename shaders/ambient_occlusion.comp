@@ -51,7 +51,7 @@ bool cutBlocks(vec3 origin, vec3 d, int j, float a, float b, int k, float dPrev,
     float tb = t0 + (t1 - t0) * clamp(dPrev / (dPrev - dNow), 0.0, 1.0);
     int group;
     cutDistance(origin + d * tb, k, group);
-    if (group >= 0 && uCutGroupCaps[group] != 0 && isMaterialOf(sampleVolume(origin + d * tb), k))
+    if (group >= 0 && kCutGroupCaps[group] && isMaterialOf(sampleVolume(origin + d * tb), k))
       return true;
   }
 #endif

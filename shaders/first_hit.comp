@@ -110,7 +110,7 @@ void main() {
         if (tb >= best) continue;
         int group;
         cutDistance(ray.o + ray.d * tb, k, group);
-        if (group < 0 || uCutGroupCaps[group] == 0) continue;
+        if (group < 0 || !kCutGroupCaps[group]) continue;
         ++marched;
         if (!isMaterialOf(sampleVolume(ray.o + ray.d * tb), k)) continue;
         best = tb;

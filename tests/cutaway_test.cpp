@@ -120,6 +120,48 @@ TEST(Cutaway, WithCapsOffNothingVisibleLiesInTheRemovedRegion) {
   (void)R;
 }
 
+TEST(Cutaway, CombinedShapesRemoveTheirUnionOrTheirIntersection) {
+  // Two planes, x > 0.02 and y > 0.02 removed: their union leaves three quadrants' worth less,
+  // their intersection removes one quadrant. Every visible point lies in what remains, and every
+  // cap faces along one of the planes' normals.
+  for (const std::string combine : {"union", "intersection"}) {
+    Scene s(
+        "  surf: {type: Surfaces, iso: [0.5], units: normalized}\n"
+        "  px: {type: CutPlane, space: world, point: [0.02, 0, 0], normal: [1, 0, 0]}\n"
+        "  py: {type: CutPlane, space: world, point: [0, 0.02, 0], normal: [0, 1, 0]}\n"
+        "  cv: {type: Cutaway, volume: vol, cuts: [{input: px}, {input: py}], combine: " +
+            combine +
+            "}\n"
+            "  hit: {type: FirstHit, volume: cv, camera: cam, surfaces: surf}\n" +
+            output("hit.cap"),
+        "azimuth: 45, elevation: 30, distance: 1.6", 40, 64);
+    auto hit = s.hit();
+    const auto pos = test::readTexture(*hit->position), nrm = test::readTexture(*hit->normal),
+               cap = test::readTexture(*hit->cap);
+    int caps[2] = {0, 0}, hits = 0;
+    for (int y = 0; y < 40; ++y)
+      for (int x = 0; x < 40; ++x) {
+        if (pos.at(x, y)[3] < 0) continue;
+        ++hits;
+        const dvec3 p = xyz(pos.at(x, y));
+        const bool inX = p.x > 0.02 + 1e-5, inY = p.y > 0.02 + 1e-5;
+        EXPECT_FALSE(combine == "union" ? inX || inY : inX && inY)
+            << combine << " " << x << ", " << y;
+        if (cap.at(x, y)[0] == 1.0f) {
+          const dvec3 n = xyz(nrm.at(x, y));
+          const bool alongX = std::fabs(std::fabs(n.x) - 1) < 1e-4,
+                     alongY = std::fabs(std::fabs(n.y) - 1) < 1e-4;
+          EXPECT_TRUE(alongX || alongY) << combine << " " << x << ", " << y;
+          ++caps[alongX ? 0 : 1];
+        }
+      }
+    std::cout << combine << ": " << hits << " hits, caps " << caps[0] << " facing x, " << caps[1]
+              << " facing y\n";
+    EXPECT_GT(caps[0], 30) << combine;
+    EXPECT_GT(caps[1], 30) << combine;
+  }
+}
+
 TEST(Cutaway, PhysicalAoOnAHemispheresFlatCapIsOne) {
   // From the cap every hemisphere ray leaves into the removed half: nothing blocks it. Removed
   // for the camera only, the same rays run through the sphere's material and cross its surface

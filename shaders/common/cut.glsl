@@ -3,64 +3,44 @@
 // that applied them; a group combines its shapes by union (min) or intersection (max) and cuts
 // the surfaces in its mask. Only the groups the program's rays see are bound (nodes/cut_bindings):
 // a light ray's program without a physical group has CUT_SHAPES 0 and none of this code.
-uniform int uCutKind[CUT_SHAPES];     // 0 plane, 1 sphere, 2 box
+// The cut's structure (each shape's kind, the groups, their surfaces) is compiled in: the
+// binder writes cutDistance's body as straight-line code (CUT_DISTANCE_FUNCTION below), since a
+// generic loop over shapes and kinds made FirstHit six times slower on llvmpipe. Its numbers
+// are uniforms, so moving or animating a cut recompiles nothing.
+const bool kCutGroupCaps[CUT_GROUPS] = bool[](CUT_GROUP_CAPS);
 uniform vec3 uCutPoint[CUT_SHAPES];   // plane: a point; sphere, box: the centre
 uniform vec3 uCutVec[CUT_SHAPES];     // plane: unit normal; box: half extents
 uniform float uCutRadius[CUT_SHAPES];
 uniform float uCutSign[CUT_SHAPES];   // −1: inverted
-uniform int uCutGroupEnd[CUT_GROUPS];  // shapes [end of the group before, end)
-uniform int uCutGroupUnion[CUT_GROUPS];
-uniform int uCutGroupSurfaces[CUT_GROUPS];  // bit k: cuts surface k
-uniform int uCutGroupCaps[CUT_GROUPS];
 #if CUT_MATERIALS > 0
 uniform float uCutIso[CUT_MATERIALS];  // the surfaces' isovalues: whose material a value is
 #endif
 
 const float kCutNone = 1e30;
 
-float cutShapeDistance(int i, vec3 p) {
-  float d;
-  int kind = uCutKind[i];
-  if (kind == 0) {
-    d = -dot(p - uCutPoint[i], uCutVec[i]);
-  } else if (kind == 1) {
-    d = length(p - uCutPoint[i]) - uCutRadius[i];
-  } else {
-    vec3 q = abs(p - uCutPoint[i]) - uCutVec[i];
-    d = -(length(max(q, vec3(0.0))) + min(max(q.x, max(q.y, q.z)), 0.0));
-  }
-  return d * uCutSign[i];
+float cutPlane(vec3 p, int i) { return -dot(p - uCutPoint[i], uCutVec[i]) * uCutSign[i]; }
+float cutSphere(vec3 p, int i) { return (length(p - uCutPoint[i]) - uCutRadius[i]) * uCutSign[i]; }
+float cutBox(vec3 p, int i) {
+  vec3 q = abs(p - uCutPoint[i]) - uCutVec[i];
+  return -(length(max(q, vec3(0.0))) + min(max(q.x, max(q.y, q.z)), 0.0)) * uCutSign[i];
 }
 
-float cutGroupDistance(int g, vec3 p) {
-  int begin = g == 0 ? 0 : uCutGroupEnd[g - 1];
-  float d = cutShapeDistance(begin, p);
-  for (int i = begin + 1; i < uCutGroupEnd[g]; ++i) {
-    float di = cutShapeDistance(i, p);
-    d = uCutGroupUnion[g] != 0 ? min(d, di) : max(d, di);
-  }
-  return d;
-}
+// float cutDistance(vec3 p, int k, out int group): the distance for surface k, the nearest of
+// the groups that cut it (each group the min, for union, or max, for intersection, of its
+// shapes); `group` gets that group, −1 where none cuts k.
+CUT_DISTANCE_FUNCTION
 
-// The distance for surface k: the nearest of the groups that cut it; `group` gets that group
-// (−1 where none cuts k).
-float cutDistance(vec3 p, int k, out int group) {
-  float best = kCutNone;
-  group = -1;
-  for (int g = 0; g < CUT_GROUPS; ++g) {
-    if (((uCutGroupSurfaces[g] >> k) & 1) == 0) continue;
-    float d = cutGroupDistance(g, p);
-    if (d < best) {
-      best = d;
-      group = g;
-    }
-  }
-  return best;
-}
+// Without per-surface groups every surface has the same distance: callers ask for surface 0,
+// and the compiler shares one evaluation among them.
+#if CUT_MATERIALS > 0
+#define CUT_SURFACE(k) (k)
+#else
+#define CUT_SURFACE(k) 0
+#endif
 
 float cutDistance(vec3 p, int k) {
   int g;
-  return cutDistance(p, k, g);
+  return cutDistance(p, CUT_SURFACE(k), g);
 }
 
 // Whose material a value is: the surface with the largest isovalue below it; below them all,
