@@ -14,7 +14,7 @@ add_dependencies(strata_test_support strata)
 add_executable(test_graph graph_load_test.cpp graph_compile_test.cpp graph_save_test.cpp
   graph_editor_test.cpp graph_text_save_test.cpp denoise_validation_test.cpp
   sampling_test.cpp compare_test.cpp golden_stats_test.cpp work_plan_test.cpp anim_curve_test.cpp
-  graph_animation_test.cpp cut_geometry_test.cpp)
+  graph_animation_test.cpp cut_geometry_test.cpp cut_view_test.cpp)
 target_link_libraries(test_graph PRIVATE strata_test_support GTest::gtest_main)
 # The editor's script parser builds without ImGui (GLFW's header for key codes only).
 find_path(STRATA_GLFW_HEADER GLFW/glfw3.h)
@@ -121,7 +121,8 @@ if(STRATA_WITH_EDITOR)
       BoxSelectDeleteMoveAndDropToAdd ScriptMistakesNameTheLine WithoutADisplayItSaysHowToGetOne
       SavingKeepsTheUsersText AStepOutOfViewFailsWithItsLineAndWhatIsVisible
       ThePathPickerChoosesADicomFolder DenoisedToggleSmoothsTheViewportAndSavesNothing
-      ALongFrameRendersInChunksBetweenUiFramesAndStops)
+      ALongFrameRendersInChunksBetweenUiFramesAndStops
+      DraggingACutsHandleMovesItWithUndoAndAPlainDragStillOrbits)
     add_test(NAME editor.${t}
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_editor>
         --gtest_filter=Editor.${t})

@@ -215,6 +215,50 @@ TEST(Editor, ViewportShowsTheRenderedVolume) {
   EXPECT_TRUE(std::filesystem::exists(window));
 }
 
+// The sphere opened by a plane through its centre (removing what lies above), caps on.
+std::string cutGraph() {
+  std::string g = kGraph;
+  g.replace(g.find("hit: {type: FirstHit, volume: ball"), 34, "hit: {type: FirstHit, volume: cv");
+  g.insert(g.find("  hit:"),
+           "  lid: {type: CutPlane, space: world, point: [0, 0, 0], normal: [0, 0, 1]}\n"
+           "  cv: {type: Cutaway, volume: ball, cuts: [{input: lid}]}\n");
+  return g;
+}
+
+double number(const Graph& g, const std::string& node, const std::string& param) {
+  const NodeSpec* n = g.find(node);
+  const NodeDecl* d = n ? builtinRegistry().find(n->type) : nullptr;
+  return d ? ParamView(d->params, n->params).number(param) : -1e9;
+}
+
+TEST(Editor, DraggingACutsHandleMovesItWithUndoAndAPlainDragStillOrbits) {
+  const std::string g = cutGraph();
+  Session s(g.c_str());
+  // Up the screen is up the plane's normal (+z, the camera 20 degrees above the horizon).
+  const std::string drag = "settle\ndrag cut:lid.offset cut:lid.offset+0,-40\nsettle\n";
+  std::string log;
+  ASSERT_EQ(s.edit(drag + "key ctrl+s\n", &log, "--max-frames 1"), 0) << log;
+  Graph saved = loadSaved(s.graph);
+  const double moved = number(saved, "lid", "offset");
+  EXPECT_GT(moved, 0.02) << read(s.graph);
+  EXPECT_EQ(number(saved, "cam", "azimuth"), 30.0) << "a drag on the handle must not orbit";
+  EXPECT_EQ(number(saved, "cam", "elevation"), 20.0);
+  // One drag, one undo step: undone, the file is what it was before.
+  test::writeText(s.graph, g);
+  ASSERT_EQ(s.edit(drag + "key ctrl+z\nsettle\nkey ctrl+s\n", &log, "--max-frames 1"), 0) << log;
+  EXPECT_EQ(number(loadSaved(s.graph), "lid", "offset"), 0.0) << read(s.graph);
+  // Beside the handle, the same drag orbits the camera and leaves the cut alone.
+  test::writeText(s.graph, g);
+  ASSERT_EQ(
+      s.edit("settle\ndrag viewport.image@0.2,0.8 viewport.image@0.2,0.6\nsettle\nkey ctrl+s\n",
+             &log, "--max-frames 1"),
+      0)
+      << log;
+  saved = loadSaved(s.graph);
+  EXPECT_EQ(number(saved, "lid", "offset"), 0.0);
+  EXPECT_NE(number(saved, "cam", "elevation"), 20.0);
+}
+
 // Mean absolute difference between horizontally adjacent pixels over the image's middle
 // third (the sphere): the grain a viewport shows.
 double grain(const io::Image& img) {

@@ -8,7 +8,7 @@ add_library(strata_editor STATIC
   canvas_layout.cpp
   inspector.cpp
   param_widgets.cpp
-  viewport.cpp
+  viewport.cpp cut_overlay.cpp
   display_pass.cpp
   live_render.cpp
   log_panel.cpp

@@ -182,12 +182,15 @@ void Viewport::draw(EditorContext& ctx) {
   ImGui::SetCursorPos(ImVec2(cursor.x + (avail.x - size.x) * 0.5f, cursor.y));
   ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(display_.texture())), size);
   marks().markLastItem("viewport.image");
+  const ImVec2 imageMin = ImGui::GetItemRectMin();
+  const std::string cam = cameraFor(ctx, node);
+  // The cuts' handles first: a press on one is the handle's, anywhere else the orbit's.
+  if (!cam.empty()) cuts_.draw(ctx, cam, imageMin, size);
   ImGui::SetCursorPos(ImVec2(cursor.x + (avail.x - size.x) * 0.5f, cursor.y));
   ImGui::InvisibleButton("orbit", size);
   const bool active = ImGui::IsItemActive();
 
   // Orbit and zoom the camera that feeds the view.
-  const std::string cam = cameraFor(ctx, node);
   if (cam.empty()) return;
   const NodeSpec* c = ctx.edit.graph().find(cam);
   const ParamView p(ctx.reg.find("Camera")->params, c->params);

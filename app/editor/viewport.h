@@ -1,11 +1,13 @@
 #pragma once
 // Shows any port of the viewed node, with exposure and a preview resolution. Dragging the
 // image orbits the camera that feeds it and the wheel moves it closer: both are ordinary
-// parameter edits, so they undo like any other. The "denoised" toggle shows stochastic layers
+// parameter edits, so they undo like any other. The cuts' outlines and handles lie on top
+// (editor/cut_overlay.h). The "denoised" toggle shows stochastic layers
 // through a Denoise while they refine (LiveRender::denoise): a view setting, never saved.
 #include <memory>
 #include <string>
 
+#include "editor/cut_overlay.h"
 #include "editor/display_pass.h"
 #include "editor/editor_context.h"
 
@@ -26,6 +28,7 @@ class Viewport {
   bool resolveView(EditorContext& ctx, std::string& node, std::string& port, PortType& type) const;
 
   DisplayPass display_;
+  CutOverlay cuts_;
   // What the display texture shows now, so an unchanged view costs no pass per UI frame. Weak:
   // holding the result would keep the executor from reusing its textures.
   std::weak_ptr<const Resource> shown_;
