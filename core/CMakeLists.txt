@@ -6,14 +6,15 @@ add_library(strata_core STATIC
   graph/param_view.cpp graph/registry.cpp graph/graph_yaml.cpp graph/graph_yaml_values.cpp
   graph/graph_yaml_load.cpp graph/graph_yaml_save.cpp graph/yaml_spans.cpp graph/graph_text_save.cpp
   graph/compiler.cpp
-  graph/graph_editor.cpp
+  graph/graph_editor.cpp graph/graph_editor_lists.cpp
   gl/context.cpp gl/objects.cpp gl/shader_library.cpp gl/loop_probe.cpp
   exec/gpu_services.cpp exec/node_impl.cpp exec/executor.cpp exec/accumulator.cpp
   exec/work_plan.cpp exec/chunked_work.cpp
   sampling/paper_sampling.cpp
   io/volume_raw.cpp io/volume_check.cpp io/nifti_header.cpp io/nrrd_header.cpp
   io/metaimage_header.cpp io/dicom_meta.cpp io/image_compare.cpp
-  anim/curve.cpp anim/animation.cpp graph/graph_animation.cpp
+  anim/curve.cpp anim/animation.cpp anim/camera_path.cpp graph/graph_animation.cpp
+  graph/graph_camera_path.cpp
   cut/cut_geometry.cpp cut/cut_view.cpp
   stats/reference_stats.cpp stats/reference_builder.cpp stats/layer_tests.cpp stats/student_t.cpp)
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -14,7 +14,7 @@ add_dependencies(strata_test_support strata)
 add_executable(test_graph graph_load_test.cpp graph_compile_test.cpp graph_save_test.cpp
   graph_editor_test.cpp graph_text_save_test.cpp denoise_validation_test.cpp
   sampling_test.cpp compare_test.cpp golden_stats_test.cpp work_plan_test.cpp anim_curve_test.cpp
-  graph_animation_test.cpp cut_geometry_test.cpp cut_view_test.cpp)
+  graph_animation_test.cpp cut_geometry_test.cpp cut_view_test.cpp camera_path_test.cpp)
 target_link_libraries(test_graph PRIVATE strata_test_support GTest::gtest_main)
 # The editor's script parser builds without ImGui (GLFW's header for key codes only).
 find_path(STRATA_GLFW_HEADER GLFW/glfw3.h)
@@ -38,7 +38,7 @@ gtest_discover_tests(test_slurm DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PRO
 add_executable(test_gl executor_cache_test.cpp first_hit_test.cpp furnace_test.cpp
   composite_test.cpp output_test.cpp shader_library_test.cpp layer_stack_test.cpp
   stability_test.cpp claims_scene_test.cpp claims_passes_test.cpp random_directions_test.cpp
-  denoise_test.cpp reuse_test.cpp cutaway_test.cpp)
+  denoise_test.cpp reuse_test.cpp cutaway_test.cpp camera_path_render_test.cpp)
 target_link_libraries(test_gl PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 

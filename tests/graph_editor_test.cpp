@@ -243,3 +243,37 @@ TEST(GraphEditor, SetOverridesReachLayersThroughTheCommandLineParser) {
   const std::string e = applyOverride(g, builtinRegistry(), "comp.layers[sss].gain=2");
   EXPECT_EQ(e.rfind("--set comp.layers[sss].gain: 'sss' feeds 2 links", 0), 0u) << e;
 }
+
+TEST(GraphEditor, OneElementOfAPerSurfaceListHasAName) {
+  Graph g = layered();  // surf: two isovalues, kd and color left at their one-value defaults
+  GraphEditor e(g, builtinRegistry());
+  // The second surface's kd: the one value for both (0.8) is spread, then the element set.
+  EXPECT_EQ(e.setByName("surf.kd[1]", "0.7"), "");
+  EXPECT_EQ(e.graph().find("surf")->param("kd")->value, Value(std::vector<double>{0.8, 0.7}));
+  EXPECT_EQ(e.setByName("surf.kd[0]", "0.5"), "");
+  EXPECT_EQ(e.graph().find("surf")->param("kd")->value, Value(std::vector<double>{0.5, 0.7}));
+  // The parameter's own range still holds for the element.
+  EXPECT_EQ(e.setByName("surf.iso[1]", "0.65"), "");
+  EXPECT_EQ(e.graph().find("surf")->param("iso")->value, Value(std::vector<double>{0.3, 0.65}));
+  EXPECT_NE(e.setByName("surf.kd[1]", "1.5").find("1.5"), std::string::npos);
+  // Out of range, with what is valid; a list with no values; a parameter that is no list.
+  EXPECT_NE(e.setByName("surf.kd[2]", "0.5").find("no element 2 (valid: 0 to 1)"),
+            std::string::npos);
+  EXPECT_NE(e.setByName("surf.color[0]", "[1, 0, 0]").find("give the whole list"),
+            std::string::npos);
+  EXPECT_NE(e.setByName("cam.azimuth[0]", "3").find("not a list"), std::string::npos);
+  EXPECT_NE(e.setByName("surf.kd[x]", "3").find("by its index"), std::string::npos);
+  // A tuple list's element is a tuple: one colour for both surfaces, then the second's own.
+  EXPECT_EQ(e.setByName("surf.color", "[[0.9, 0.9, 0.9]]"), "");
+  EXPECT_EQ(e.setByName("surf.color[1]", "[1, 0, 0]"), "");
+  EXPECT_EQ(e.graph().find("surf")->param("color")->value,
+            Value(std::vector<Tuple>{{0.9, 0.9, 0.9}, {1, 0, 0}}));
+  // Through --set as a user writes it; and every change undoes (edits of one value in a row
+  // merge into one step, as a slider's do).
+  EXPECT_EQ(applyOverride(g, builtinRegistry(), "surf.shininess[1]=40"), "");
+  EXPECT_EQ(g.find("surf")->param("shininess")->value, Value(std::vector<double>{20, 40}));
+  EXPECT_TRUE(e.undo());
+  while (e.undo()) {
+  }
+  EXPECT_EQ(saveGraph(e.graph(), builtinRegistry()), saveGraph(layered(), builtinRegistry()));
+}

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "anim/camera_path.h"
 #include "anim/curve.h"
 #include "graph/diagnostics.h"
 
@@ -21,10 +22,19 @@ struct Track {
   std::string valueText(double frame) const;
 };
 
+// A camera track of whole poses (`cam.pose`): sets the Camera's azimuth, elevation, distance
+// and target at each frame.
+struct PoseTrack {
+  std::string camera;  // the Camera node's id
+  CameraPath path;
+  SourceLoc loc;
+};
+
 struct Animation {
   int64_t first = 1, last = 1;  // the shot's frames, inclusive
   double fps = 24;
   std::vector<Track> tracks;
+  std::vector<PoseTrack> poses;
   SourceLoc loc;
   std::string yaml;  // the section as written, saved back whole by the saver's own layout
 };

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <optional>
 
+#include "graph/graph_camera_path.h"
 #include "graph/graph_editor.h"
 #include "graph/graph_yaml_values.h"
 
@@ -71,6 +72,14 @@ class AnimationLoader {
         for (const auto& kv : tracks) loadTrack(kv.first, kv.second, g, a);
       }
     }
+    // A pose track sets its Camera's pose: a track of one of those values would fight it.
+    for (const auto& p : a.poses)
+      for (const auto& t : a.tracks)
+        for (const char* v : {"azimuth", "elevation", "distance", "target"})
+          if (t.target == p.camera + "." + v)
+            diags_.error(t.loc, "",
+                         "track '" + t.target + "' keys a value that track '" + p.camera +
+                             ".pose' sets: key it in the pose track, or drop one");
     a.yaml = YAML::Dump(node);
     g.animation = std::move(a);
   }
@@ -153,6 +162,13 @@ class AnimationLoader {
   void loadTrack(const YAML::Node& keyNode, const YAML::Node& keys, const Graph& g,
                  anim::Animation& a) {
     const std::string target = keyNode.Scalar();
+    const std::string pose = ".pose";
+    if (target.size() > pose.size() &&
+        target.compare(target.size() - pose.size(), pose.size(), pose) == 0) {
+      if (auto t = loadPoseTrack(keyNode, keys, g, reg_, file_, diags_))
+        a.poses.push_back(std::move(*t));
+      return;
+    }
     if (!keys.IsSequence() || keys.size() == 0) {
       error(keys, target, "a track is a list of keys, at least one");
       return;
@@ -257,6 +273,16 @@ std::string applyAnimationFrame(Graph& g, const Registry& reg, int64_t frame,
       break;
     }
     if (applied) applied->push_back({t.target, value});
+  }
+  for (const auto& p : a.poses) {
+    if (!error.empty()) break;
+    for (const auto& [name, value] : poseValues(p, double(frame))) {
+      if (const std::string e = editor.setByName(name, value); !e.empty()) {
+        error = "track '" + p.camera + ".pose' at frame " + std::to_string(frame) + ": " + e;
+        break;
+      }
+      if (applied) applied->push_back({name, value});
+    }
   }
   g = editor.graph();
   return error;

@@ -331,7 +331,8 @@ std::string GraphEditor::resolveLink(const std::string& node, const std::string&
 }
 
 std::string GraphEditor::setByName(const std::string& target, const std::string& text) {
-  const std::string form = "write node.param, node.input.N.attr or node.input[source].attr";
+  const std::string form =
+      "write node.param, node.param[i], node.input.N.attr or node.input[source].attr";
   const size_t cut = target.find_first_of(".[");
   if (cut == std::string::npos || cut == 0 || target[cut] == '[')
     return "'" + target + "' names no parameter: " + form;
@@ -355,6 +356,19 @@ std::string GraphEditor::setByName(const std::string& target, const std::string&
     return setParam(node, rest, text);
   }
   const std::string input = rest.substr(0, cut2);
+  // node.param[i]: an element of a list parameter.
+  if (rest[cut2] == '[' && rest.back() == ']' && rest.find(']') == rest.size() - 1) {
+    std::string err;
+    const NodeDecl* d = declOf(node, err);
+    if (!d) return err;
+    if (d->param(input)) {
+      const std::string i = rest.substr(cut2 + 1, rest.size() - cut2 - 2);
+      if (!allDigits(i))
+        return "'" + target + "': an element of '" + input + "' is named by its index, " + node +
+               "." + input + "[0] for the first";
+      return setListElement(node, input, std::stoi(i), text);
+    }
+  }
   std::string selector, attr;
   if (rest[cut2] == '.') {
     const std::string tail = rest.substr(cut2 + 1);

@@ -41,7 +41,12 @@ class GraphEditor {
   // of a list input (a Composite's layer) as `node.input.N.attr` (the editor's script targets),
   // `node.input[N].attr`, or by the link's source, `node.input[src.port].attr` or
   // `node.input[src].attr` (when `src` feeds several links, the error lists them).
+  // One element of a list parameter, `node.param[i]` (a Surfaces node's second `kd`, `kd[1]`):
+  // a list of one value (one for every surface) is first spread to as many as the node's
+  // longest list has.
   std::string setByName(const std::string& target, const std::string& yamlValue);
+  std::string setListElement(const std::string& node, const std::string& param, int index,
+                             const std::string& yamlValue);
   std::string moveNode(const std::string& id, std::array<double, 2> xy);
 
   // An id for a new node of `type` that no node has yet: "ambientocclusion", "...2", ...
