@@ -381,3 +381,55 @@ TEST(BatchCli, SetReachesALayerFromTheCommandLine) {
             std::string::npos)
       << out;
 }
+
+TEST(BatchCli, AShotRendersFrameByFrameInAnyShardAndResumes) {
+  test::TempDir dir;
+  // The sphere with a 4-frame shot: the camera turns 30 -> 60.
+  test::writeText(dir.file("ball.yaml"), sphere() +
+                                             "animation:\n  frames: [1, 4]\n  tracks:\n"
+                                             "    cam.azimuth: [[1, 30, linear], [4, 60]]\n");
+  test::writeText(dir.file("j.yaml"),
+                  "strata-jobs: 1\ngraphs: [ball.yaml]\nvary: {surf.kd: [0.5, 0.8]}\nshot: true\n");
+  std::string out;
+  ASSERT_EQ(test::runStrata("batch " + dir.file("j.yaml") + " -o " + dir.file("one"), &out), 0)
+      << out;
+  for (const char* s : {"2/3", "0/3", "1/3"})
+    ASSERT_EQ(test::runStrata(
+                  "batch " + dir.file("j.yaml") + " -o " + dir.file("two") + " --shard " + s, &out),
+              0)
+        << out;
+  // `strata render --shot` of the same graph at kd 0.5: the same frames, bit for bit (a frame's
+  // seed comes from the seed and its number, never from the shard or the order).
+  ASSERT_EQ(test::runStrata("render " + dir.file("ball.yaml") + " --shot --set surf.kd=0.5 -o " +
+                                dir.file("shot"),
+                            &out),
+            0)
+      << out;
+  for (int f = 1; f <= 4; ++f)
+    for (const char* kd : {"0.5", "0.8"}) {
+      const std::string name = std::string("ball_kd-") + kd + ".000" + std::to_string(f) + ".exr";
+      const io::Image a = io::readImage(dir.file("one/" + name));
+      const io::Image b = io::readImage(dir.file("two/" + name));
+      EXPECT_EQ(a.pixels, b.pixels) << name;
+      EXPECT_EQ(a.attributes.at("strata:frame"), std::to_string(f));
+      EXPECT_EQ(a.attributes.at("strata:track:cam.azimuth"), std::to_string(20 + 10 * f));
+      EXPECT_TRUE(fs::exists(dir.file("one/" + name.substr(0, name.size() - 4) + ".png"))) << name;
+      if (std::string(kd) == "0.5") {
+        EXPECT_EQ(a.pixels,
+                  io::readImage(dir.file("shot/ball.000" + std::to_string(f) + ".exr")).pixels)
+            << name;
+      }
+    }
+  // Resumed frame by frame: everything is up to date; one frame's file gone, that frame alone.
+  ASSERT_EQ(test::runStrata("batch " + dir.file("j.yaml") + " -o " + dir.file("one"), &out), 0);
+  EXPECT_EQ(out.find(": ok,"), std::string::npos) << out;
+  fs::remove(dir.file("one/ball_kd-0.8.0003.exr"));
+  ASSERT_EQ(test::runStrata("batch " + dir.file("j.yaml") + " -o " + dir.file("one"), &out), 0);
+  EXPECT_NE(out.find("ball_kd-0.8.0003: ok"), std::string::npos) << out;
+  EXPECT_EQ(out.find("ball_kd-0.8.0002: ok"), std::string::npos) << out;
+  // A graph without a shot is refused, naming it, before anything renders.
+  test::writeText(dir.file("still.yaml"), sphere());
+  test::writeText(dir.file("s.yaml"), "strata-jobs: 1\ngraphs: [still.yaml]\nshot: true\n");
+  EXPECT_NE(test::runStrata("batch " + dir.file("s.yaml") + " -o " + dir.file("three"), &out), 0);
+  EXPECT_NE(out.find("'still.yaml' has no 'animation:' section"), std::string::npos) << out;
+}

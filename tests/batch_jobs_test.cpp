@@ -373,3 +373,67 @@ TEST(BatchJobs, TwoItemsWritingOneFileIsAnError) {
   checkCollisions(items, {{"/o/a.exr"}, {"/o/a2.exr"}}, "jobs.yaml", fine);
   EXPECT_TRUE(fine.ok());
 }
+
+TEST(BatchJobs, AShotIsOneItemPerFrameFramesFastestAndNamedByNumber) {
+  const JobsFile j = parseOk(std::string(kSweep) + "shot: {range: 3-6, step: 2}\n");
+  EXPECT_TRUE(j.shot.on);
+  EXPECT_EQ(j.shot.range, "3-6");
+  EXPECT_EQ(j.shot.step, 2);
+  EXPECT_TRUE(parseOk(std::string(kSweep) + "shot: true\n").shot.on);
+  EXPECT_FALSE(parseOk(std::string(kSweep) + "shot: false\n").shot.on);
+  EXPECT_EQ(parseOk(std::string(kSweep) + "shot: 12-24\n").shot.range, "12-24");
+  // Frames 3 and 5 of the graph, after the 6 sweep points: 12 items, a sweep point's frames
+  // side by side, so a shard's run is a contiguous run of frames.
+  Diagnostics d;
+  const auto items = expandJobs(j, d, {{3, 5}});
+  ASSERT_TRUE(d.ok()) << d.str();
+  ASSERT_EQ(items.size(), 12u);
+  EXPECT_EQ(items[0].name, "head_kd-0.7_gain-0.0003");
+  EXPECT_EQ(items[1].name, "head_kd-0.7_gain-0.0005");
+  EXPECT_EQ(items[11].name, "head_kd-0.85_gain-1.0005");
+  EXPECT_TRUE(items[1].shot);
+  EXPECT_EQ(items[1].frame, 5);
+  // Two shards of 12: frames 3, 5 of each of the first three sweep points, then the rest.
+  EXPECT_EQ(shardRange(items.size(), {0, 2}).last, 6u);
+  // Bad forms, and a shot beside a turntable.
+  EXPECT_NE(errors(std::string(kSweep) + "shot: {step: 0}\n").find("shot 'step'"),
+            std::string::npos);
+  EXPECT_NE(errors(std::string(kSweep) + "shot: {rnage: 1-4}\n").find("unknown key"),
+            std::string::npos);
+  EXPECT_NE(errors(std::string(kSweep) + "shot: [1, 4]\n").find("'shot' is true"),
+            std::string::npos);
+  EXPECT_NE(errors(std::string(kSweep) + "shot: true\nturntable: 4\n").find("not both"),
+            std::string::npos);
+}
+
+TEST(BatchJobs, AShotsFrameAppliesItsTracksAndNumbersItsFilesAfterTheSuffix) {
+  Graph g = headGraph();
+  Diagnostics d;
+  // The graph with a shot: the camera turns 0 -> 80 over frames 1-9, linearly.
+  g = parseGraph(
+      "strata: 1\nname: head\nnodes:\n"
+      "  vol: {type: Volume, procedural: sphere}\n"
+      "  cam: {type: Camera, azimuth: 35}\n"
+      "  sky: {type: Environment, kind: uniform}\n"
+      "  surf: {type: Surfaces, iso: [0.5]}\n"
+      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
+      "  beauty: {type: IsoBeauty, hit: hit, environment: sky}\n"
+      "  comp: {type: Composite, layers: [beauty.diffuse, beauty.specular]}\n"
+      "  out: {type: Output, image: comp, path: exr/head.####.exr, png: head.png}\n"
+      "animation:\n  frames: [1, 9]\n  tracks:\n    cam.azimuth: [[1, 0, linear], [9, 80]]\n",
+      "g/head.yaml", builtinRegistry(), d);
+  ASSERT_TRUE(d.ok()) << d.str();
+  const JobsFile j =
+      parseOk("strata-jobs: 1\ngraphs: [g/head.yaml]\nvary: {surf.kd: [0.7]}\nshot: true\n");
+  const auto items = expandJobs(j, d, {{1, 2, 3}});
+  ASSERT_EQ(items.size(), 3u);
+  std::vector<std::string> applied;
+  const Graph f3 = applyItem(g, items[2], builtinRegistry(), d, &applied);
+  ASSERT_TRUE(d.ok()) << d.str();
+  EXPECT_DOUBLE_EQ(number(f3, "cam", "azimuth"), 20);  // 80 · (3 − 1) / 8
+  EXPECT_EQ(number(f3, "surf", "kd"), 0.7);
+  EXPECT_EQ(std::get<std::string>(f3.find("out")->param("path")->value),
+            "exr/head_kd-0.7.0003.exr");
+  EXPECT_EQ(std::get<std::string>(f3.find("out")->param("png")->value), "head_kd-0.7.0003.png");
+  EXPECT_EQ(applied, (std::vector<std::string>{"surf.kd=0.7", "frame=3", "cam.azimuth=20"}));
+}

@@ -198,6 +198,17 @@ TEST(ShotFrames, FileNamesCarryTheFrameLastBeforeTheExtension) {
   EXPECT_EQ(anim::framePath("head", 2), "head.0002");
 }
 
+TEST(ShotFrames, ABatchItemsSuffixGoesBeforeTheFrameNumber) {
+  // head_kd-0.7.0001.exr, never head.0001_kd-0.7.exr, whatever form the number takes.
+  EXPECT_EQ(anim::framePathWithSuffix("head.exr", "_kd-0.7", 1), "head_kd-0.7.0001.exr");
+  EXPECT_EQ(anim::framePathWithSuffix("head.####.exr", "_kd-0.7", 1), "head_kd-0.7.0001.exr");
+  EXPECT_EQ(anim::framePathWithSuffix("out/head.%04d.png", "_kd-0.7", 12),
+            "out/head_kd-0.7.0012.png");
+  EXPECT_EQ(anim::framePathWithSuffix("head_###.exr", "_a-1", 5), "head_a-1_005.exr");
+  EXPECT_EQ(anim::framePathWithSuffix("frame####.exr", "_a-1", 5), "frame_a-1.0005.exr");
+  EXPECT_EQ(anim::framePathWithSuffix("take#1/head.exr", "", 2), "take#1/head.0002.exr");
+}
+
 TEST(ShotFrames, AFramesSeedDependsOnTheSeedAndTheFrameAlone) {
   EXPECT_EQ(anim::frameSeed(1, 7), anim::frameSeed(1, 7));
   std::set<uint32_t> seen;

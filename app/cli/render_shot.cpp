@@ -51,8 +51,7 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
   for (size_t i = 0; i < frames.size(); ++i) {
     const int64_t frame = frames[i];
     Graph gf = g;
-    std::vector<std::pair<std::string, std::string>> values;
-    if (const std::string e = applyAnimationFrame(gf, reg, frame, &values); !e.empty()) {
+    if (const std::string e = applyAnimationFrame(gf, reg, frame); !e.empty()) {
       std::cerr << g.file << ": " << e << "\n";
       return false;
     }
@@ -66,11 +65,7 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
     RunSettings rs = runSettingsFor(gf, anim::frameSeed(r.seed, frame), r.outDir);
     rs.work = r.budget;
     rs.observer = &progress;
-    rs.header = {{"frame", std::to_string(frame)},
-                 {"shot", std::to_string(a.first) + "-" + std::to_string(a.last)},
-                 {"fps", formatValue(Value(a.fps))},
-                 {"render_seed", std::to_string(r.seed)}};
-    for (const auto& [target, value] : values) rs.header.push_back({"track:" + target, value});
+    rs.header = shotHeader(a, frame, r.seed);
     try {
       exec.setGraph(gf);
       const RunReport rep = renderImage(exec, rs, r.passes, progress);

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "anim/animation.h"
 #include "batch/plan.h"
 #include "batch/resume.h"
 #include "cli/session.h"
@@ -88,8 +89,6 @@ std::optional<BatchPlan> planBatch(const BatchOptions& o) {
   text << in.rdbuf();
   Diagnostics diags;
   plan.jobs = batch::parseJobs(text.str(), o.jobs, diags);
-  std::vector<batch::Item> items;
-  if (diags.ok()) items = batch::expandJobs(plan.jobs, diags);
   if (!diags.ok()) {
     std::cerr << diags.str();
     return std::nullopt;
@@ -118,6 +117,28 @@ std::optional<BatchPlan> planBatch(const BatchOptions& o) {
     } else {
       graphs.emplace_back(std::move(g));
     }
+  }
+  // A shot's frames per graph, from its own animation, before the items are made.
+  std::vector<std::vector<int64_t>> frames(plan.jobs.graphs.size());
+  if (plan.jobs.shot.on)
+    for (size_t i = 0; i < graphs.size(); ++i) {
+      if (!graphs[i]) continue;
+      Diagnostics at;
+      if (!graphs[i]->animation)
+        at.error(plan.jobs.shot.loc, "",
+                 "'shot' renders each graph's animation, but '" + plan.jobs.graphs[i].path +
+                     "' has no 'animation:' section (it is a still)");
+      else if (const std::string e = anim::shotFrames(*graphs[i]->animation, plan.jobs.shot.range,
+                                                      plan.jobs.shot.step, frames[i]);
+               !e.empty())
+        at.error(plan.jobs.shot.loc, "", "shot of '" + plan.jobs.graphs[i].path + "': " + e);
+      report.add(at);
+    }
+  std::vector<batch::Item> items;
+  {
+    Diagnostics d;
+    items = batch::expandJobs(plan.jobs, d, frames);
+    report.add(d);
   }
   for (const auto& item : items) {
     if (!graphs[item.graph]) continue;

@@ -11,12 +11,14 @@
 #include <iostream>
 #include <map>
 
+#include "anim/animation.h"
 #include "batch/resume.h"
 #include "batch/stale_temps.h"
 #include "cli/pass_progress.h"
 #include "cli/session.h"
 #include "exec/executor.h"
 #include "farm/batch.h"
+#include "graph/graph_animation.h"
 #include "nodes.h"
 
 namespace fs = std::filesystem;
@@ -196,7 +198,13 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force, const Wor
         execGraph = it.item.graph;
       }
       exec->setGraph(it.graph);
-      RunSettings rs = runSettingsFor(it.graph, it.item.seed, plan.outputDir);
+      // A shot's frame: its own seed from the item's and its number (never from the shard or
+      // the order), and the frame and its track values in the header, as `render --shot` has.
+      const uint32_t seed =
+          it.item.shot ? anim::frameSeed(it.item.seed, it.item.frame) : it.item.seed;
+      RunSettings rs = runSettingsFor(it.graph, seed, plan.outputDir);
+      if (it.item.shot && it.graph.animation)
+        rs.header = shotHeader(*it.graph.animation, it.item.frame, it.item.seed);
       rs.frameTarget = it.item.frames;
       rs.work = budget;
       rs.observer = &passes;

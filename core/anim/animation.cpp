@@ -103,4 +103,38 @@ std::string framePath(const std::string& path, int64_t frame) {
   return path.substr(0, at) + "." + padded(4) + path.substr(at);
 }
 
+std::string framePathWithSuffix(const std::string& path, const std::string& suffix, int64_t frame) {
+  const size_t slash = path.find_last_of('/');
+  const size_t nameStart = slash == std::string::npos ? 0 : slash + 1;
+  // Where the frame number goes: a run of #, or a %d, %4d, %04d.
+  size_t at = path.find('#', nameStart);
+  if (at == std::string::npos)
+    for (size_t pct = path.find('%', nameStart); pct != std::string::npos;
+         pct = path.find('%', pct + 1)) {
+      size_t j = pct + 1;
+      if (j < path.size() && path[j] == '0') ++j;
+      if (j < path.size() && std::isdigit(static_cast<unsigned char>(path[j]))) ++j;
+      if (j < path.size() && path[j] == 'd') {
+        at = pct;
+        break;
+      }
+    }
+  std::string withSuffix;
+  if (at != std::string::npos) {
+    // Before the number's separator: head.####.exr -> head_kd-0.7.####.exr; with none
+    // (frame####.exr), a dot keeps the suffix's last value apart from the number.
+    const bool separated =
+        at > nameStart && (path[at - 1] == '.' || path[at - 1] == '_' || path[at - 1] == '-');
+    if (separated) --at;
+    withSuffix =
+        path.substr(0, at) + suffix + (separated || suffix.empty() ? "" : ".") + path.substr(at);
+  } else {
+    const std::string name = path.substr(nameStart);
+    const size_t dot = name.find_last_of('.');
+    const size_t ext = dot == std::string::npos || dot == 0 ? path.size() : nameStart + dot;
+    withSuffix = path.substr(0, ext) + suffix + path.substr(ext);
+  }
+  return framePath(withSuffix, frame);
+}
+
 }  // namespace strata::anim

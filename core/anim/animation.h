@@ -54,4 +54,9 @@ uint32_t frameSeed(uint32_t seed, int64_t frame);
 // the extension: `head.exr` -> `head.0001.exr`.
 std::string framePath(const std::string& path, int64_t frame);
 
+// A batch item's file of one frame: its suffix before the frame number, whatever form the
+// number takes (`head.exr`, `head.####.exr` and `head.%04d.exr` with `_kd-0.7` at frame 1 all
+// give `head_kd-0.7.0001.exr`).
+std::string framePathWithSuffix(const std::string& path, const std::string& suffix, int64_t frame);
+
 }  // namespace strata::anim

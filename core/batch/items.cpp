@@ -21,6 +21,14 @@ std::string padded(int view, int views) {
   return std::string(width - std::min(width, s.size()), '0') + s;
 }
 
+// A frame number as file names carry it (anim::framePath): four digits at least.
+std::string framed(int64_t frame) {
+  std::string s = std::to_string(frame < 0 ? -frame : frame);
+  if (s.size() < 4) s.insert(0, 4 - s.size(), '0');
+  if (frame < 0) s.insert(0, 1, '-');  // inserted: GCC 12 warns falsely on "-" + string&&
+  return s;
+}
+
 std::string fmtCount(double n) {
   char buf[32];
   std::snprintf(buf, sizeof buf, n < 1e15 ? "%.0f" : "%.3g", n);
@@ -29,9 +37,13 @@ std::string fmtCount(double n) {
 
 }  // namespace
 
-std::vector<Item> expandJobs(const JobsFile& jobs, Diagnostics& diags) {
+std::vector<Item> expandJobs(const JobsFile& jobs, Diagnostics& diags,
+                             const std::vector<std::vector<int64_t>>& frames) {
   std::vector<Item> items;
   const size_t views = jobs.turntable.views > 0 ? size_t(jobs.turntable.views) : 0;
+  size_t mostFrames = 1;
+  if (jobs.shot.on)
+    for (const auto& f : frames) mostFrames = std::max(mostFrames, f.size());
   // Counted before anything is made: a product of sweeps can name more items than memory holds
   // (five sweeps of 100 values are 10^10), and a batch is planned whole before it renders.
   double count = double(jobs.graphs.size()) * double(std::max<size_t>(views, 1));
@@ -41,6 +53,10 @@ std::vector<Item> expandJobs(const JobsFile& jobs, Diagnostics& diags) {
     product += " x " + std::to_string(sw.values.size()) + " (" + sw.key + ")";
   }
   if (views > 0) product += " x " + std::to_string(views) + " views";
+  if (jobs.shot.on) {
+    count *= double(mostFrames);
+    product += " x " + std::to_string(mostFrames) + " frames";
+  }
   if (count > double(kMaxItems)) {
     diags.error({jobs.file, 1, 1}, "",
                 "the jobs file expands into " + product + " = " + fmtCount(count) +
@@ -78,23 +94,38 @@ std::vector<Item> expandJobs(const JobsFile& jobs, Diagnostics& diags) {
           base.sets.push_back({sw.key, v, sw.loc});
         }
       }
-      for (size_t v = 0; v < std::max<size_t>(views, 1); ++v) {
-        Item it = base;
-        if (views > 0) {
-          it.view = int(v);
-          it.views = int(views);
-          it.degrees = jobs.turntable.degrees;
-          it.camera = jobs.turntable.camera;
-          it.turntableLoc = jobs.turntable.loc;
-          it.suffix += '_';
-          it.suffix += padded(int(v), int(views));
+      // A shot's frames vary fastest; a still or a turntable has one "frame" per view.
+      // (A graph whose frames are unknown, one that did not load, gets none.)
+      const std::vector<int64_t> stills{0}, none;
+      const std::vector<int64_t>& shotFrames = !jobs.shot.on       ? stills
+                                               : g < frames.size() ? frames[g]
+                                                                   : none;
+      for (size_t v = 0; v < std::max<size_t>(views, 1); ++v)
+        for (const int64_t frame : shotFrames) {
+          Item it = base;
+          if (jobs.shot.on) {
+            it.shot = true;
+            it.frame = frame;
+            it.shotLoc = jobs.shot.loc;
+          }
+          if (views > 0) {
+            it.view = int(v);
+            it.views = int(views);
+            it.degrees = jobs.turntable.degrees;
+            it.camera = jobs.turntable.camera;
+            it.turntableLoc = jobs.turntable.loc;
+            it.suffix += '_';
+            it.suffix += padded(int(v), int(views));
+          }
+          // A frame's name ends in its number, as its files do: head_kd-0.7.0001.
+          it.name = entry.name + it.suffix;
+          if (it.shot) it.name.append(".").append(framed(frame));
+          // The item's seed from its values; a shot's frames then take anim::frameSeed of it.
+          const std::string mine = values + (views > 0 ? "|view=" + std::to_string(v) : "");
+          if (jobs.seedPerItem) it.seed = seedFrom(mine);
+          it.index = items.size();
+          items.push_back(std::move(it));
         }
-        it.name = entry.name + it.suffix;
-        const std::string mine = values + (views > 0 ? "|view=" + std::to_string(v) : "");
-        if (jobs.seedPerItem) it.seed = seedFrom(mine);
-        it.index = items.size();
-        items.push_back(std::move(it));
-      }
       size_t s = jobs.sweeps.size();
       while (s > 0 && ++at[s - 1] == jobs.sweeps[s - 1].values.size()) at[--s] = 0;
       if (s == 0) break;

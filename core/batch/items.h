@@ -31,6 +31,11 @@ struct Item {
   double degrees = 360;
   std::string camera;
   SourceLoc turntableLoc;
+  // Shot: the frame of the graph's animation this item renders (its tracks applied, its files
+  // numbered, its seed anim::frameSeed(seed, frame)); `shot` false: a still.
+  bool shot = false;
+  int64_t frame = 0;
+  SourceLoc shotLoc;
 };
 
 // The most items one jobs file may expand into (a turntable of 1000 views over a 100-value
@@ -39,7 +44,10 @@ constexpr size_t kMaxItems = 1000000;
 
 // More than kMaxItems is an error that shows the product, before anything is allocated.
 // Two items with one name is an error (it would be one set of files); so is nothing to render.
-std::vector<Item> expandJobs(const JobsFile& jobs, Diagnostics& diags);
+// With a shot, `frames[g]` are the frames graph g renders (anim::shotFrames of its animation),
+// the fastest-varying part of the expansion: a shard gets a contiguous run of frames.
+std::vector<Item> expandJobs(const JobsFile& jobs, Diagnostics& diags,
+                             const std::vector<std::vector<int64_t>>& frames = {});
 
 // `--shard K/N`: task K (0-based) of N.
 struct Shard {

@@ -29,27 +29,6 @@ bool toDouble(const std::string& s, double& out) {
   return r.ec == std::errc() && r.ptr == e && std::isfinite(out);
 }
 
-uint64_t fnv1a(const std::string& s) {
-  uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
-  return h;
-}
-
-// File names take letters, digits and . + - as they are; everything else becomes '_'. A long
-// value keeps its start and a hash of the whole, so two long values still name two items.
-std::string nameSafe(const std::string& s) {
-  std::string out;
-  for (char c : s)
-    out +=
-        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '+' || c == '-' ? c : '_';
-  if (out.size() > 40) {
-    char hash[17];
-    std::snprintf(hash, sizeof hash, "%08llx", (unsigned long long)(fnv1a(s) & 0xffffffffULL));
-    out = out.substr(0, 24) + "~" + hash;
-  }
-  return out;
-}
-
 std::string canonicalLabel(const YAML::Node& n) {
   if (n.IsScalar()) {
     double d;
@@ -329,6 +308,40 @@ struct Parser {
     if (!n["views"]) error(n, "turntable needs 'views: N' (the number of camera positions)");
   }
 
+  // shot: true | "A-B" | A | {range: A-B, step: N}: every graph's animation, frame by frame.
+  void shot(const YAML::Node& n, Shot& s) {
+    s.loc = locOf(n, file);
+    bool on = false;
+    if (n.IsScalar() && YAML::convert<bool>::decode(n, on)) {
+      s.on = on;
+      return;
+    }
+    const std::string form =
+        "'shot' is true (every frame of each graph's animation), a range \"A-B\" or a frame, "
+        "or {range: A-B, step: N}";
+    if (n.IsScalar() && !n.Scalar().empty()) {
+      s.on = true;
+      s.range = n.Scalar();
+      return;
+    }
+    if (!n.IsMap()) {
+      error(n, form + ", got " + describe(n));
+      return;
+    }
+    s.on = true;
+    forEachKey(n, {"range", "step"}, "shot",
+               [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+                 if (key == "range") {
+                   if (!v.IsScalar() || v.Scalar().empty())
+                     error(v, "shot 'range' is \"A-B\" or one frame, got " + describe(v));
+                   else
+                     s.range = v.Scalar();
+                 } else if (!toInt(v, s.step) || s.step < 1 || s.step > 1000000) {
+                   error(v, "shot 'step' expects an integer 1..1000000, got " + describe(v));
+                 }
+               });
+  }
+
   JobsFile parse(const std::string& text) {
     JobsFile jobs;
     jobs.file = file;
@@ -378,8 +391,8 @@ struct Parser {
       error(ver, "jobs format version " + std::to_string(version) +
                      " is not supported (this strata reads version " +
                      std::to_string(kJobsFormatVersion) + ")");
-    const std::vector<std::string> keys{"strata-jobs", "name",   "output", "graphs", "set",
-                                        "size",        "frames", "seed",   "vary",   "turntable"};
+    const std::vector<std::string> keys{"strata-jobs", "name", "output", "graphs",    "set", "size",
+                                        "frames",      "seed", "vary",   "turntable", "shot"};
     forEachKey(root, keys, "the jobs file",
                [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
                  if (key == "name" || key == "output") {
@@ -409,10 +422,16 @@ struct Parser {
                    sweeps(v, jobs);
                  } else if (key == "turntable") {
                    turntable(v, jobs.turntable);
+                 } else if (key == "shot") {
+                   shot(v, jobs.shot);
                  }
                });
     if (!root["graphs"])
       diags.error({file, 1, 1}, "", "missing 'graphs': the graph files to render");
+    if (jobs.shot.on && jobs.turntable.views > 0)
+      diags.error(jobs.shot.loc, "",
+                  "a jobs file renders a shot or a turntable, not both (a shot moves its camera "
+                  "with its own tracks: key a cam.pose or cam.azimuth track)");
     // A value that is both fixed and varied means one of them is a mistake.
     for (const auto& s : jobs.sweeps) {
       const bool setToo = std::any_of(jobs.sets.begin(), jobs.sets.end(),
@@ -427,41 +446,7 @@ struct Parser {
             diags.error(x.loc, "",
                         "'" + s.key + "' is set for " + g.name + " and varied: keep one");
     }
-    // Item names show each sweep by its label: the shortest tail of its key that no other has.
-    auto parts = [](const std::string& key) {
-      std::vector<std::string> p{""};
-      for (char c : key)
-        if (c == '.' || c == '[' || c == ']') {
-          if (!p.back().empty()) p.push_back("");
-        } else {
-          p.back() += c;
-        }
-      if (p.back().empty()) p.pop_back();
-      return p;
-    };
-    auto tail = [](const std::vector<std::string>& p, size_t k) {
-      std::string s;
-      for (size_t i = p.size() - std::min(k, p.size()); i < p.size(); ++i)
-        s += (s.empty() ? "" : ".") + p[i];
-      return s;
-    };
-    for (auto& s : jobs.sweeps) {
-      if (!s.label.empty()) continue;
-      const auto mine = parts(s.key);
-      for (size_t k = 1; k <= mine.size(); ++k) {
-        const bool unique = std::none_of(
-            jobs.sweeps.begin(), jobs.sweeps.end(),
-            [&](const Sweep& o) { return &o != &s && tail(parts(o.key), k) == tail(mine, k); });
-        if (unique || k == mine.size()) {
-          s.label = nameSafe(tail(mine, k));
-          break;
-        }
-      }
-    }
-    for (const auto& s : jobs.sweeps)
-      for (const auto& o : jobs.sweeps)
-        if (&o != &s && o.label == s.label && &o < &s)
-          diags.error(s.loc, "", "two sweeps are labelled '" + s.label + "': give one a 'label:'");
+    labelSweeps(jobs, diags);
     return jobs;
   }
 };

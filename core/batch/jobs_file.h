@@ -13,6 +13,7 @@
 //     comp.layers[beauty.specular].gain: [0, 0.5, 1]
 //     surf.kd: {values: [0.7, 0.85], label: kd}
 //   turntable: {views: 36, degrees: 360, camera: cam}
+//   shot: {range: 1-48, step: 1}       # or `shot: true`: each graph's animation, by frames
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -63,6 +64,14 @@ struct Turntable {
   SourceLoc loc;
 };
 
+// Each graph's shot (its `animation:` section), one item per frame: the whole shot or a range.
+struct Shot {
+  bool on = false;
+  std::string range;  // "A-B" or "A"; "": the animation's frames
+  int64_t step = 1;
+  SourceLoc loc;
+};
+
 struct JobsFile {
   std::string file;
   std::string name;    // `name:`, else the file's stem: names the batch folder
@@ -77,10 +86,19 @@ struct JobsFile {
   int frames = 1;
   std::vector<Sweep> sweeps;  // in file order; the last varies fastest
   Turntable turntable;
+  Shot shot;
 };
+
+// Each sweep's label in item names where the file gives none: the shortest tail of its key
+// that no other sweep's has; two sweeps with one label are an error.
+void labelSweeps(JobsFile& jobs, Diagnostics& diags);
 
 // Every problem goes to `diags`; what could be read is returned.
 JobsFile parseJobs(const std::string& text, const std::string& file, Diagnostics& diags);
+
+// A value as a file name's part: letters, digits and . + - as they are, anything else '_'; a
+// long value keeps its start and a hash of the whole.
+std::string nameSafe(const std::string& s);
 
 // `WxH` with 1..16384 each; false when it is not.
 bool parseSize(const std::string& text, int& width, int& height);

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <map>
 
+#include "anim/animation.h"
+#include "graph/graph_animation.h"
 #include "graph/graph_editor.h"
 #include "graph/param_view.h"
 
@@ -73,7 +75,15 @@ Graph applyItem(const Graph& graph, const Item& item, const Registry& reg, Diagn
     }
   }
   Graph g = ed.graph();
-  if (item.suffix.empty() && item.folder.empty()) return g;
+  if (item.shot) {
+    // The shot's tracks at the item's frame, over the sets and sweeps (a track wins).
+    std::vector<std::pair<std::string, std::string>> values;
+    if (const std::string e = applyAnimationFrame(g, reg, item.frame, &values); !e.empty())
+      diags.error(item.shotLoc, "", "shot in " + where + ": " + e);
+    record("frame", std::to_string(item.frame));
+    for (const auto& [target, value] : values) record(target, value);
+  }
+  if (item.suffix.empty() && item.folder.empty() && !item.shot) return g;
   for (auto& n : g.nodes) {
     const NodeDecl* d = reg.find(n.type);
     if (!d || d->category != NodeCategory::Output) continue;
@@ -82,7 +92,10 @@ Graph applyItem(const Graph& graph, const Item& item, const Registry& reg, Diagn
       if (!pd || pd->type != ParamType::Path || !std::holds_alternative<std::string>(p.value))
         continue;
       std::filesystem::path f(std::get<std::string>(p.value));
-      f.replace_filename(f.stem().string() + item.suffix + f.extension().string());
+      if (item.shot)  // head_kd-0.7.0001.exr, also from head.####.exr
+        f = anim::framePathWithSuffix(f.string(), item.suffix, item.frame);
+      else
+        f.replace_filename(f.stem().string() + item.suffix + f.extension().string());
       if (!item.folder.empty() && f.is_relative()) f = std::filesystem::path(item.folder) / f;
       p.value = f.string();
     }

@@ -15,6 +15,8 @@ namespace strata::batch {
 // suffix on each Output's file names (`head.exr` → `head_gain-0.5.exr`, below the graph entry's
 // folder when it has an explicit name: `head-hq/head_gain-0.5.exr`). Problems go to `diags`
 // at the jobs file's line, naming the graph. `applied` gets each change as `target=value`.
+// A shot's frame: its tracks applied last (`frame=N` and each track's value recorded), and its
+// files numbered after the suffix (anim::framePathWithSuffix: `head_gain-0.5.0001.exr`).
 Graph applyItem(const Graph& graph, const Item& item, const Registry& reg, Diagnostics& diags,
                 std::vector<std::string>* applied = nullptr);
 

@@ -288,4 +288,18 @@ std::string applyAnimationFrame(Graph& g, const Registry& reg, int64_t frame,
   return error;
 }
 
+std::vector<std::pair<std::string, std::string>> shotHeader(const anim::Animation& a, int64_t frame,
+                                                            uint32_t renderSeed) {
+  std::vector<std::pair<std::string, std::string>> h{
+      {"frame", std::to_string(frame)},
+      {"shot", std::to_string(a.first) + "-" + std::to_string(a.last)},
+      {"fps", formatValue(Value(a.fps))},
+      {"render_seed", std::to_string(renderSeed)}};
+  for (const auto& t : a.tracks) h.push_back({"track:" + t.target, t.valueText(double(frame))});
+  for (const auto& p : a.poses)
+    for (const auto& [name, value] : poseValues(p, double(frame)))
+      h.push_back({"track:" + name, value});
+  return h;
+}
+
 }  // namespace strata

@@ -38,4 +38,10 @@ std::string applyAnimationFrame(
     Graph& g, const Registry& reg, int64_t frame,
     std::vector<std::pair<std::string, std::string>>* applied = nullptr);
 
+// What a frame's EXR header says of it (strata:KEY attributes): the frame, the shot's frames,
+// its fps, the render's seed (the frame's own is anim::frameSeed of it), and every track's value
+// at the frame as `track:TARGET` (a pose track as the Camera values it sets).
+std::vector<std::pair<std::string, std::string>> shotHeader(const anim::Animation& a, int64_t frame,
+                                                            uint32_t renderSeed);
+
 }  // namespace strata
