@@ -16,7 +16,8 @@ add_library(strata_core STATIC
   anim/curve.cpp anim/animation.cpp anim/camera_path.cpp graph/graph_animation.cpp
   graph/graph_camera_path.cpp
   cut/cut_geometry.cpp cut/cut_view.cpp
-  stats/reference_stats.cpp stats/reference_builder.cpp stats/layer_tests.cpp stats/student_t.cpp)
+  stats/reference_stats.cpp stats/reference_builder.cpp stats/layer_tests.cpp stats/student_t.cpp
+  stats/temporal_error.cpp)
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_core PUBLIC PkgConfig::EPOXY yaml-cpp glm::glm ZLIB::ZLIB)
 if(LIBYAML_FOUND)

@@ -155,3 +155,44 @@ TEST(ShotCli, AFrameRerunsOnlyWhatItsValuesTouchAndTheNewSamples) {
         << "frame " << f << "\n"
         << out;
 }
+
+TEST(ShotCli, CompareMeasuresASequencesFlickerAgainstAReferenceOrAlone) {
+  // The shot against itself rendered with more passes and a variance layer: the table has
+  // every layer; against itself, no error at all; alone, the flicker; a missing frame, exit 2.
+  test::TempDir dir;
+  std::string shot = kShot;
+  shot.replace(shot.find("path: spin.exr}"), 15,
+               "path: spin.exr, layers: [{input: beauty.diffuse, variance: true}]}");
+  test::writeText(dir.file("spin.yaml"), shot);
+  std::string out;
+  ASSERT_EQ(
+      test::runStrata("render " + dir.file("spin.yaml") + " --shot -o " + dir.file("a"), &out), 0)
+      << out;
+  ASSERT_EQ(test::runStrata(
+                "render " + dir.file("spin.yaml") + " --shot --frames 4 -o " + dir.file("r"), &out),
+            0)
+      << out;
+  ASSERT_EQ(test::runStrata("compare " + dir.file("a/spin.exr") + " " + dir.file("r/spin.exr") +
+                                " --sequence --range 1-4",
+                            &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("4 frames"), std::string::npos) << out;
+  EXPECT_NE(out.find("temporal_rmse"), std::string::npos) << out;
+  const size_t row = out.find("\ndiffuse ");
+  ASSERT_NE(row, std::string::npos) << out;
+  EXPECT_NE(out.substr(row, out.find('\n', row + 1) - row).find(" out"), std::string::npos)
+      << "the reference's diffuse_var is subtracted: " << out;
+  ASSERT_EQ(test::runStrata("compare " + dir.file("a/spin.exr") + " " + dir.file("a/spin.exr") +
+                                " --sequence --range 1-4",
+                            &out),
+            0);
+  EXPECT_NE(out.find("\nbeauty                            0              0"), std::string::npos)
+      << out;
+  ASSERT_EQ(test::runStrata("compare " + dir.file("a/spin.exr") + " --sequence --range 1-4", &out),
+            0);
+  EXPECT_NE(out.find("flicker"), std::string::npos) << out;
+  EXPECT_EQ(test::runStrata("compare " + dir.file("a/spin.exr") + " --sequence --range 1-5", &out),
+            2);
+  EXPECT_NE(out.find("spin.0005.exr"), std::string::npos) << out;
+}

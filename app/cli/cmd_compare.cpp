@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "cli/commands.h"
+#include "cli/compare_sequence.h"
 #include "io/image_compare.h"
 #include "io/image_io.h"
 #include "measure/golden.h"
@@ -17,14 +18,20 @@ namespace strata::app {
 
 void addCompareCommand(CLI::App& cli, int& exitCode) {
   struct Opts {
-    std::string a, b, diff, variance, stats;
+    std::string a, b, diff, variance, stats, range;
+    bool sequence = false;
     double maxRmse = -1, z = 4.0, maxOutliers = 0.01, falseAlarm = 1e-3, power = 0.9;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd =
       cli.add_subcommand("compare", "Compare two images layer by layer (B is the reference)");
   cmd->add_option("a", o->a, "image to check")->required();
-  cmd->add_option("b", o->b, "reference image")->required();
+  cmd->add_option("b", o->b, "reference image (with --sequence: optional)");
+  cmd->add_flag("--sequence", o->sequence,
+                "A and B name frame sequences (head.exr for head.0001.exr..., or head.####.exr): "
+                "per layer the frame RMSE, the temporal-difference RMSE and the flicker; without "
+                "B, the flicker alone");
+  cmd->add_option("--range", o->range, "with --sequence: the frames, FIRST-LAST");
   cmd->add_option("--diff", o->diff, "write |A − B| of the first layer as an image (PNG or EXR)");
   cmd->add_option("--max-rmse", o->maxRmse, "fail (exit 1) when any layer's RMSE exceeds this");
   cmd->add_option(
@@ -46,6 +53,20 @@ void addCompareCommand(CLI::App& cli, int& exitCode) {
   cmd->add_option("--max-outliers", o->maxOutliers,
                   "with --variance: a layer fails above this fraction of outliers (default 0.01)");
   cmd->callback([o, &exitCode] {
+    if (o->sequence) {
+      if (o->range.empty()) {
+        std::cerr << "strata compare: --sequence needs --range FIRST-LAST\n";
+        exitCode = 2;
+        return;
+      }
+      exitCode = compareSequence(o->a, o->b, o->range);
+      return;
+    }
+    if (o->b.empty()) {
+      std::cerr << "strata compare: a reference image B is needed (or --sequence)\n";
+      exitCode = 2;
+      return;
+    }
     try {
       const io::Image a = io::readImage(o->a);
       const io::Image b = io::readImage(o->b);
