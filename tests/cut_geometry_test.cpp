@@ -8,6 +8,7 @@
 
 #include "cut/cut_geometry.h"
 #include "graph/compiler.h"
+#include "graph/graph_animation.h"
 #include "graph/graph_yaml.h"
 #include "nodes.h"
 
@@ -219,6 +220,41 @@ TEST(CutValidation, ALightCacheOnAnotherVolumeThanTheCutOneIsAnError) {
       "  out2: {type: Output, image: comp2, path: p.exr}\n");
   EXPECT_NE(e.find("'lc'"), std::string::npos) << e;
   EXPECT_NE(e.find("link the cache's 'volume' to 'cv'"), std::string::npos) << e;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CutValidation, EveryValueOfAShapeIsKeyableAndSettable) {
+  // A shot that lowers a plane and grows a box: the tracks reach the shapes' values as --set
+  // names them, and a value the shape refuses is refused before anything renders.
+  const std::string graph = kScene +
+                            "  lid: {type: CutPlane, normal: [0, 0, 1]}\n"
+                            "  corner: {type: CutBox, min: [0.5, 0.5, 0.5], max: [1, 1, 1], "
+                            "invert: true}\n"
+                            "  cv: {type: Cutaway, volume: vol, cuts: [{input: lid}, {input: "
+                            "corner}]}\n";
+  Diagnostics d;
+  Graph g = parseGraph("strata: 1\nname: t\nnodes:\n" + graph +
+                           "animation:\n  frames: [1, 5]\n  tracks:\n"
+                           "    lid.offset: [[1, 0, linear], [5, -0.2]]\n"
+                           "    corner.min: [[1, [0.5, 0.5, 0.5], linear], [5, [0.3, 0.5, 0.5]]]\n",
+                       "g.yaml", builtinRegistry(), d);
+  ASSERT_TRUE(d.ok()) << d.str();
+  ASSERT_EQ(applyAnimationFrame(g, builtinRegistry(), 3), "");
+  EXPECT_EQ(g.find("lid")->param("offset")->value, Value(-0.1));
+  EXPECT_EQ(g.find("corner")->param("min")->value, Value(std::vector<double>{0.4, 0.5, 0.5}));
+  EXPECT_EQ(applyOverride(g, builtinRegistry(), "lid.normal=[1, 0, 0]"), "");
+  EXPECT_NE(applyOverride(g, builtinRegistry(), "corner.radius=1").find("no parameter"),
+            std::string::npos);
+  // A track that takes the box inside out at frame 5 is an error, not a broken frame.
+  Diagnostics d2;
+  parseGraph("strata: 1\nname: t\nnodes:\n" + graph +
+                 "animation:\n  frames: [1, 5]\n  tracks:\n"
+                 "    corner.min: [[1, [0.5, 0.5, 0.5], linear], [5, [1.2, 0.5, 0.5]]]\n",
+             "g.yaml", builtinRegistry(), d2);
+  EXPECT_NE(d2.str().find("inside out along x"), std::string::npos) << d2.str();
 }
 
 }  // namespace

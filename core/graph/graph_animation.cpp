@@ -10,6 +10,7 @@
 #include "graph/graph_camera_path.h"
 #include "graph/graph_editor.h"
 #include "graph/graph_yaml_values.h"
+#include "graph/param_view.h"
 
 namespace strata {
 
@@ -234,7 +235,9 @@ class AnimationLoader {
     for (double f : frames) {
       GraphEditor editor(g, reg_);
       const std::string value = t.valueText(f);
-      if (const std::string e = editor.setByName(t.target, value); !e.empty()) {
+      std::string e = editor.setByName(t.target, value);
+      if (e.empty()) e = nodeCheck(editor.graph(), t.target);
+      if (!e.empty()) {
         const bool atKey = std::any_of(t.curves[0].keys().begin(), t.curves[0].keys().end(),
                                        [&](const anim::Key& k) { return k.frame == f; });
         const std::string at = formatValue(Value(f));
@@ -246,6 +249,17 @@ class AnimationLoader {
       }
     }
     return true;
+  }
+
+  // The target node's own checks of its values together (a box's min below its max, one
+  // value or one per surface), as the compiler runs them: "" or the first problem.
+  std::string nodeCheck(const Graph& g, const std::string& target) const {
+    const NodeSpec* n = g.find(target.substr(0, target.find_first_of(".[")));
+    const NodeDecl* decl = n ? reg_.find(n->type) : nullptr;
+    if (!decl || !decl->check) return "";
+    Diagnostics d;
+    decl->check(*n, ParamView(decl->params, n->params), d);
+    return d.ok() ? "" : d.items().front().message;
   }
 
   const std::string& file_;
