@@ -29,14 +29,6 @@ uniform float uOffset;      // world units: start just off the surface
 const uint kSaltAo = 3u;
 
 #if CUT_SHAPES > 0
-// Surface k's material: a value above its isovalue and below every larger one (cut.glsl's rule).
-bool isMaterialOf(float v, int k) {
-  if (!(v > uIso[k])) return false;
-  for (int j = 0; j < NUM_SURFACES; ++j)
-    if (uIso[j] > uIso[k] && uIso[j] < v) return false;
-  return true;
-}
-
 // Whether the segment from sample j − 1 (value a, cut distances dPrev) to sample j (value b)
 // meets surface k where the cut leaves it: a crossing outside the removed region, or a cap.
 bool cutBlocks(vec3 origin, vec3 d, int j, float a, float b, int k, float dPrev, float dNow) {
@@ -51,7 +43,7 @@ bool cutBlocks(vec3 origin, vec3 d, int j, float a, float b, int k, float dPrev,
     float tb = t0 + (t1 - t0) * clamp(dPrev / (dPrev - dNow), 0.0, 1.0);
     int group;
     cutDistance(origin + d * tb, k, group);
-    if (group >= 0 && kCutGroupCaps[group] && isMaterialOf(sampleVolume(origin + d * tb), k))
+    if (group >= 0 && kCutGroupCaps[group] && cutIsMaterialOf(sampleVolume(origin + d * tb), k, uIso))
       return true;
   }
 #endif

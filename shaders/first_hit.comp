@@ -24,16 +24,6 @@ uniform float uStep;  // world units
 uniform int uRefine;
 uniform vec3 uAlbedo[NUM_SURFACES];  // k_d · colour
 
-#if CUT_SHAPES > 0
-// Surface k's material: a value above its isovalue and below every larger one (cut.glsl's rule).
-bool isMaterialOf(float v, int k) {
-  if (!(v > uIso[k])) return false;
-  for (int j = 0; j < NUM_SURFACES; ++j)
-    if (uIso[j] > uIso[k] && uIso[j] < v) return false;
-  return true;
-}
-#endif
-
 #if SKIP_EMPTY
 #include "common/empty_space.glsl"
 int skipEmpty(Ray ray, float t0, int i, float prev) {
@@ -112,7 +102,7 @@ void main() {
         cutDistance(ray.o + ray.d * tb, k, group);
         if (group < 0 || !kCutGroupCaps[group]) continue;
         ++marched;
-        if (!isMaterialOf(sampleVolume(ray.o + ray.d * tb), k)) continue;
+        if (!cutIsMaterialOf(sampleVolume(ray.o + ray.d * tb), k, uIso)) continue;
         best = tb;
         surface = k;
         cap = true;

@@ -60,6 +60,17 @@ int cutMaterialOf(float v) {
 
 bool cutRemovesMaterial(vec3 p, float v) { return cutDistance(p, cutMaterialOf(v)) < 0.0; }
 
+#ifdef NUM_SURFACES
+// The same rule among a pass's own isovalues (FirstHit's, AO's): whether a value is surface k's
+// material, above iso[k] and below every larger one. A cap of k lies in k's material.
+bool cutIsMaterialOf(float v, int k, float iso[NUM_SURFACES]) {
+  if (!(v > iso[k])) return false;
+  for (int j = 0; j < NUM_SURFACES; ++j)
+    if (iso[j] > iso[k] && iso[j] < v) return false;
+  return true;
+}
+#endif
+
 // The largest distance over every material: a ball of radius r around p with this below −r is
 // removed whatever the values in it (a brick a march may skip).
 float cutDistanceAllMaterials(vec3 p) {
