@@ -272,7 +272,8 @@ TEST(BatchJobs, ShardsCoverEveryItemOnceInRuns) {
 
 namespace {
 
-Graph headGraph() {
+// `out` is the Output's path; `tail` more of the file (an animation).
+Graph headGraph(const std::string& out = "exr/head.exr", const std::string& tail = "") {
   Diagnostics d;
   Graph g = parseGraph(
       "strata: 1\nname: head\nnodes:\n"
@@ -283,7 +284,8 @@ Graph headGraph() {
       "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
       "  beauty: {type: IsoBeauty, hit: hit, environment: sky}\n"
       "  comp: {type: Composite, layers: [beauty.diffuse, beauty.specular]}\n"
-      "  out: {type: Output, image: comp, path: exr/head.exr, png: head.png}\n",
+      "  out: {type: Output, image: comp, path: " +
+          out + ", png: head.png}\n" + tail,
       "g/head.yaml", builtinRegistry(), d);
   EXPECT_TRUE(d.ok()) << d.str();
   return g;
@@ -407,22 +409,11 @@ TEST(BatchJobs, AShotIsOneItemPerFrameFramesFastestAndNamedByNumber) {
 }
 
 TEST(BatchJobs, AShotsFrameAppliesItsTracksAndNumbersItsFilesAfterTheSuffix) {
-  Graph g = headGraph();
-  Diagnostics d;
   // The graph with a shot: the camera turns 0 -> 80 over frames 1-9, linearly.
-  g = parseGraph(
-      "strata: 1\nname: head\nnodes:\n"
-      "  vol: {type: Volume, procedural: sphere}\n"
-      "  cam: {type: Camera, azimuth: 35}\n"
-      "  sky: {type: Environment, kind: uniform}\n"
-      "  surf: {type: Surfaces, iso: [0.5]}\n"
-      "  hit: {type: FirstHit, volume: vol, camera: cam, surfaces: surf}\n"
-      "  beauty: {type: IsoBeauty, hit: hit, environment: sky}\n"
-      "  comp: {type: Composite, layers: [beauty.diffuse, beauty.specular]}\n"
-      "  out: {type: Output, image: comp, path: exr/head.####.exr, png: head.png}\n"
-      "animation:\n  frames: [1, 9]\n  tracks:\n    cam.azimuth: [[1, 0, linear], [9, 80]]\n",
-      "g/head.yaml", builtinRegistry(), d);
-  ASSERT_TRUE(d.ok()) << d.str();
+  const Graph g = headGraph(
+      "exr/head.####.exr",
+      "animation:\n  frames: [1, 9]\n  tracks:\n    cam.azimuth: [[1, 0, linear], [9, 80]]\n");
+  Diagnostics d;
   const JobsFile j =
       parseOk("strata-jobs: 1\ngraphs: [g/head.yaml]\nvary: {surf.kd: [0.7]}\nshot: true\n");
   const auto items = expandJobs(j, d, {{1, 2, 3}});

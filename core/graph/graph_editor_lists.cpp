@@ -29,29 +29,20 @@ std::string GraphEditor::setListElement(const std::string& node, const std::stri
   // The element's own value, checked as a one-element list of this parameter.
   Value one;
   if (auto e = parseValueText("[" + text + "]", *p, one); !e.empty()) return e;
-  Value next;
-  if (p->type == ParamType::FloatList) {
-    std::vector<double> v = view.list(param);
-    if (v.size() == 1 && count > 1) v.assign(count, v[0]);
-    if (v.empty() || index >= int(v.size()))
-      return "'" + name + "' has " + std::to_string(v.size()) + " value(s): no element " +
+  // Spread a one-value list, check the index, set the element: the same for numbers and tuples.
+  auto update = [&](auto list, const auto& element) -> std::string {
+    if (list.size() == 1 && count > 1) list.assign(count, list[0]);
+    if (list.empty() || index >= int(list.size()))
+      return "'" + name + "' has " + std::to_string(list.size()) + " value(s): no element " +
              std::to_string(index) +
-             (v.empty() ? " (give the whole list)"
-                        : " (valid: 0 to " + std::to_string(v.size() - 1) + ")");
-    v[index] = std::get<std::vector<double>>(one).front();
-    next = std::move(v);
-  } else {
-    std::vector<Tuple> v = view.tuples(param);
-    if (v.size() == 1 && count > 1) v.assign(count, v[0]);
-    if (v.empty() || index >= int(v.size()))
-      return "'" + name + "' has " + std::to_string(v.size()) + " value(s): no element " +
-             std::to_string(index) +
-             (v.empty() ? " (give the whole list)"
-                        : " (valid: 0 to " + std::to_string(v.size() - 1) + ")");
-    v[index] = std::get<std::vector<Tuple>>(one).front();
-    next = std::move(v);
-  }
-  return setParam(node, param, formatValue(next));
+             (list.empty() ? " (give the whole list)"
+                           : " (valid: 0 to " + std::to_string(list.size() - 1) + ")");
+    list[index] = element;
+    return setParam(node, param, formatValue(Value(std::move(list))));
+  };
+  if (p->type == ParamType::FloatList)
+    return update(view.list(param), std::get<std::vector<double>>(one).front());
+  return update(view.tuples(param), std::get<std::vector<Tuple>>(one).front());
 }
 
 }  // namespace strata
