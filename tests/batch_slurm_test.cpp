@@ -3,6 +3,11 @@
 // (found through its manifest's "started" line), then both ways of recovering — only the missing
 // index, and the whole array — with every output there once, complete, and nothing rendered
 // twice. Release suite only (label release_only): it runs daemons and takes a minute.
+// GCC 12 at -O1 (the sanitizer build) warns falsely that <regex>'s std::function members may
+// be used uninitialized; the pragma must come before the first header that brings them in.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <gtest/gtest.h>
 
 #include <chrono>

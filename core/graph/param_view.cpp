@@ -2,8 +2,6 @@
 
 namespace strata {
 
-static const Value kNone{};
-
 const Value& ParamView::get(const std::string& name) const {
   for (const auto& v : *values_)
     if (v.name == name) return v.value;
