@@ -5,15 +5,15 @@
 
 namespace strata::anim {
 
-namespace {
-
 // 15 significant digits: a header and a --set line read 30, not 29.999999999999996, and the
 // text is the same whichever frames were rendered before.
-std::string num(double x) {
+std::string valueNumber(double x) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.15g", x);
   return buf;
 }
+
+namespace {
 
 // An integer of 1 to 12 digits with an optional minus at s[i]; advances i past it.
 bool readInt(const std::string& s, size_t& i, int64_t& out) {
@@ -33,9 +33,10 @@ bool readInt(const std::string& s, size_t& i, int64_t& out) {
 }  // namespace
 
 std::string Track::valueText(double frame) const {
-  if (curves.size() == 1) return num(curves[0].at(frame));
+  if (curves.size() == 1) return valueNumber(curves[0].at(frame));
   std::string s = "[";
-  for (size_t c = 0; c < curves.size(); ++c) s += (c ? ", " : "") + num(curves[c].at(frame));
+  for (size_t c = 0; c < curves.size(); ++c)
+    s += (c ? ", " : "") + valueNumber(curves[c].at(frame));
   return s + "]";
 }
 

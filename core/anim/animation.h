@@ -13,6 +13,10 @@
 
 namespace strata::anim {
 
+// A track's number as text for --set and headers: 15 significant digits (30, not
+// 29.999999999999996).
+std::string valueNumber(double x);
+
 struct Track {
   std::string target;         // as `--set` names it
   std::vector<Curve> curves;  // one per component: 1 for a number, 2 to 4 for a vector

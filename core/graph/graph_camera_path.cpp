@@ -10,11 +10,7 @@ namespace strata {
 
 namespace {
 
-std::string number(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.15g", x);
-  return buf;
-}
+using anim::valueNumber;
 
 bool vec3Of(const YAML::Node& n, glm::dvec3& out) {
   if (!n.IsSequence() || n.size() != 3) return false;
@@ -31,11 +27,11 @@ std::vector<std::pair<std::string, std::string>> poseValues(const anim::PoseTrac
   const std::string c = t.camera + ".";
   // Appended: GCC 12 warns (-Wrestrict, falsely) on "[" + std::string&&.
   std::string target = "[";
-  target.append(number(p.target.x)).append(", ").append(number(p.target.y)).append(", ");
-  target.append(number(p.target.z)).append("]");
-  return {{c + "azimuth", number(p.azimuth)},
-          {c + "elevation", number(p.elevation)},
-          {c + "distance", number(p.distance)},
+  target.append(valueNumber(p.target.x)).append(", ").append(valueNumber(p.target.y)).append(", ");
+  target.append(valueNumber(p.target.z)).append("]");
+  return {{c + "azimuth", valueNumber(p.azimuth)},
+          {c + "elevation", valueNumber(p.elevation)},
+          {c + "distance", valueNumber(p.distance)},
           {c + "target", target}};
 }
 
