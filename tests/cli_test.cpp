@@ -114,6 +114,10 @@ TEST(Cli, SetSeedAndSizeApply) {
   EXPECT_NE(out.find("out of range"), std::string::npos) << out;
   EXPECT_EQ(test::runStrata("render " + dir.file("a.yaml") + " --size 20by10", &out), 1);
   EXPECT_NE(out.find("--size expects WxH"), std::string::npos) << out;
+  // Digits past a 64-bit integer are the same clear error, not a crash (std::stoll threw).
+  EXPECT_EQ(
+      test::runStrata("render " + dir.file("a.yaml") + " --size 99999999999999999999x1", &out), 1);
+  EXPECT_NE(out.find("--size expects WxH (1..16384 each)"), std::string::npos) << out;
 }
 
 TEST(Cli, ValidateChecksWithoutRendering) {

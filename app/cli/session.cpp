@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <regex>
 
+#include "batch/jobs_file.h"
 #include "cli/commands.h"
 #include "graph/compiler.h"
 #include "graph/graph_yaml.h"
@@ -34,17 +34,16 @@ std::optional<Graph> loadForRun(const std::string& path, const GraphOptions& opt
     for (const auto& s : opts.sets)
       if (auto e = applyOverride(g, reg, s); !e.empty()) diags.error({path, 0, 0}, "", e);
     if (!opts.size.empty()) {
-      static const std::regex sizeRe(R"((\d+)x(\d+))");
-      std::smatch m;
-      if (!std::regex_match(opts.size, m, sizeRe) || std::stoll(m[1]) < 1 || std::stoll(m[2]) < 1 ||
-          std::stoll(m[1]) > 16384 || std::stoll(m[2]) > 16384) {
+      // The jobs file's own reader of WxH (same limits; no std::stoll to throw on 20 digits).
+      int w = 0, h = 0;
+      if (!batch::parseSize(opts.size, w, h)) {
         diags.error({path, 0, 0}, "",
                     "--size expects WxH (1..16384 each), got '" + opts.size + "'");
       } else {
         for (auto& n : g.nodes)
           if (n.type == "Camera") {
-            n.setParam("width", int64_t(std::stoll(m[1])));
-            n.setParam("height", int64_t(std::stoll(m[2])));
+            n.setParam("width", int64_t(w));
+            n.setParam("height", int64_t(h));
           }
       }
     }
