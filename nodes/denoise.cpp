@@ -17,6 +17,9 @@ namespace strata::nodes {
 namespace {
 
 constexpr int kMaxIterations = 10;
+// Sinkhorn iterations per level (denoise_balance.comp): enough that the filter keeps a layer's
+// mean within 1% under a sun (tests/denoise_sun_test.cpp).
+constexpr int kBalanceIterations = 3;
 
 class DenoiseNode : public NodeImpl {
  public:
@@ -45,7 +48,8 @@ class DenoiseNode : public NodeImpl {
     const int iterations = int(p.integer("iterations"));
     const bool ownVariance = layer->variance && p.text("variance") == "layer";
     auto& gpu = ctx.gpu();
-    for (auto* t : {&color_[0], &color_[1], &variance_[0], &variance_[1], &gradient_, &guide_})
+    for (auto* t : {&color_[0], &color_[1], &variance_[0], &variance_[1], &gradient_, &guide_,
+                    &steer_, &balance_[0], &balance_[1]})
       *t = gpu.image(w, h, std::move(*t));
 
     auto bindWeights = [&](GLuint prog) {
@@ -79,19 +83,52 @@ class DenoiseNode : public NodeImpl {
     }
     int cur = 0;
     if (iterations > 0) {
-      auto program = gpu.shaders().compute("denoise_atrous.comp", {}, ctx.id());
-      const GLuint prog = program->id();
-      bindWeights(prog);
-      gl::setUniform(prog, "uSigmaLuminance", float(p.number("sigma_luminance")));
+      auto steer = gpu.shaders().compute("denoise_steer.comp", {}, ctx.id());
+      auto weights = gpu.shaders().compute("denoise_weights.comp", {}, ctx.id());
+      auto balance = gpu.shaders().compute("denoise_balance.comp", {}, ctx.id());
+      auto atrous = gpu.shaders().compute("denoise_atrous.comp", {}, ctx.id());
+      const GLsizeiptr weightBytes = GLsizeiptr(w) * h * 6 * sizeof(GLuint);
+      if (weightBytes_ != weightBytes) {
+        GLuint id = 0;
+        glCreateBuffers(1, &id);
+        weights_ = gl::Buffer(id);
+        glNamedBufferStorage(id, weightBytes, nullptr, 0);
+        weightBytes_ = weightBytes;
+      }
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, weights_.id());
+      for (GLuint prog : {steer->id(), weights->id(), balance->id(), atrous->id()}) {
+        bindWeights(prog);
+        gl::setUniform(prog, "uSigmaLuminance", float(p.number("sigma_luminance")));
+      }
       for (int i = 0; i < iterations; ++i) {
-        bindInput(prog, 4, "uColor", *color_[cur]);
-        bindInput(prog, 5, "uVariance", *variance_[cur]);
-        bindInput(prog, 6, "uGradient", *gradient_);
-        bindInput(prog, 7, "uGuide", *guide_);
-        gl::setUniform(prog, "uStep", 1 << i);
+        auto bindLevel = [&](GLuint prog, int balanceIn) {
+          bindInput(prog, 4, "uColor", *color_[cur]);
+          bindInput(prog, 5, "uVariance", *variance_[cur]);
+          bindInput(prog, 6, "uGradient", *gradient_);
+          bindInput(prog, 7, "uGuide", *guide_);
+          bindInput(prog, 8, "uSteer", *steer_);
+          bindInput(prog, 9, "uBalance", balanceIn >= 0 ? *balance_[balanceIn] : *steer_);
+          gl::setUniform(prog, "uHasBalance", balanceIn >= 0 ? 1 : 0);
+          gl::setUniform(prog, "uStep", 1 << i);
+        };
+        bindLevel(steer->id(), -1);
+        bindStorage(0, *steer_);
+        gpu.dispatch2D(steer->id(), w, h);
+        bindLevel(weights->id(), -1);
+        gpu.dispatch2D(weights->id(), w, h);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        int d = -1;  // d = 1 before the first balancing iteration
+        for (int b = 0; b < kBalanceIterations; ++b) {
+          bindLevel(balance->id(), d);
+          const int next = d == 0 ? 1 : 0;
+          bindStorage(0, *balance_[next]);
+          gpu.dispatch2D(balance->id(), w, h);
+          d = next;
+        }
+        bindLevel(atrous->id(), d);
         bindStorage(0, *color_[1 - cur]);
         bindStorage(1, *variance_[1 - cur]);
-        gpu.dispatch2D(prog, w, h);
+        gpu.dispatch2D(atrous->id(), w, h);
         cur = 1 - cur;
       }
     }
@@ -138,7 +175,10 @@ class DenoiseNode : public NodeImpl {
   }
 
  private:
-  std::shared_ptr<gl::Texture> color_[2], variance_[2], gradient_, guide_, out_, outVariance_;
+  std::shared_ptr<gl::Texture> color_[2], variance_[2], gradient_, guide_, steer_, balance_[2],
+      out_, outVariance_;
+  gl::Buffer weights_;  // one level's weights (denoise_weights.comp), 24 bytes per pixel
+  GLsizeiptr weightBytes_ = 0;
 };
 
 // The nodes `n` depends on, as far as single links say (a multi input with more than one link

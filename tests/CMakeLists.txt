@@ -39,7 +39,7 @@ gtest_discover_tests(test_slurm DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PRO
 add_executable(test_gl executor_cache_test.cpp first_hit_test.cpp furnace_test.cpp
   composite_test.cpp output_test.cpp shader_library_test.cpp layer_stack_test.cpp
   stability_test.cpp claims_scene_test.cpp claims_passes_test.cpp random_directions_test.cpp
-  denoise_test.cpp reuse_test.cpp cutaway_test.cpp camera_path_render_test.cpp)
+  denoise_test.cpp denoise_sun_test.cpp reuse_test.cpp cutaway_test.cpp camera_path_render_test.cpp)
 target_link_libraries(test_gl PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_gl DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 

@@ -60,3 +60,27 @@ float lumaVariance(vec3 v) {
   float s = dot(kLuma, sqrt(max(v, vec3(0.0))));
   return s * s;
 }
+
+// The weights of one à-trous level, built to be the same seen from either pixel, w(p, q) =
+// w(q, p), so the level can be balanced into a doubly stochastic filter (denoise_balance.comp):
+// one that keeps a constant layer constant and a layer's sum what it was. A weight that trusts
+// one side more than the other — the centre's depth gradient, the centre's variance alone —
+// makes some pixels count for more than one pixel's worth of light in the result: under a sun
+// that turned the rare bright samples down and moved the lit rims' share by up to 20%.
+//
+// Depth: within σz times what both depth gradients predict over the offset `o`, plus 0.1% of
+// the depth, so a surface facing the camera is not cut up.
+float pairGeometryWeight(Guide p, Guide q, vec2 gp, vec2 gq, vec2 o) {
+  if (q.id != p.id || q.id < 0) return 0.0;
+  float wn = pow(max(dot(p.n, q.n), 0.0), uSigmaNormal);
+  float tolerance = uSigmaDepth * 0.5 * (abs(dot(gp, o)) + abs(dot(gq, o))) +
+                    0.5e-3 * (abs(p.z) + abs(q.z)) + 1e-12;
+  return wn * exp(-abs(p.z - q.z) / tolerance);
+}
+
+// Luminance: the difference over its own standard deviation, a z-test of two independent
+// estimates, Var(l_p − l_q) = Var l_p + Var l_q, each the level's variance blurred 3×3 on the
+// surface (Schied et al. 2017 steer by the centre's alone).
+float pairLuminanceWeight(float lp, float lq, float vp, float vq, float sigma) {
+  return exp(-abs(lp - lq) / (sigma * sqrt(vp + vq) + 1e-10));
+}
