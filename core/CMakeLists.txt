@@ -6,7 +6,8 @@ add_library(strata_core STATIC
   graph/param_view.cpp graph/registry.cpp graph/graph_yaml.cpp graph/graph_yaml_values.cpp
   graph/graph_yaml_load.cpp graph/graph_yaml_save.cpp graph/yaml_spans.cpp graph/graph_text_save.cpp
   graph/compiler.cpp
-  graph/graph_editor.cpp graph/graph_editor_lists.cpp
+  graph/graph_editor.cpp graph/graph_editor_lists.cpp graph/graph_editor_animation.cpp
+  graph/animation_edit.cpp
   gl/context.cpp gl/objects.cpp gl/shader_library.cpp gl/loop_probe.cpp
   exec/gpu_services.cpp exec/node_impl.cpp exec/executor.cpp exec/accumulator.cpp
   exec/work_plan.cpp exec/chunked_work.cpp

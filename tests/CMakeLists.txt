@@ -15,7 +15,7 @@ add_executable(test_graph graph_load_test.cpp graph_compile_test.cpp graph_save_
   graph_editor_test.cpp graph_text_save_test.cpp denoise_validation_test.cpp
   sampling_test.cpp compare_test.cpp golden_stats_test.cpp work_plan_test.cpp anim_curve_test.cpp
   graph_animation_test.cpp cut_geometry_test.cpp cut_view_test.cpp camera_path_test.cpp
-  temporal_error_test.cpp)
+  temporal_error_test.cpp animation_edit_test.cpp)
 target_link_libraries(test_graph PRIVATE strata_test_support GTest::gtest_main)
 # The editor's script parser builds without ImGui (GLFW's header for key codes only).
 find_path(STRATA_GLFW_HEADER GLFW/glfw3.h)

@@ -330,18 +330,19 @@ std::string GraphEditor::resolveLink(const std::string& node, const std::string&
          ") or by port (" + where + "[" + source(links[hits[0]]) + "])";
 }
 
-std::string GraphEditor::setByName(const std::string& target, const std::string& text) {
+std::string GraphEditor::resolveTarget(const std::string& target, Target& out) const {
   const std::string form =
       "write node.param, node.param[i], node.input.N.attr or node.input[source].attr";
+  out = Target{};
   const size_t cut = target.find_first_of(".[");
   if (cut == std::string::npos || cut == 0 || target[cut] == '[')
     return "'" + target + "' names no parameter: " + form;
-  const std::string node = target.substr(0, cut);
+  out.node = target.substr(0, cut);
   const std::string rest = target.substr(cut + 1);
   const size_t cut2 = rest.find_first_of(".[");
   if (cut2 == std::string::npos) {
     std::string err;
-    const NodeDecl* d = declOf(node, err);
+    const NodeDecl* d = declOf(out.node, err);
     if (!d) return err;
     if (!d->param(rest))
       if (const InputDecl* in = d->input(rest)) {
@@ -349,49 +350,59 @@ std::string GraphEditor::setByName(const std::string& target, const std::string&
         std::string attrs;
         for (const auto& p : in->linkParams) attrs += (attrs.empty() ? "" : ", ") + p.name;
         return "'" + rest +
-               "' is a list of links, not a parameter: set one link's attribute, e.g. " + node +
+               "' is a list of links, not a parameter: set one link's attribute, e.g. " + out.node +
                "." + rest + ".0." + (in->linkParams.empty() ? "attr" : in->linkParams[0].name) +
                " (attributes: " + attrs + ")";
       }
-    return setParam(node, rest, text);
+    out.param = rest;
+    return "";
   }
   const std::string input = rest.substr(0, cut2);
   // node.param[i]: an element of a list parameter.
   if (rest[cut2] == '[' && rest.back() == ']' && rest.find(']') == rest.size() - 1) {
     std::string err;
-    const NodeDecl* d = declOf(node, err);
+    const NodeDecl* d = declOf(out.node, err);
     if (!d) return err;
     if (d->param(input)) {
       const std::string i = rest.substr(cut2 + 1, rest.size() - cut2 - 2);
       if (!allDigits(i))
-        return "'" + target + "': an element of '" + input + "' is named by its index, " + node +
-               "." + input + "[0] for the first";
-      return setListElement(node, input, std::stoi(i), text);
+        return "'" + target + "': an element of '" + input + "' is named by its index, " +
+               out.node + "." + input + "[0] for the first";
+      out.param = input;
+      out.element = std::stoi(i);
+      return "";
     }
   }
-  std::string selector, attr;
+  std::string selector;
   if (rest[cut2] == '.') {
     const std::string tail = rest.substr(cut2 + 1);
     const size_t dot = tail.find('.');
     if (dot == std::string::npos) return "'" + target + "': " + form;
     selector = tail.substr(0, dot);
-    attr = tail.substr(dot + 1);
+    out.attr = tail.substr(dot + 1);
     if (!allDigits(selector))
       return "'" + target + "': '" + selector +
-             "' is not a link index; to pick a link by its source write " + node + "." + input +
+             "' is not a link index; to pick a link by its source write " + out.node + "." + input +
              "[" + selector + "...].attr";
   } else {
     const size_t close = rest.find(']', cut2);
     if (close == std::string::npos) return "'" + target + "': missing ']'";
     selector = rest.substr(cut2 + 1, close - cut2 - 1);
     if (close + 1 >= rest.size() || rest[close + 1] != '.') return "'" + target + "': " + form;
-    attr = rest.substr(close + 2);
+    out.attr = rest.substr(close + 2);
   }
-  if (attr.empty() || attr.find_first_of(".[]") != std::string::npos)
+  if (out.attr.empty() || out.attr.find_first_of(".[]") != std::string::npos)
     return "'" + target + "': " + form;
-  int index = 0;
-  if (auto e = resolveLink(node, input, selector, index); !e.empty()) return e;
-  return setLinkAttr(node, input, index, attr, text);
+  out.input = input;
+  return resolveLink(out.node, input, selector, out.link);
+}
+
+std::string GraphEditor::setByName(const std::string& target, const std::string& text) {
+  Target t;
+  if (auto e = resolveTarget(target, t); !e.empty()) return e;
+  if (!t.input.empty()) return setLinkAttr(t.node, t.input, t.link, t.attr, text);
+  if (t.element >= 0) return setListElement(t.node, t.param, t.element, text);
+  return setParam(t.node, t.param, text);
 }
 
 std::string GraphEditor::moveNode(const std::string& id, std::array<double, 2> xy) {

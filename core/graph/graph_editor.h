@@ -4,6 +4,7 @@
 // returns an error and changes nothing. Undo keeps snapshots (graphs are small) and merges
 // consecutive edits of one value, so dragging a slider is one undo step.
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,29 @@ class GraphEditor {
   std::string setByName(const std::string& target, const std::string& yamlValue);
   std::string setListElement(const std::string& node, const std::string& param, int index,
                              const std::string& yamlValue);
+  // What a name setByName accepts points at: a parameter (an element of a list one when
+  // element >= 0) or the attribute of link `link` of a list input.
+  struct Target {
+    std::string node, param, input, attr;
+    int element = -1, link = -1;
+    bool operator==(const Target&) const = default;
+  };
+  std::string resolveTarget(const std::string& name, Target& out) const;
+
+  // The shot's keys (graph/animation_edit.h), each one undo step; dragging a keyed value's
+  // slider merges into one step per key. `target` is a track's name as --set spells it.
+  std::string setKey(const std::string& target, int64_t frame, const std::string& yamlValue);
+  std::string removeKey(const std::string& target, int64_t frame);
+  std::string moveKey(const std::string& target, int64_t from, int64_t to);
+  std::string setKeyInterpolation(const std::string& target, int64_t frame,
+                                  const std::string& interp, const std::string& ease);
+  // Keys the Camera `camera`'s pose (its azimuth, elevation, distance and target as `values`,
+  // name to YAML) at `frame` on its `CAM.pose` track.
+  std::string setPoseKey(const std::string& camera, int64_t frame,
+                         const std::vector<std::pair<std::string, std::string>>& values);
+  std::string setShotFrames(int64_t first, int64_t last, double fps);
+  // The track that keys `t` (whatever name the file gave it: by index or by source), or "".
+  std::string trackFor(const Target& t) const;
   std::string moveNode(const std::string& id, std::array<double, 2> xy);
 
   // An id for a new node of `type` that no node has yet: "ambientocclusion", "...2", ...

@@ -1,5 +1,7 @@
 #include "graph/graph_text_save.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -7,16 +9,11 @@
 #include "graph/graph_yaml.h"
 #include "graph/graph_yaml_values.h"
 #include "graph/yaml_spans.h"
+#include "graph/yaml_text_edit.h"
 
 namespace strata {
 
 namespace {
-
-using Kind = YamlSpan::Kind;
-
-struct Unsupported {
-  std::string why;
-};
 
 // The saver's text for what a node writes under each key (params, single inputs); list inputs
 // are kept apart, entry by entry.
@@ -44,25 +41,21 @@ std::string positionText(const EditorPosition& p) {
       std::vector<double>{std::round(p.xy[0] * 10) / 10, std::round(p.xy[1] * 10) / 10});
 }
 
-class Editor {
+// Every collection in `n` written in flow style ([..], {..}): YAML's style is not its content.
+void allFlow(YAML::Node n) {
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  if (n.IsSequence())
+    for (auto item : n) allFlow(item);
+  else if (n.IsMap())
+    for (auto kv : n) allFlow(kv.second);
+}
+
+class Editor : public YamlTextEditor {
  public:
-  Editor(const std::string& src, const Registry& reg) : src_(src), reg_(reg) {
-    nl_ = src.find("\r\n") != std::string::npos ? "\r\n" : "\n";
-  }
+  Editor(const std::string& src, const Registry& reg) : YamlTextEditor(src), reg_(reg) {}
 
   // The nodes whose positions the saved file holds (what the read-back must find).
   std::vector<std::string> writtenPositions;
-
-  std::string apply() {
-    std::sort(edits_.begin(), edits_.end(), [](const Edit& a, const Edit& b) {
-      return a.begin != b.begin ? a.begin > b.begin : a.order > b.order;
-    });
-    for (size_t i = 1; i < edits_.size(); ++i)
-      if (edits_[i].end > edits_[i - 1].begin) throw Unsupported{"two edits overlap"};
-    std::string out = src_;
-    for (const auto& e : edits_) out.replace(e.begin, e.end - e.begin, e.text);
-    return out;
-  }
 
   void graph(const YamlSpan& root, const Graph& before, const Graph& now) {
     if (root.kind != Kind::Mapping || root.flow) throw Unsupported{"the file is not a block map"};
@@ -75,122 +68,10 @@ class Editor {
     if (!nodes || nodes->kind != Kind::Mapping) throw Unsupported{"'nodes' is not a map"};
     nodeList(*nodes, before, now);
     positions(root, before, now);
+    animation(root, before, now);
   }
 
  private:
-  struct Edit {
-    size_t begin, end;
-    std::string text;
-    int order;  // insertions at one place keep the order they were made in
-  };
-
-  void edit(size_t b, size_t e, std::string t) {
-    edits_.push_back({b, e, std::move(t), int(edits_.size())});
-  }
-  void replace(const YamlSpan& s, std::string t) { edit(s.begin, s.end, std::move(t)); }
-
-  size_t lineStart(size_t pos) const {
-    const size_t nl = src_.rfind('\n', pos == 0 ? 0 : pos - 1);
-    return pos == 0 || nl == std::string::npos ? 0 : nl + 1;
-  }
-  // The end of the line holding the character before `pos` (its '\r\n' or '\n', or the end).
-  size_t lineEnd(size_t pos) const {
-    size_t e = src_.find('\n', pos == 0 ? 0 : pos - 1);
-    if (e == std::string::npos) return src_.size();
-    if (e > 0 && src_[e - 1] == '\r') --e;
-    return e;
-  }
-  size_t afterLine(size_t pos) const {  // past the line break of that line
-    const size_t e = src_.find('\n', pos == 0 ? 0 : pos - 1);
-    return e == std::string::npos ? src_.size() : e + 1;
-  }
-  bool firstOnLine(const YamlSpan& s) const {
-    const size_t ls = lineStart(s.begin);
-    return src_.find_first_not_of(' ', ls) == s.begin;
-  }
-  std::string original(const YamlSpan& s) const {
-    return src_.substr(s.begin, s.contentEnd() - s.begin);
-  }
-
-  // --- one mapping's keys ---
-  void setValue(const YamlSpan& v, const std::string& text) {
-    if (v.kind == Kind::Scalar && v.begin == v.end) throw Unsupported{"an empty value"};
-    if (v.kind == Kind::Sequence && !v.flow) {
-      // A block list stays a block list: one "- item" line per entry, at its indentation.
-      YAML::Node n = YAML::Load(text);
-      std::string t;
-      for (size_t i = 0; i < n.size(); ++i) {
-        YAML::Emitter e;
-        e << YAML::Flow << n[i];
-        t += (i ? nl_ + std::string(v.column, ' ') : "") + "- " + e.c_str();
-      }
-      if (t.empty()) t = "[]";
-      edit(v.begin, v.contentEnd(), t);
-      return;
-    }
-    if (v.kind != Kind::Scalar && !v.flow) throw Unsupported{"a block map where a value was"};
-    edit(v.begin, v.contentEnd(), text);
-  }
-
-  // `rest` follows the key's colon (" value", or a line break and an indented block).
-  void addKey(const YamlSpan& map, const std::string& key, const std::string& rest) {
-    if (map.flow) {
-      if (map.items.empty()) {
-        edit(map.begin + 1, map.begin + 1, key + ":" + rest);
-        return;
-      }
-      edit(map.items.back().contentEnd(), map.items.back().contentEnd(), ", " + key + ":" + rest);
-      return;
-    }
-    if (map.items.empty()) throw Unsupported{"an empty block map"};
-    const size_t at = lineEnd(map.items.back().contentEnd());
-    edit(at, at, nl_ + std::string(map.key(0).column, ' ') + key + ":" + rest);
-  }
-
-  void removeKey(const YamlSpan& map, size_t i) {
-    const YamlSpan &k = map.key(i), &v = map.val(i);
-    if (map.flow) {
-      if (i > 0)
-        edit(map.val(i - 1).contentEnd(), v.contentEnd(), "");
-      else if (map.pairs() > 1)
-        edit(k.begin, map.key(1).begin, "");
-      else
-        edit(k.begin, v.contentEnd(), "");
-      return;
-    }
-    if (map.pairs() == 1) throw Unsupported{"removing the only key of a block map"};
-    if (!firstOnLine(k)) throw Unsupported{"a key that shares its line"};
-    edit(lineStart(k.begin), afterLine(v.contentEnd()), "");
-  }
-
-  // Makes `map` say `want` where it said `had`, key by key.
-  void keys(const YamlSpan& map, const std::vector<std::pair<std::string, std::string>>& had,
-            const std::vector<std::pair<std::string, std::string>>& want) {
-    auto find = [](const auto& list, const std::string& k) -> const std::string* {
-      for (const auto& [name, text] : list)
-        if (name == k) return &text;
-      return nullptr;
-    };
-    for (const auto& [k, text] : had)
-      if (!find(want, k)) {
-        const int i = map.indexOf(k);
-        if (i < 0) throw Unsupported{"a key the file does not spell as the loader read it"};
-        removeKey(map, size_t(i));
-      }
-    for (const auto& [k, text] : want) {
-      const std::string* old = find(had, k);
-      if (old && *old == text) continue;
-      const int i = map.indexOf(k);
-      if (old) {
-        if (i < 0) throw Unsupported{"a key the file does not spell as the loader read it"};
-        setValue(map.val(size_t(i)), text);
-      } else {
-        if (i >= 0) throw Unsupported{"a key the graph did not load"};
-        addKey(map, k, " " + text);
-      }
-    }
-  }
-
   // --- a list input (Composite layers) ---
   void list(const YamlSpan& node, const std::string& name, const InputSpec* had,
             const InputSpec* want) {
@@ -252,12 +133,6 @@ class Editor {
         t += (j ? nl_ + std::string(s->column, ' ') : "") + "- " + items[j];
       edit(s->begin, s->contentEnd(), t);
     }
-  }
-
-  static std::string join(const std::vector<std::string>& v, const std::string& sep) {
-    std::string t;
-    for (size_t i = 0; i < v.size(); ++i) t += (i ? sep : "") + v[i];
-    return t;
   }
 
   void node(const YamlSpan& body, const NodeSpec& a, const NodeSpec& b) {
@@ -352,6 +227,54 @@ class Editor {
     }
   }
 
+  // The shot: its frames and fps, and its tracks one by one; a track the edits left alone keeps
+  // its text, a changed one is written anew in its own style (block lists stay block lists).
+  void animation(const YamlSpan& root, const Graph& before, const Graph& now) {
+    const std::string had = before.animation ? before.animation->yaml : "";
+    const std::string want = now.animation ? now.animation->yaml : "";
+    if (had == want) return;
+    const YamlSpan* a = root.get("animation");
+    if (!now.animation) {
+      if (a) removeKey(root, size_t(root.indexOf("animation")));
+      return;
+    }
+    const YAML::Node h = YAML::Load(had), w = YAML::Load(want);
+    if (!a) {
+      std::string t;
+      for (const auto& [k, text] : entries(w)) t += nl_ + "  " + k + ": " + text;
+      addKey(root, "animation", t);
+      return;
+    }
+    if (a->kind != Kind::Mapping || a->flow) throw Unsupported{"a flow 'animation' map"};
+    auto withoutTracks = [&](const YAML::Node& n) {
+      auto e = entries(n);
+      std::erase_if(e, [](const auto& kv) { return kv.first == "tracks"; });
+      return e;
+    };
+    // The tracks first: a track added at the end of the last key's block lands before a key
+    // added after that block (insertions at one place keep their order).
+    const YamlSpan* t = a->get("tracks");
+    if (t && t->kind == Kind::Mapping && !t->flow && h["tracks"] && w["tracks"] &&
+        w["tracks"].size() > 0)
+      keys(*t, entries(h["tracks"]), entries(w["tracks"]));
+    else
+      keys(*a, entries(h, "tracks"), entries(w, "tracks"));
+    keys(*a, withoutTracks(h), withoutTracks(w));
+  }
+  // A map's keys (or only `only`) and their values as flow text.
+  static std::vector<std::pair<std::string, std::string>> entries(const YAML::Node& map,
+                                                                  const std::string& only = "") {
+    std::vector<std::pair<std::string, std::string>> out;
+    if (map.IsMap())
+      for (const auto& kv : map)
+        if (only.empty() || kv.first.Scalar() == only) {
+          YAML::Node v = YAML::Clone(kv.second);
+          allFlow(v);
+          out.emplace_back(kv.first.Scalar(), YAML::Dump(v));
+        }
+    return out;
+  }
+
   void positions(const YamlSpan& root, const Graph& before, const Graph& now) {
     std::map<std::string, std::string> had, want;
     for (const auto& p : before.editor) had[p.node] = positionText(p);
@@ -393,15 +316,19 @@ class Editor {
     }
   }
 
-  const std::string& src_;
   const Registry& reg_;
-  std::string nl_;
-  std::vector<Edit> edits_;
 };
 
 // The same graph, as the saver writes it (positions in any order).
 bool sameGraph(Graph a, Graph b, const Registry& reg) {
   auto byNode = [](const EditorPosition& x, const EditorPosition& y) { return x.node < y.node; };
+  // A shot is the same whatever style (flow or block) its YAML is written in.
+  for (Graph* g : {&a, &b})
+    if (g->animation) {
+      YAML::Node n = YAML::Load(g->animation->yaml);
+      allFlow(n);
+      g->animation->yaml = YAML::Dump(n);
+    }
   std::sort(a.editor.begin(), a.editor.end(), byNode);
   std::sort(b.editor.begin(), b.editor.end(), byNode);
   return saveGraph(a, reg) == saveGraph(b, reg);
