@@ -5,7 +5,7 @@
 # head beside the project (unresampled, 256² by default; skipped when the data is absent).
 #
 # For each scene: a reference from final.yaml's own estimator (the paper's, 64 primary x 16
-# secondary rays) at --frames progressive frames; then every variant over --seeds seeds, each
+# secondary rays) at --passes accumulation passes; then every variant over --seeds seeds, each
 # rendered once after an untimed warm-up at 8x8 in the same process (shaders compiled). Time is
 # the GPU time of the Scatter pass plus, for the light cache, its build, counted in full in every
 # render (strata render --profile); error is the RMSE of the Scatter layer against the reference,
@@ -16,10 +16,11 @@
 # paper's error and the error it reaches in the paper's time, from err² = bias² + c/time fitted
 # to its points) and writes results.csv, table.md and tradeoff.png (gnuplot) to --out.
 #
-# Usage: bash scripts/bench-scatter.sh [--size 512] [--ct-size 256] [--frames 16] [--seeds 4]
+# Usage: bash scripts/bench-scatter.sh [--size 512] [--ct-size 256] [--passes 16] [--seeds 4]
 #                                      [--out out/bench-scatter] [--ct-data FILE] [--quick]
 #                                      [--variants REGEX] [--scenes mri,ct]
-#   --quick: 64x64 both, 16 frames, 2 seeds — checks the script in minutes.
+#   --quick: 64x64 both, 16 passes, 2 seeds — checks the script in minutes.
+#   --passes was --frames before shots existed; --frames still works.
 #   --ct-data: the CT head's raw file, where scripts/bench/ct_final.yaml's relative path does
 #   not reach it (a worktree elsewhere than beside ../shared).
 #   --variants: only the variant families whose names match (the paper's and final-fast's are
@@ -41,7 +42,7 @@ def opt(name, default):
 quick = "--quick" in args
 size = int(opt("--size", "64" if quick else "512"))
 ct_size = int(opt("--ct-size", "64" if quick else "256"))
-frames = int(opt("--frames", "16"))
+passes = int(opt("--passes", opt("--frames", "16")))
 seeds = int(opt("--seeds", "2" if quick else "4"))
 out = os.path.abspath(opt("--out", "out/bench-scatter"))
 strata = os.path.abspath("build/app/strata")
@@ -155,8 +156,8 @@ def scene(label, graph, size_px, unresample, volume=None):
     exrs = lambda d: [os.path.join(d, x) for x in os.listdir(d) if x.endswith(".exr")]
     if not os.path.isdir(refdir) or not exrs(refdir) or "--rerender" in args:
         t0 = time.time()
-        print(f"reference: the paper's estimator, {frames} frames ...", flush=True)
-        run([strata, "render", plain, "--frames", str(frames), "--seed", "9000", "-o", refdir,
+        print(f"reference: the paper's estimator, {passes} passes ...", flush=True)
+        run([strata, "render", plain, "--passes", str(passes), "--seed", "9000", "-o", refdir,
              "--size", size_arg] + sets(CHEAP))
         print(f"  ({time.time() - t0:.0f} s)", flush=True)
     ref = exrs(refdir)[0]
@@ -209,7 +210,7 @@ def scene(label, graph, size_px, unresample, volume=None):
             print(f"  {fam:24s} {count:>10s}  {t:10.1f} ms  RMSE {e:.4g}  mean x{m:.3f}",
                   flush=True)
     paper_t, paper_e = rows[0][3], rows[0][4]
-    table = [f"\n{label} ({size_px}x{size_px}; reference: final.yaml's Scatter, {frames} frames; "
+    table = [f"\n{label} ({size_px}x{size_px}; reference: final.yaml's Scatter, {passes} passes; "
              f"{seeds} seeds per point; GPU ms of Scatter plus the light cache's build)\n",
              "| variant | rays (primary/secondary) | GPU ms | time / paper's | RMSE | "
              "layer mean / reference's |",

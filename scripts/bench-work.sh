@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Full work, measured: the driver's loop limit, each stochastic pass's time as its sample
-# count doubles (it must double too: a pass the driver cut short stays flat), and one frame of
+# count doubles (it must double too: a pass the driver cut short stays flat), and one image of
 # the preview stack at 4096² (tiles and chunks well past any single dispatch's budget).
 # Usage: bash scripts/bench-work.sh [SIZE] [MAX_COUNT]   (defaults: 64x64, 4096)
 set -euo pipefail
@@ -20,5 +20,5 @@ echo
 ./build/app/strata bench graphs/final.yaml --size "$size" --runs 1 --scaling --only sss \
   --scaling-max "$((max / 16))"
 echo
-echo "preview.yaml at 4096x4096, one frame:"
+echo "preview.yaml at 4096x4096, one image (one pass):"
 ./build/app/strata bench graphs/preview.yaml --size 4096x4096 --runs 1 --warmup 0

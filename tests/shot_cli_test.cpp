@@ -169,7 +169,7 @@ TEST(ShotCli, CompareMeasuresASequencesFlickerAgainstAReferenceOrAlone) {
       test::runStrata("render " + dir.file("spin.yaml") + " --shot -o " + dir.file("a"), &out), 0)
       << out;
   ASSERT_EQ(test::runStrata(
-                "render " + dir.file("spin.yaml") + " --shot --frames 4 -o " + dir.file("r"), &out),
+                "render " + dir.file("spin.yaml") + " --shot --passes 4 -o " + dir.file("r"), &out),
             0)
       << out;
   ASSERT_EQ(test::runStrata("compare " + dir.file("a/spin.exr") + " " + dir.file("r/spin.exr") +

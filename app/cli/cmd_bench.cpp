@@ -163,7 +163,7 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
                 "GPU time against error from a converged reference (CSV, table, plot)");
   cmd->add_option("--reference", o->t.reference,
                   "tradeoff: an EXR of the graph to measure against (default: rendered by the "
-                  "bench at 4x the largest count, 8 frames)")
+                  "bench at 4x the largest count, 8 accumulation passes)")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--samplers", o->t.samplers,
                 "tradeoff: a curve per estimator x random source of each pass, all against an "
@@ -185,17 +185,27 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
                   "tradeoff: folder for the CSV, table and plot "
                   "(default out/tradeoff/GRAPH_NAME)");
   cmd->add_option("--against", o->against,
-                  "denoise target: GRAPH (one frame) against this undenoised graph after "
-                  "--baseline-frames, side by side: composite RMSE and GPU time over --seeds, "
-                  "against the baseline after --reference-frames (or --reference)")
+                  "denoise target: GRAPH (one accumulation pass) against this undenoised graph "
+                  "after --baseline-passes, side by side: composite RMSE and GPU time over "
+                  "--seeds, against the baseline after --reference-passes (or --reference)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--baseline-frames", o->d.baselineFrames,
-                  "denoise target: frames of the baseline (default 32)")
-      ->check(CLI::Range(1, 100000));
-  cmd->add_option("--reference-frames", o->d.referenceFrames,
-                  "denoise target: frames of the reference render (default 256)")
-      ->check(CLI::Range(1, 1000000));
-  cmd->callback([o, &exitCode] {
+  // Accumulation passes were called frames before shots; --frames above is the camera path's.
+  const RenamedOption baselinePasses =
+      addRenamedOption(cmd, "--baseline-passes", "--baseline-frames", o->d.baselinePasses,
+                       "denoise target: accumulation passes of the baseline (default 32)",
+                       "the baseline's progressive accumulation passes")
+          .check(CLI::Range(1, 100000));
+  const RenamedOption referencePasses =
+      addRenamedOption(cmd, "--reference-passes", "--reference-frames", o->d.referencePasses,
+                       "denoise target: accumulation passes of the reference render (default 256)",
+                       "the reference's progressive accumulation passes")
+          .check(CLI::Range(1, 1000000));
+  cmd->callback([o, baselinePasses, referencePasses, &exitCode] {
+    if (const std::string bad = checkRenamed({baselinePasses, referencePasses}); !bad.empty()) {
+      std::cerr << "strata bench: " << bad << "\n";
+      exitCode = 1;
+      return;
+    }
     auto g = loadForRun(o->graph, {o->sets, o->size});
     if (!g) {
       exitCode = 1;
@@ -280,7 +290,9 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
       if (pass) passes += med;
       std::string s;
       for (const auto& [k, n] : samples)
-        if (k.rfind(id + ".", 0) == 0 && k.find(".frames") == std::string::npos)
+        // The accumulation count is not a sample count (`frames` is its old name).
+        if (k.rfind(id + ".", 0) == 0 && k.find(".frames") == std::string::npos &&
+            k.find(".passes") == std::string::npos)
           s += (s.empty() ? "" : ", ") + k.substr(id.size() + 1) + " " + std::to_string(n);
       std::printf("| %s | %s | %s | %.1f | %.1f | %.1f |\n", id.c_str(), types[id].c_str(),
                   s.c_str(), med, v.front(), v.back());

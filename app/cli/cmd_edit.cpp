@@ -24,10 +24,18 @@ void addEditCommand(CLI::App& cli, int& exitCode) {
                   "write unsaved edits for crash recovery this often")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 3600.0));
-  cmd->add_option("--max-frames", opts->maxFrames, "stop progressive refinement after N frames")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1 << 20));
-  cmd->callback([opts, window, &exitCode] {
+  const RenamedOption maxPasses =
+      addRenamedOption(cmd, "--max-passes", "--max-frames", opts->maxFrames,
+                       "stop progressive refinement after N accumulation passes",
+                       "the most progressive accumulation passes after an edit")
+          .check(CLI::Range(1, 1 << 20));
+  maxPasses.now->capture_default_str();
+  cmd->callback([opts, window, maxPasses, &exitCode] {
+    if (const std::string bad = checkRenamed({maxPasses}); !bad.empty()) {
+      std::fprintf(stderr, "strata edit: %s\n", bad.c_str());
+      exitCode = 2;
+      return;
+    }
     static const std::regex sizeRe(R"((\d+)x(\d+))");
     std::smatch m;
     if (!std::regex_match(*window, m, sizeRe) || std::stoi(m[1]) < 320 || std::stoi(m[2]) < 240 ||

@@ -34,7 +34,8 @@ void addNodesCommand(CLI::App& cli, int&) {
           if (o.reuse == ViewReuse::Reproject)
             reuse = " (a camera move reprojects its estimate)";
           else if (o.reuse == ViewReuse::Bounded)
-            reuse = " (a camera move keeps at most `" + d.historyParam + "` frames of it)";
+            reuse =
+                " (a camera move keeps at most `" + d.historyParam + "` accumulation passes of it)";
           std::printf("| `%s` | %s | %s%s |\n", o.name.c_str(), toString(o.type), o.doc.c_str(),
                       reuse.c_str());
         }

@@ -1,5 +1,5 @@
 // strata reference GRAPH -o DIR : the statistical golden reference of a graph. Renders
-// --estimates independent estimates (seeds seed, seed+1, ...; each --frames progressive frames)
+// --estimates independent estimates (seeds seed, seed+1, ...; each --passes progressive passes)
 // in one executor and writes, for every EXR the graph writes, the per-pixel mean (same name),
 // the variance of one estimate (<name>.var.exr) and each estimate's layer means
 // (<name>.stats.yaml), for `strata compare --variance` and `strata test`.
@@ -18,7 +18,7 @@ void addReferenceCommand(CLI::App& cli, int& exitCode) {
   struct Opts {
     std::string graph, outDir, size;
     uint32_t seed = 1000;
-    int estimates = 16, frames = 1;
+    int estimates = 16, passes = 1;
     double trim = 0.02;
     WorkBudget budget;
   };
@@ -31,14 +31,19 @@ void addReferenceCommand(CLI::App& cli, int& exitCode) {
   cmd->add_option("--seed", o->seed, "first seed (default 1000)");
   cmd->add_option("--estimates", o->estimates, "independent estimates (default 16)")
       ->check(CLI::Range(2, 100000));
-  cmd->add_option("--frames", o->frames, "progressive frames per estimate (default 1)")
-      ->check(CLI::Range(1, 1000000));
+  const RenamedOption passes =
+      addRenamedOption(cmd, "--passes", "--frames", o->passes,
+                       "progressive accumulation passes per estimate (default 1)",
+                       "progressive accumulation passes")
+          .check(CLI::Range(1, 1000000));
   cmd->add_option("--trim", o->trim,
                   "fraction cut at each end for the trimmed layer means (default 0.02)")
       ->check(CLI::Range(0.0, 0.49));
   addWorkBudgetOptions(cmd, o->budget);
-  cmd->callback([o, &exitCode] {
-    if (const std::string bad = checkWorkBudget(o->budget); !bad.empty()) {
+  cmd->callback([o, passes, &exitCode] {
+    std::string bad = checkRenamed({passes});
+    if (bad.empty()) bad = checkWorkBudget(o->budget);
+    if (!bad.empty()) {
       std::cerr << "strata reference: " << bad << "\n";
       exitCode = 1;
       return;
@@ -62,7 +67,7 @@ void addReferenceCommand(CLI::App& cli, int& exitCode) {
       EstimateRenderer r(session->gpu(), scratch.string());
       PassProgress progress;
       r.setWork(o->budget, &progress);
-      const auto refs = buildReference(r, *g, o->seed, o->estimates, o->frames, o->trim,
+      const auto refs = buildReference(r, *g, o->seed, o->estimates, o->passes, o->trim,
                                        scratch.string(), [&](int i) {
                                          progress.clear();
                                          std::printf("\restimate %d/%d", i, o->estimates);

@@ -19,7 +19,7 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
     std::vector<std::string> graphs, sets;
     std::string outDir, size;
     uint32_t seed = 1;
-    int frames = 1;
+    int passes = 1;
     bool profile = false;
     WorkBudget budget;
     bool shot = false;
@@ -33,8 +33,13 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
   cmd->add_option("--set", o->sets, "override a parameter: node.param=value (repeatable)");
   cmd->add_option("--seed", o->seed, "random seed (default 1)");
   cmd->add_option("--size", o->size, "image size WxH for every Camera");
-  cmd->add_option("--frames", o->frames, "progressive frames: stochastic passes average this many")
-      ->check(CLI::Range(1, 100000000));
+  // One word, one meaning: a frame is a shot's; accumulation has passes (--frames before shots).
+  const RenamedOption passes =
+      addRenamedOption(cmd, "--passes", "--frames", o->passes,
+                       "progressive accumulation: every stochastic pass averages this many passes "
+                       "of its samples (with --shot: per frame)",
+                       "progressive accumulation passes")
+          .check(CLI::Range(1, 100000000));
   cmd->add_flag("--profile", o->profile, "print per-node GPU and CPU times");
   cmd->add_flag("--shot", o->shot,
                 "render the graph's animation: one file per frame (NAME.0001.exr, or the "
@@ -45,7 +50,12 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
   cmd->add_option("--step", o->shotRequest.step, "with --shot: every Nth frame of the range")
       ->check(CLI::Range(int64_t(1), int64_t(1000000)));
   addWorkBudgetOptions(cmd, o->budget);
-  cmd->callback([o, &exitCode] {
+  cmd->callback([o, passes, &exitCode] {
+    if (const std::string bad = checkRenamed({passes}); !bad.empty()) {
+      std::cerr << "strata render: " << bad << "\n";
+      exitCode = 1;
+      return;
+    }
     if (!o->shot && (!o->shotRequest.range.empty() || o->shotRequest.step != 1)) {
       std::cerr << "strata render: --range and --step go with --shot\n";
       exitCode = 1;
@@ -85,7 +95,7 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
       }
       try {
         if (o->shot) {
-          const RenderRequest req{o->seed, o->frames, o->outDir, o->budget, o->profile};
+          const RenderRequest req{o->seed, o->passes, o->outDir, o->budget, o->profile};
           if (!renderShot(*g, req, o->shotRequest, session->gpu(), progress)) ++failed;
           std::fflush(stdout);
           continue;
@@ -96,12 +106,12 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
         rs.work = o->budget;
         rs.observer = &progress;
         exec.setGraph(*g);
-        const RunReport r = renderImage(exec, rs, o->frames, progress);
+        const RunReport r = renderImage(exec, rs, o->passes, progress);
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count();
         std::printf("    ok: %zu nodes run", exec.compiled().order.size());
-        if (o->frames > 1) std::printf(", %d frames", o->frames);
+        if (o->passes > 1) std::printf(", %d passes", o->passes);
         if (!exec.compiled().pruned.empty()) {
           std::printf(", pruned:");
           for (const auto& p : exec.compiled().pruned) std::printf(" %s", p.c_str());

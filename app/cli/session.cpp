@@ -84,6 +84,18 @@ void addWorkBudgetOptions(CLI::App* cmd, WorkBudget& budget) {
       ->check(CLI::Range(int64_t(1) << 12, int64_t(1) << 40));
 }
 
+std::string checkRenamed(const std::vector<RenamedOption>& options) {
+  for (const auto& o : options)
+    if (o.old->count() > 0 && o.now->count() > 0)
+      return o.oldName + " and " + o.name + " are one option (" + o.oldName +
+             " is its old name): give " + o.name + " only";
+  for (const auto& o : options)
+    if (o.old->count() > 0)
+      std::cerr << "note: " << o.oldName << " is now " << o.name << " (" << o.meaning << "); "
+                << o.oldName << " still works\n";
+  return "";
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0 : v[v.size() / 2];

@@ -48,16 +48,16 @@ std::string shownImage(const Graph& g, double* exposure = nullptr) {
 }
 
 struct Run {
-  std::map<int, Images> at;  // after that many frames
-  double gpuMs = 0;          // passes only; deterministic ones once, stochastic ones per frame
+  std::map<int, Images> at;  // after that many accumulation passes
+  double gpuMs = 0;  // passes only; deterministic ones once, stochastic ones per accumulation
   std::vector<std::pair<std::string, double>> perNode;  // the same, per pass, in run order
 };
 
-// Renders `g` with a fresh executor (nothing cached, every pass does its work) for `frames`
-// frames, reading `probes` after each frame count in `snapshots` and after the last. Passes
-// named in `untimed` are left out of the time.
+// Renders `g` with a fresh executor (nothing cached, every pass does its work) for `passes`
+// accumulation passes, reading `probes` after each count in `snapshots` and after the last.
+// Passes named in `untimed` are left out of the time.
 Run render(GpuSession& session, const Graph& g, const std::vector<std::string>& probes,
-           uint32_t seed, int frames, const std::vector<int>& snapshots,
+           uint32_t seed, int passes, const std::vector<int>& snapshots,
            const std::vector<std::string>& untimed = {}) {
   const Registry& reg = builtinRegistry();
   CompileOptions opts;
@@ -69,7 +69,7 @@ Run render(GpuSession& session, const Graph& g, const std::vector<std::string>& 
   rs.writeOutputs = false;
   Run out;
   std::map<std::string, bool> timedOnce;
-  for (int f = 0; f < frames; ++f) {
+  for (int f = 0; f < passes; ++f) {
     rs.frame = f;
     const RunReport r = ex.run(rs);
     for (const auto& t : r.nodes) {
@@ -89,7 +89,7 @@ Run render(GpuSession& session, const Graph& g, const std::vector<std::string>& 
       timedOnce[t.id] = true;
     }
     const bool snap =
-        f + 1 == frames || std::find(snapshots.begin(), snapshots.end(), f + 1) != snapshots.end();
+        f + 1 == passes || std::find(snapshots.begin(), snapshots.end(), f + 1) != snapshots.end();
     if (!snap) continue;
     for (const auto& p : probes) {
       const auto [node, port] = split(p);
@@ -193,7 +193,7 @@ int runDenoiseTarget(const Graph& candidate, const Graph& baseline, GpuSession& 
       }
     cand.nodes.push_back(twin);
 
-    // The reference: the baseline after many frames (or a reference.exr written before).
+    // The reference: the baseline after many passes (or a reference.exr written before).
     std::vector<std::string> refProbes{baseComp};
     for (const auto& l : layers)
       if (const auto [sn, sp] = split(l.noisy); base.find(sn)) refProbes.push_back(l.noisy);
@@ -225,9 +225,9 @@ int runDenoiseTarget(const Graph& candidate, const Graph& baseline, GpuSession& 
       }
       if (!ref.count(baseComp)) throw Error(o.reference + " has no composite (R, G, B, A)");
     } else {
-      std::fprintf(stderr, "reference: %s, %d frames\n", baseline.file.c_str(), o.referenceFrames);
-      Run r = render(session, base, refProbes, 9973, o.referenceFrames, {});
-      ref = r.at[o.referenceFrames];
+      std::fprintf(stderr, "reference: %s, %d passes\n", baseline.file.c_str(), o.referencePasses);
+      Run r = render(session, base, refProbes, 9973, o.referencePasses, {});
+      ref = r.at[o.referencePasses];
       const NodeSpec* cam = nullptr;
       for (const auto& n : base.nodes)
         if (n.type == "Camera") cam = &n;
@@ -251,12 +251,12 @@ int runDenoiseTarget(const Graph& candidate, const Graph& baseline, GpuSession& 
         for (const auto& p : refProbes)
           for (int c = 0; c < 4; ++c) exr.pixels[k++] = ref[p][i * 4 + c];
       exr.attributes["strata:graph"] = baseline.name;
-      exr.attributes["strata:frames"] = std::to_string(o.referenceFrames);
+      exr.attributes["strata:passes"] = std::to_string(o.referencePasses);
       io::writeImage(refPath, exr);
     }
 
-    // Side by side, per seed: the baseline progressively, the candidate for one frame.
-    const int F = o.baselineFrames;
+    // Side by side, per seed: the baseline progressively, the candidate for one pass.
+    const int F = o.baselinePasses;
     std::vector<int> marks{1};
     if (F > 8) marks.push_back(8);
     std::map<int, std::vector<double>> baseErr, baseMs;
@@ -284,13 +284,13 @@ int runDenoiseTarget(const Graph& candidate, const Graph& baseline, GpuSession& 
     }
     for (int s = 0; s < o.seeds; ++s) {
       const uint32_t seed = uint32_t(1 + s);
-      std::fprintf(stderr, "seed %d/%d: %s, %d frames\n", s + 1, o.seeds, baseline.file.c_str(), F);
+      std::fprintf(stderr, "seed %d/%d: %s, %d passes\n", s + 1, o.seeds, baseline.file.c_str(), F);
       Run b = render(session, base, baseProbes, seed, F, marks);
       for (int m : marks) baseErr[m].push_back(rmse(b.at[m][baseComp], ref[baseComp], false));
       baseErr[F].push_back(rmse(b.at[F][baseComp], ref[baseComp], false));
       baseMs[F].push_back(b.gpuMs);
       collect(baseNodes, b);
-      std::fprintf(stderr, "seed %d/%d: %s, 1 frame\n", s + 1, o.seeds, candidate.file.c_str());
+      std::fprintf(stderr, "seed %d/%d: %s, 1 pass\n", s + 1, o.seeds, candidate.file.c_str());
       Run c = render(session, cand, candProbes, seed, 1, {}, {"__noisy"});
       Images& ci = c.at[1];
       candErr.push_back(rmse(ci[comp], ref[baseComp], false));
@@ -320,23 +320,23 @@ int runDenoiseTarget(const Graph& candidate, const Graph& baseline, GpuSession& 
     const bool metError = eD <= eF, metTime = tD <= tF / 16.0;
     char buf[512];
     std::string md =
-        candidate.file + " (1 frame) against " + baseline.file + " on " +
+        candidate.file + " (1 pass) against " + baseline.file + " on " +
         session.gpu().info().renderer + ", " + std::to_string(w) + "x" + std::to_string(h) + ", " +
         std::to_string(o.seeds) + " seeds; reference: " +
         (o.reference.empty()
-             ? baseline.file + " at " + std::to_string(o.referenceFrames) + " frames"
+             ? baseline.file + " at " + std::to_string(o.referencePasses) + " passes"
              : o.reference) +
         ". Composite RMSE in linear HDR over all pixels (mean ± sd over seeds); GPU "
         "ms of every pass, median over seeds (deterministic passes once, stochastic "
-        "ones per frame).\n\n"
-        "| render | frames | GPU ms | composite RMSE |\n| --- | ---: | ---: | ---: |\n";
-    std::string csv = "render,frames,gpu_ms,rmse,rmse_sd\n";
-    auto row = [&](const std::string& name, int frames, double ms, const std::vector<double>& e) {
-      std::snprintf(buf, sizeof buf, "| %s | %d | %s | %.4f ± %.4f |\n", name.c_str(), frames,
+        "ones per accumulation pass).\n\n"
+        "| render | passes | GPU ms | composite RMSE |\n| --- | ---: | ---: | ---: |\n";
+    std::string csv = "render,passes,gpu_ms,rmse,rmse_sd\n";
+    auto row = [&](const std::string& name, int passes, double ms, const std::vector<double>& e) {
+      std::snprintf(buf, sizeof buf, "| %s | %d | %s | %.4f ± %.4f |\n", name.c_str(), passes,
                     ms > 0 ? (std::to_string(int(std::lround(ms)))).c_str() : "", mean(e),
                     spread(e));
       md += buf;
-      std::snprintf(buf, sizeof buf, "%s,%d,%.2f,%.6g,%.6g\n", name.c_str(), frames, ms, mean(e),
+      std::snprintf(buf, sizeof buf, "%s,%d,%.2f,%.6g,%.6g\n", name.c_str(), passes, ms, mean(e),
                     spread(e));
       csv += buf;
     };
@@ -345,14 +345,14 @@ int runDenoiseTarget(const Graph& candidate, const Graph& baseline, GpuSession& 
     row(candidate.name + ", layers not denoised", 1, 0, noisyErr);
     row(candidate.name, 1, tD, candErr);
     std::snprintf(buf, sizeof buf,
-                  "\nTarget: RMSE %.4f <= %.4f (%s), time %.0f <= %.0f ms = 1/16 of %d frames "
+                  "\nTarget: RMSE %.4f <= %.4f (%s), time %.0f <= %.0f ms = 1/16 of %d passes "
                   "(%s, %.1fx faster).\n",
                   eD, eF, metError ? "met" : "not met", tD, tF / 16.0, F,
                   metTime ? "met" : "not met", tD > 0 ? tF / tD : 0.0);
     md += buf;
     md += "\nGPU ms per pass, median over seeds (" + baseline.name + ": " + std::to_string(F) +
-          " frames, deterministic passes once):\n\n| " + baseline.name + " pass | ms | " +
-          candidate.name + " pass | ms |\n| --- | ---: | --- | ---: |\n";
+          " accumulation passes, deterministic passes once):\n\n| " + baseline.name +
+          " pass | ms | " + candidate.name + " pass | ms |\n| --- | ---: | --- | ---: |\n";
     for (size_t i = 0; i < std::max(baseNodes.size(), candNodes.size()); ++i) {
       auto cell = [&](const std::vector<std::pair<std::string, std::vector<double>>>& v) {
         if (i >= v.size()) return std::string("| | ");
@@ -364,7 +364,7 @@ int runDenoiseTarget(const Graph& candidate, const Graph& baseline, GpuSession& 
     md +=
         "\nPer denoised layer, RMSE over covered pixels; bias and std. dev. of the denoised "
         "layer over the seeds:\n\n| layer | " +
-        baseline.name + " 1 frame | " + baseline.name + " " + std::to_string(F) + " frames | " +
+        baseline.name + " 1 pass | " + baseline.name + " " + std::to_string(F) + " passes | " +
         candidate.name +
         " noisy | denoised | bias | std. dev. | noisy bias |\n"
         "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
@@ -382,7 +382,7 @@ int runDenoiseTarget(const Graph& candidate, const Graph& baseline, GpuSession& 
     }
     std::snprintf(buf, sizeof buf,
                   "\nRESULT {\"size\": \"%dx%d\", \"seeds\": %d, \"rmse_denoised\": %.5f, "
-                  "\"rmse_baseline\": %.5f, \"baseline_frames\": %d, \"ms_denoised\": %.1f, "
+                  "\"rmse_baseline\": %.5f, \"baseline_passes\": %d, \"ms_denoised\": %.1f, "
                   "\"ms_baseline\": %.1f, \"met\": %s}\n",
                   w, h, o.seeds, eD, eF, F, tD, tF, metError && metTime ? "true" : "false");
     md += buf;
@@ -391,7 +391,7 @@ int runDenoiseTarget(const Graph& candidate, const Graph& baseline, GpuSession& 
     std::printf("%s", md.c_str());
 
     // The picture: a row for the composite and one per denoised layer; columns noisy (one
-    // frame, not denoised) | denoised | the baseline after F frames | the reference.
+    // pass, not denoised) | denoised | the baseline after F passes | the reference.
     struct Cell {
       const Pixels* px;
       bool colour;

@@ -1,9 +1,10 @@
 #pragma once
-// `strata bench CANDIDATE --against BASELINE`: does a denoised graph after one frame beat the
+// `strata bench CANDIDATE --against BASELINE`: does a denoised graph after one pass beat the
 // undenoised baseline after many, and in how much of its time? Both measured side by side in
 // one run, over several seeds, against a long render of the baseline: the composite's RMSE in
-// linear HDR over the whole image, the GPU time of every pass (progressive frames count
-// deterministic passes once and stochastic ones per frame), a row per denoised layer with the
+// linear HDR over the whole image, the GPU time of every pass (progressive accumulation counts
+// deterministic passes once and stochastic ones per accumulation pass), a row per denoised
+// layer with the
 // filter's error split into bias and standard deviation, and a picture of noisy / denoised /
 // baseline / reference side by side.
 #include <string>
@@ -16,8 +17,8 @@ namespace strata::app {
 struct DenoiseTargetOptions {
   std::string reference;    // an EXR this command wrote before (reference.exr): reused
   std::string outDir;       // denoise.md, denoise.csv, denoise.png, reference.exr
-  int baselineFrames = 32;  // what the candidate's one frame is measured against
-  int referenceFrames = 256;
+  int baselinePasses = 32;  // what the candidate's one accumulation pass is measured against
+  int referencePasses = 256;
   int seeds = 4;
 };
 

@@ -95,10 +95,10 @@ void setCounts(Graph& g, const Registry& reg, const std::vector<std::string>& pa
 // seeds and counts, and every point still pays for it in full.
 using BuildTimes = std::map<std::string, double>;
 
-// Runs the subject `frames` times (progressive accumulation) with `seed`; returns its image
-// and the GPU time of the passes it swept plus the composite, summed over frames (plus its
+// Runs the subject `runs` times (progressive accumulation passes) with `seed`; returns its
+// image and the GPU time of the passes it swept plus the composite, summed over runs (plus its
 // light cache's build, once).
-std::vector<float> render(Executor& ex, const Graph& g, const Subject& s, uint32_t seed, int frames,
+std::vector<float> render(Executor& ex, const Graph& g, const Subject& s, uint32_t seed, int runs,
                           double& gpuMs, BuildTimes& cacheBuildMs) {
   const auto [node, port] = measured(s);
   CompileOptions opts;
@@ -110,7 +110,7 @@ std::vector<float> render(Executor& ex, const Graph& g, const Subject& s, uint32
   rs.seed = seed;
   rs.graphDir = g.directory();
   rs.writeOutputs = false;
-  for (int f = 0; f < frames; ++f) {
+  for (int f = 0; f < runs; ++f) {
     rs.frame = f;
     const RunReport r = ex.run(rs);
     for (const auto& t : r.nodes) {
@@ -280,10 +280,10 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
             value = knob == "sampler" ? "importance" : "independent";
           applySets(refGraph, unbiased);
         }
-        std::fprintf(stderr, "%s%-32s reference: %d samples x %d frames%s", tty ? "\r" : "",
-                     name.c_str(), refCount, o.referenceFrames, tty ? " ..." : "\n");
+        std::fprintf(stderr, "%s%-32s reference: %d samples x %d passes%s", tty ? "\r" : "",
+                     name.c_str(), refCount, o.referencePasses, tty ? " ..." : "\n");
         double ms = 0;
-        ref = render(ex, refGraph, layer, 9973, o.referenceFrames, ms, builds);
+        ref = render(ex, refGraph, layer, 9973, o.referencePasses, ms, builds);
       }
       std::vector<char> hit(ref.size() / 4);
       size_t hits = 0;
@@ -365,7 +365,7 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
       graph.file + " on " + session.gpu().info().renderer + ": " + std::to_string(o.seeds) +
       " seeds per count; error over the " + "reference's covered pixels; " +
       (o.reference.empty() ? "reference rendered at " + std::to_string(refCount) + " samples x " +
-                                 std::to_string(o.referenceFrames) + " frames"
+                                 std::to_string(o.referencePasses) + " passes"
                            : "reference " + o.reference) +
       "\n\n";
   const std::string dir = o.outDir;
@@ -374,11 +374,12 @@ int runTradeoff(const Graph& graph, GpuSession& session, const TradeoffOptions& 
   std::printf("%s%s", header.c_str(), md.c_str());
 
   // The plot: gnuplot (Debian's gnuplot-nox), error against time, log–log, a curve per subject.
-  std::string gp = "set terminal pngcairo size 1400,800 font ',10'\nset output '" + dir +
-                   "/tradeoff.png.tmp'\nset datafile separator ','\nset logscale xy\n"
-                   "set xlabel 'GPU time per frame (ms)'\nset ylabel 'RMSE against the reference'\n"
-                   "set key outside right Left reverse font ',9'\nset grid\nset title '" +
-                   graph.name + ": error against time'\nplot ";
+  std::string gp =
+      "set terminal pngcairo size 1400,800 font ',10'\nset output '" + dir +
+      "/tradeoff.png.tmp'\nset datafile separator ','\nset logscale xy\n"
+      "set xlabel 'GPU time per accumulation pass (ms)'\nset ylabel 'RMSE against the reference'\n"
+      "set key outside right Left reverse font ',9'\nset grid\nset title '" +
+      graph.name + ": error against time'\nplot ";
   std::vector<std::string> names;
   for (const auto& r : rows)
     if (std::find(names.begin(), names.end(), r.subject) == names.end()) names.push_back(r.subject);

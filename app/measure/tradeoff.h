@@ -14,8 +14,8 @@ struct TradeoffOptions {
   std::string reference;    // an EXR of the graph (strata render at high quality); "" = render one
   int maxCount = 64;        // counts 1, 2, 4, ... up to this
   int seeds = 4;            // independent estimates per count (bias and variance)
-  int referenceCount = 0;   // samples per frame of the rendered reference (0: 4 × maxCount)
-  int referenceFrames = 8;  // frames accumulated for it
+  int referenceCount = 0;   // samples per pass of the rendered reference (0: 4 × maxCount)
+  int referencePasses = 8;  // accumulation passes for it
   std::string only;         // one pass's node id: sweep only it
   bool samplers = false;    // every estimator × random source of passes that offer them
   // A twin of every curve of a pass with a light_cache input that reads its way out from a
