@@ -29,8 +29,8 @@ target_compile_definitions(strata_core PUBLIC STRATA_SHADER_DIR="${STRATA_SHADER
 # strata_batch: jobs files, items, shards, manifests, resume. No GL: unit-tested like the compiler.
 # The jobs-file parser is its own translation unit, a pure function of the text (fuzzable alone).
 add_library(strata_batch STATIC
-  batch/jobs_file.cpp batch/jobs_names.cpp batch/items.cpp batch/plan.cpp batch/content_hash.cpp batch/manifest.cpp
-  batch/resume.cpp batch/stale_temps.cpp batch/slurm_args.cpp)
+  batch/jobs_file.cpp batch/jobs_names.cpp batch/jobs_settings.cpp batch/items.cpp batch/plan.cpp
+  batch/content_hash.cpp batch/manifest.cpp batch/resume.cpp batch/stale_temps.cpp batch/slurm_args.cpp)
 target_link_libraries(strata_batch PUBLIC strata_core)
 
 # strata_io: the format libraries, each optional so the lean build stays possible.

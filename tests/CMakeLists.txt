@@ -26,7 +26,8 @@ endif()
 gtest_discover_tests(test_graph DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
 # Batch without GL: jobs files, items, shards, manifests, resume.
-add_executable(test_batch batch_jobs_test.cpp batch_manifest_test.cpp batch_slurm_args_test.cpp)
+add_executable(test_batch batch_jobs_test.cpp batch_manifest_test.cpp batch_slurm_args_test.cpp
+  old_spellings_test.cpp)
 target_link_libraries(test_batch PRIVATE strata_batch strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_batch DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 

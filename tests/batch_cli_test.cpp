@@ -35,7 +35,7 @@ std::string sphere(int samples = 4) {
 const char* kSweep =
     "strata-jobs: 1\n"
     "graphs: [ball.yaml]\n"
-    "frames: 2\n"
+    "passes: 2\n"
     "vary:\n"
     "  surf.kd: [0.5, 0.8]\n"
     "  comp.layers[beauty.specular].gain: [0, 0.5, 1]\n";
@@ -116,7 +116,7 @@ TEST(BatchCli, ASweepReusesTheCacheAndResumes) {
   }
   EXPECT_EQ(traced, 2);
   for (const auto& l : done)
-    for (const char* k : {"\"inputs\":", "\"seed\":1", "\"frames\":2", "\"samples\":", "\"host\":",
+    for (const char* k : {"\"inputs\":", "\"seed\":1", "\"passes\":2", "\"samples\":", "\"host\":",
                           "\"outputs\":[{\"path\":\"ball_", "\"build\":\"0."})
       EXPECT_NE(l.find(k), std::string::npos) << k << " in " << l;
 
@@ -169,9 +169,9 @@ TEST(BatchCli, AnItemRendersTheSameInWhicheverShard) {
   }
   EXPECT_EQ(seeds.size(), 4u);  // per-item seeds: each view its own noise
   // A gain sweep, split so that an item reusing its neighbour's passes in one run starts fresh
-  // in the other: the same pixels either way (an estimate depends on seed and frame count only).
+  // in the other: the same pixels either way (an estimate depends on seed and pass count only).
   test::writeText(dir.file("g.yaml"),
-                  "strata-jobs: 1\ngraphs: [ball.yaml]\nframes: 3\nvary: {comp.layers.1.gain: [0, "
+                  "strata-jobs: 1\ngraphs: [ball.yaml]\npasses: 3\nvary: {comp.layers.1.gain: [0, "
                   "0.5, 1, 2]}\n");
   ASSERT_EQ(test::runStrata("batch " + dir.file("g.yaml") + " -o " + dir.file("one"), &out), 0);
   for (const char* s : {"0/2", "1/2"})
@@ -234,9 +234,10 @@ TEST(BatchCli, BadJobsFilesAreRefusedBeforeAnythingRenders) {
   };
   const std::string head = "strata-jobs: 1\ngraphs: [ball.yaml]\n";
   const std::vector<Case> cases = {
+      // A near miss of the old name suggests the name now.
       {head + "frame: 4\n", "",
        "j.yaml:3:1: unknown key 'frame' in the jobs file — did you mean "
-       "'frames'?"},
+       "'passes'?"},
       {head + "vary:\n  surf.kdd: [0.5, 0.6]\n", "",
        "j.yaml:4:3: 'surf.kdd' in ball.yaml: Surfaces has no parameter 'kdd' — did you mean 'kd'?"},
       {head + "vary:\n  comp.layers[sss].gain: [1]\n", "",
@@ -275,9 +276,9 @@ TEST(BatchCli, BadJobsFilesAreRefusedBeforeAnythingRenders) {
 TEST(BatchCli, AKilledRunLeavesNoPartialFileAndTheNextRunFinishesIt) {
   test::TempDir dir;
   test::writeText(dir.file("ball.yaml"), sphere(64));
-  // Slow items (progressive frames at 64 samples), so the kill lands in the middle of one.
+  // Slow items (accumulation passes at 64 samples), so the kill lands in the middle of one.
   test::writeText(dir.file("j.yaml"),
-                  "strata-jobs: 1\ngraphs: [ball.yaml]\nsize: 48x48\nframes: 400\nvary:\n"
+                  "strata-jobs: 1\ngraphs: [ball.yaml]\nsize: 48x48\npasses: 400\nvary:\n"
                   "  surf.kd: [0.5, 0.6]\n");
   const fs::path o = dir.path() / "j";
   const pid_t pid = fork();
@@ -307,9 +308,9 @@ TEST(BatchCli, AKilledRunLeavesNoPartialFileAndTheNextRunFinishesIt) {
   std::string out;
   EXPECT_EQ(test::runStrata("batch " + dir.file("j.yaml") + " --status", &out), 1);
   EXPECT_NE(out.find("ball_kd-0.5: started"), std::string::npos) << out;
-  // Smaller frames now, so the finishing run is quick; the killed temporary goes with it.
+  // Fewer passes now, so the finishing run is quick; the killed temporary goes with it.
   test::writeText(dir.file("j.yaml"),
-                  "strata-jobs: 1\ngraphs: [ball.yaml]\nsize: 48x48\nframes: 2\nvary:\n"
+                  "strata-jobs: 1\ngraphs: [ball.yaml]\nsize: 48x48\npasses: 2\nvary:\n"
                   "  surf.kd: [0.5, 0.6]\n");
   ASSERT_EQ(test::runStrata("batch " + dir.file("j.yaml"), &out), 0) << out;
   EXPECT_NE(out.find("2 rendered"), std::string::npos) << out;

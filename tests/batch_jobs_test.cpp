@@ -66,7 +66,7 @@ TEST(BatchJobs, ParsesEveryKey) {
       "set:\n"
       "  comp.layers[beauty.specular].gain: [1, 0.5, 0.5]\n"
       "size: [64, 32]\n"
-      "frames: 8\n"
+      "passes: 8\n"
       "seed: 7\n"
       "vary:\n"
       "  surf.kd: {values: [0.7, 0.85], label: albedo}\n"
@@ -85,7 +85,8 @@ TEST(BatchJobs, ParsesEveryKey) {
   EXPECT_EQ(j.sets[0].loc.line, 8);
   EXPECT_EQ(j.sets[0].loc.column, 3);
   EXPECT_EQ(j.size, "64x32");
-  EXPECT_EQ(j.frames, 8);
+  EXPECT_EQ(j.passes, 8);
+  EXPECT_TRUE(j.warnings.empty());
   EXPECT_EQ(j.seed, 7u);
   ASSERT_EQ(j.sweeps.size(), 1u);
   EXPECT_EQ(j.sweeps[0].label, "albedo");
@@ -114,7 +115,8 @@ TEST(BatchJobs, BadInputIsAnErrorAtItsLineAndColumn) {
        "jobs.yaml:3:23: unknown key 'degree' in turntable — did you mean 'degrees'?"},
       {head + "turntable: {views: 0}\n", "jobs.yaml:3:20: turntable 'views' expects an integer"},
       {head + "size: 64by64\n", "jobs.yaml:3:7: 'size' expects WxH or [W, H]"},
-      {head + "frames: 0\n", "jobs.yaml:3:9: 'frames' (progressive frames per item) expects"},
+      {head + "passes: 0\n",
+       "jobs.yaml:3:9: 'passes' (progressive accumulation passes per item) expects"},
       {head + "seed: lucky\n",
        "jobs.yaml:3:7: 'seed' expects an integer 0..4294967295 or per-item"},
       {head + "vary:\n  kd: [1]\n", "jobs.yaml:4:3: cannot vary 'kd': write node.param"},
@@ -200,21 +202,21 @@ TEST(BatchJobs, SeedsComeFromValuesNeverFromPositions) {
     EXPECT_EQ(same->seed, i.seed) << i.name;
   }
   const auto seeds =
-      expandOk("strata-jobs: 1\ngraphs: [h.yaml]\nvary: {seed: [3, 9]}\nframes: 4\n");
+      expandOk("strata-jobs: 1\ngraphs: [h.yaml]\nvary: {seed: [3, 9]}\npasses: 4\n");
   EXPECT_EQ(seeds[1].seed, 9u);
-  EXPECT_EQ(seeds[1].frames, 4);
+  EXPECT_EQ(seeds[1].passes, 4);
   EXPECT_EQ(seeds[1].name, "h_seed-9");
 }
 
 TEST(BatchJobs, TurntableViewsAreNumberedLikeFrames) {
   const auto items = expandOk(
-      "strata-jobs: 1\ngraphs: [h.yaml]\nframes: 16\nvary: {surf.kd: [0.5]}\nturntable: 12\n");
+      "strata-jobs: 1\ngraphs: [h.yaml]\npasses: 16\nvary: {surf.kd: [0.5]}\nturntable: 12\n");
   ASSERT_EQ(items.size(), 12u);
   EXPECT_EQ(items[0].name, "h_kd-0.5_0000");
   EXPECT_EQ(items[11].name, "h_kd-0.5_0011");
   EXPECT_EQ(items[11].view, 11);
   EXPECT_EQ(items[11].views, 12);
-  EXPECT_EQ(items[11].frames, 16);  // progressive frames per view, apart from the views
+  EXPECT_EQ(items[11].passes, 16);  // accumulation passes per view, apart from the views
 }
 
 // A product that would not fit in memory is refused with its factors before anything is made

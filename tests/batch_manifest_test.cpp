@@ -35,7 +35,7 @@ Entry doneEntry(const std::string& item, const std::string& key) {
   e.inputs = {{"/data/ct \"head\".raw", "aaaa"}, {"sky.exr", "bbbb"}};
   e.overrides = {"comp.layers[beauty.specular].gain=[1, 0.5, 0.5]", "note=a\\b\nc\td\x01"};
   e.seed = 4000000000u;
-  e.frames = 8;
+  e.passes = 8;
   e.size = "64x32";
   e.samples = {{"beauty.diffuse_samples", 64}};
   e.nodes = {{"hit", "FirstHit", false, 0, 0.25}, {"comp", "Composite", true, 1.5, 2.125}};
@@ -67,6 +67,9 @@ TEST(BatchManifest, EntriesRoundTripThroughJsonLines) {
   EXPECT_EQ(back.inputs, e.inputs);
   EXPECT_EQ(back.overrides, e.overrides);
   EXPECT_EQ(back.seed, e.seed);
+  EXPECT_EQ(back.passes, 8);
+  EXPECT_NE(line.find("\"passes\":8,"), std::string::npos) << line;
+  EXPECT_EQ(line.find("\"frames\""), std::string::npos) << line;
   EXPECT_EQ(back.samples, e.samples);
   ASSERT_EQ(back.nodes.size(), 2u);
   EXPECT_FALSE(back.nodes[0].executed);
@@ -146,7 +149,7 @@ TEST(BatchManifest, TheKeyChangesWithEveryPartItCovers) {
   p.seed = 2;
   EXPECT_NE(itemKey(p), k);
   p = base;
-  p.frames = 9;
+  p.passes = 9;
   EXPECT_NE(itemKey(p), k);
 }
 

@@ -114,10 +114,10 @@ TEST_F(BatchSlurm, ACancelledTaskIsRecoveredByResubmittingWithoutRenderingAnythi
                                     "beauty.diffuse, beauty.specular", 32, 32);
   g.replace(g.find("path: o.exr"), 11, "path: ball.exr, png: ball.png");
   test::writeText(dir.file("ball.yaml"), g);
-  // 6 items over 3 tasks; each item a few seconds of progressive frames, long enough for the
+  // 6 items over 3 tasks; each item a few seconds of accumulation passes, long enough for the
   // cancel to land in the middle of one.
   test::writeText(dir.file("farm.yaml"),
-                  "strata-jobs: 1\ngraphs: [ball.yaml]\nframes: 600\nvary:\n"
+                  "strata-jobs: 1\ngraphs: [ball.yaml]\npasses: 600\nvary:\n"
                   "  surf.kd: [0.3, 0.4, 0.5, 0.6, 0.7, 0.8]\n");
   const std::string jobs = dir.file("farm.yaml");
   const fs::path out = dir.path() / "farm", batchDir = out / "farm.batch";

@@ -14,7 +14,7 @@ A jobs file (YAML, `strata-jobs: 1`; paths relative to it):
   set:                                   # every graph: node.param or a layer's attribute
     cam.elevation: 10
     comp.layers[beauty.specular].gain: 0.8
-  size: 256x256        frames: 8 (progressive)      seed: 1 | per-item
+  size: 256x256        passes: 8 (progressive)      seed: 1 | per-item
   vary:                                  # sweeps: their product, the last key fastest
     surf.kd: [0.7, 0.85]
     comp.layers.1.gain: [0, 0.5, 1]
@@ -22,7 +22,8 @@ A jobs file (YAML, `strata-jobs: 1`; paths relative to it):
   output: DIR          name: NAME
 Items are named from their values (head_kd-0.7_gain-0.5_0003) and write their own files;
 an item whose outputs and manifest entry match is skipped. Manifests (JSON Lines, one per
-shard), logs and Slurm scripts go to DIR/NAME.batch/. See docs/batch.md.
+shard), logs and Slurm scripts go to DIR/NAME.batch/. `passes` was `frames` before shots
+existed; `frames` still works. See docs/batch.md.
 )";
 
 }  // namespace

@@ -89,6 +89,8 @@ std::optional<BatchPlan> planBatch(const BatchOptions& o) {
   text << in.rdbuf();
   Diagnostics diags;
   plan.jobs = batch::parseJobs(text.str(), o.jobs, diags);
+  // Old spellings (`frames:` for `passes:`): said at their line, never a failure.
+  for (const auto& w : plan.jobs.warnings) std::cerr << w.format() << "\n";
   if (!diags.ok()) {
     std::cerr << diags.str();
     return std::nullopt;
@@ -202,7 +204,7 @@ std::string itemKeyOf(const PlannedItem& it, const BatchPlan& plan, batch::FileH
   k.graphHash = batch::hashText(saveGraph(g, builtinRegistry()));
   for (const auto& f : it.inputs) k.inputs.emplace_back(f, hashes.of(f));
   k.seed = it.item.seed;
-  k.frames = it.item.frames;
+  k.passes = it.item.passes;
   if (inputs) *inputs = k.inputs;
   return batch::itemKey(k);
 }

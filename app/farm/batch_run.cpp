@@ -62,7 +62,7 @@ fs::file_time_type fileSystemNow(const std::string& dir) {
   return t;
 }
 
-// Executed flags merged over an item's frames (a node ran if it ran in any), times summed.
+// Executed flags merged over an item's passes (a node ran if it ran in any), times summed.
 void merge(std::vector<batch::NodeRecord>& into, const RunReport& r) {
   for (const auto& n : r.nodes) {
     auto it = std::find_if(into.begin(), into.end(), [&](auto& x) { return x.id == n.id; });
@@ -79,16 +79,16 @@ void merge(std::vector<batch::NodeRecord>& into, const RunReport& r) {
 class Progress {
  public:
   explicit Progress(size_t total) : total_(total), tty_(isatty(fileno(stderr))) {}
-  void show(size_t at, const std::string& item, int frame, int frames) {
+  void show(size_t at, const std::string& item, int pass, int passes) {
     if (!tty_) return;
     std::string eta;
     if (rendered_ > 0 && at < total_) {
       const double left = renderMs_ / rendered_ * double(total_ - at);
       eta = ", ~" + seconds(left) + " left";
     }
-    std::fprintf(
-        stderr, "\r\033[K[%zu/%zu] %s  frame %d/%d  (%d rendered, %d skipped, %d failed%s)", at + 1,
-        total_, item.c_str(), frame, frames, rendered_, skipped_, failed_, eta.c_str());
+    std::fprintf(stderr, "\r\033[K[%zu/%zu] %s  pass %d/%d  (%d rendered, %d skipped, %d failed%s)",
+                 at + 1, total_, item.c_str(), pass, passes, rendered_, skipped_, failed_,
+                 eta.c_str());
     std::fflush(stderr);
   }
   void clear() {
@@ -143,7 +143,7 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force, const Wor
   Progress progress(count);
   PassProgress passes("  ");
   std::vector<std::string> failures;
-  int64_t tick = 0;  // a new `frame` for every run of the executor, across items
+  int64_t tick = 0;  // a new RunSettings::frame for every pass the executor runs, across items
   const auto t0 = std::chrono::steady_clock::now();
   for (size_t i = range.first; i < range.last; ++i) {
     const PlannedItem& it = plan.items[i];
@@ -173,7 +173,7 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force, const Wor
         << shardText << "\nhost " << host << ", pid " << getpid()
         << (slurm.empty() ? "" : ", slurm " + slurm) << ", started " << e.time << "\n"
         << "graph " << it.graph.file << "\nbuild " << plan.build << "\nkey " << e.key << " ("
-        << (force ? "forced" : v.why) << ")\nseed " << it.item.seed << ", frames " << it.item.frames
+        << (force ? "forced" : v.why) << ")\nseed " << it.item.seed << ", passes " << it.item.passes
         << "\n";
     for (const auto& o : it.overrides) log << "set " << o << "\n";
     for (const auto& [f, h] : e.inputs) log << "input " << f << " " << h << "\n";
@@ -189,7 +189,7 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force, const Wor
     e.build = plan.build;
     e.overrides = it.overrides;
     e.seed = it.item.seed;
-    e.frames = it.item.frames;
+    e.passes = it.item.passes;
     e.size = it.item.size;
     try {
       log << "gl " << session->info().platform << ", " << session->info().renderer << "\n";
@@ -205,14 +205,14 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force, const Wor
       RunSettings rs = runSettingsFor(it.graph, seed, plan.outputDir);
       if (it.item.shot && it.graph.animation)
         rs.header = shotHeader(*it.graph.animation, it.item.frame, it.item.seed);
-      rs.frameTarget = it.item.frames;
+      rs.frameTarget = it.item.passes;
       rs.work = budget;
       rs.observer = &passes;
       RunReport last;
-      for (int f = 0; f < it.item.frames; ++f) {
-        progress.show(at, it.item.name, f + 1, it.item.frames);
+      for (int pass = 0; pass < it.item.passes; ++pass) {
+        progress.show(at, it.item.name, pass + 1, it.item.passes);
         rs.frame = int(tick++ % 1000000000);
-        rs.writeOutputs = f + 1 == it.item.frames;
+        rs.writeOutputs = pass + 1 == it.item.passes;
         last = exec->run(rs);
         passes.clear();
         merge(e.nodes, last);

@@ -97,8 +97,8 @@ int listItems(const BatchPlan& plan, const std::optional<batch::Shard>& shard) {
     std::printf(
         "[%zu] %s: %s\n", i, p.item.name.c_str(),
         states[i].upToDate ? "skip (up to date)" : ("render (" + states[i].text + ")").c_str());
-    std::printf("    graph %s, seed %u, frames %d\n", p.graph.file.c_str(), p.item.seed,
-                p.item.frames);
+    std::printf("    graph %s, seed %u, passes %d\n", p.graph.file.c_str(), p.item.seed,
+                p.item.passes);
     for (const auto& o : p.overrides) std::printf("    set %s\n", o.c_str());
     for (const auto& f : p.files)
       std::printf("    -> %s\n", fs::path(f).lexically_relative(plan.outputDir).c_str());

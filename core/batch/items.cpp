@@ -76,7 +76,7 @@ std::vector<Item> expandJobs(const JobsFile& jobs, Diagnostics& diags,
       base.size = jobs.size;
       base.sizeLoc = jobs.sizeLoc;
       base.seed = jobs.seed;
-      base.frames = jobs.frames;
+      base.passes = jobs.passes;
       std::string values = entry.path;
       for (size_t s = 0; s < jobs.sweeps.size(); ++s) {
         const Sweep& sw = jobs.sweeps[s];
@@ -88,8 +88,8 @@ std::vector<Item> expandJobs(const JobsFile& jobs, Diagnostics& diags,
           base.sizeLoc = v.loc;
         } else if (sw.key == "seed") {
           std::from_chars(v.yaml.data(), v.yaml.data() + v.yaml.size(), base.seed);
-        } else if (sw.key == "frames") {
-          std::from_chars(v.yaml.data(), v.yaml.data() + v.yaml.size(), base.frames);
+        } else if (sw.key == "passes") {
+          std::from_chars(v.yaml.data(), v.yaml.data() + v.yaml.size(), base.passes);
         } else {
           base.sets.push_back({sw.key, v, sw.loc});
         }

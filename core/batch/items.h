@@ -23,7 +23,7 @@ struct Item {
   std::string size;  // "WxH"; "" keeps each Camera's own
   SourceLoc sizeLoc;
   uint32_t seed = 1;
-  int frames = 1;
+  int passes = 1;  // progressive accumulation passes
   // Turntable: view `view` of `views`, the camera turned by view·degrees/views from where the
   // graph puts it. view < 0: no turntable.
   int view = -1;

@@ -8,26 +8,15 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "batch/jobs_settings.h"
 #include "graph/graph_yaml_values.h"
 
 namespace strata::batch {
 
 namespace {
 
-bool toInt(const YAML::Node& n, int64_t& out) {
-  if (!n.IsScalar()) return false;
-  const std::string& s = n.Scalar();
-  auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
-
-bool toDouble(const std::string& s, double& out) {
-  const char* b = s.data();
-  const char* e = s.data() + s.size();
-  if (b != e && *b == '+') ++b;
-  auto r = std::from_chars(b, e, out);
-  return r.ec == std::errc() && r.ptr == e && std::isfinite(out);
-}
+using settings::toDouble;
+using settings::toInt;
 
 std::string canonicalLabel(const YAML::Node& n) {
   if (n.IsScalar()) {
@@ -77,8 +66,13 @@ struct Parser {
         continue;
       }
       seen.push_back(key);
-      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        error(kv.first, "unknown key '" + key + "' in " + what + suggestion(key, allowed));
+      // An old name is allowed where its name now is, but never suggested.
+      const auto known = [&](const std::string& k) {
+        return std::find(allowed.begin(), allowed.end(), k) != allowed.end();
+      };
+      if (!allowed.empty() && !known(key) && !known(settings::currentName(key))) {
+        error(kv.first,
+              "unknown key '" + key + "' in " + what + settings::suggestKey(key, allowed));
         continue;
       }
       f(key, kv.first, kv.second);
@@ -111,7 +105,7 @@ struct Parser {
     forEachKey(n, {}, "set", [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
       if (!isGraphTarget(key)) {
         error(k, "'" + key + "' is not node.param" +
-                     (key == "size" || key == "seed" || key == "frames"
+                     (settings::isItemSetting(key)
                           ? std::string(": '" + key + "' is a top-level key of the jobs file")
                           : std::string(" (or node.input[source].attr)")));
         return;
@@ -122,42 +116,10 @@ struct Parser {
   }
 
   bool size(const YAML::Node& n, std::string& out) {
-    int w = 0, h = 0;
-    int64_t a, b;
-    if (n.IsScalar() && parseSize(n.Scalar(), w, h)) {
-      out = n.Scalar();
-      return true;
-    }
-    if (n.IsSequence() && n.size() == 2 && toInt(n[0], a) && toInt(n[1], b) && a >= 1 &&
-        a <= 16384 && b >= 1 && b <= 16384) {
-      out = std::to_string(a) + "x" + std::to_string(b);
-      return true;
-    }
-    error(n, "'size' expects WxH or [W, H] (1..16384 each), got " + describe(n));
-    return false;
+    return settings::readSize(n, file, diags, out);
   }
-
-  bool seed(const YAML::Node& n, uint32_t& out) {
-    int64_t s;
-    if (toInt(n, s) && s >= 0 && s <= 0xffffffffLL) {
-      out = uint32_t(s);
-      return true;
-    }
-    error(n, "'seed' expects an integer 0..4294967295" + std::string(" or per-item, got ") +
-                 describe(n));
-    return false;
-  }
-
-  bool frames(const YAML::Node& n, int& out) {
-    int64_t f;
-    if (toInt(n, f) && f >= 1 && f <= 100000000) {
-      out = int(f);
-      return true;
-    }
-    error(n, "'frames' (progressive frames per item) expects an integer 1..100000000, got " +
-                 describe(n));
-    return false;
-  }
+  bool seed(const YAML::Node& n, uint32_t& out) { return settings::readSeed(n, file, diags, out); }
+  bool passes(const YAML::Node& n, int& out) { return settings::readPasses(n, file, diags, out); }
 
   void graphs(const YAML::Node& n, JobsFile& jobs) {
     if (!n.IsSequence()) {
@@ -198,21 +160,22 @@ struct Parser {
 
   void sweeps(const YAML::Node& n, JobsFile& jobs) {
     if (!n.IsMap()) {
-      error(n, "'vary' is a map of node.param (or size, seed, frames) to a list of values, got " +
+      error(n, "'vary' is a map of node.param (or size, seed, passes) to a list of values, got " +
                    describe(n));
       return;
     }
     forEachKey(
         n, {}, "vary", [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
           Sweep s;
-          s.key = key;
+          s.key = settings::currentName(key);  // an old `frames` sweep is the `passes` one
           s.loc = locOf(k, file);
-          const bool special = key == "size" || key == "seed" || key == "frames";
+          const bool special = settings::isItemSetting(key);
           if (!special && !isGraphTarget(key)) {
             error(k, "cannot vary '" + key +
-                         "': write node.param, node.input[source].attr, size, seed or frames");
+                         "': write node.param, node.input[source].attr, size, seed or passes");
             return;
           }
+          if (!settings::acceptOldName(n, key, k, " in 'vary'", file, diags, jobs.warnings)) return;
           YAML::Node list = v;
           if (v.IsMap()) {
             forEachKey(v, {"values", "label"}, "a sweep",
@@ -252,9 +215,9 @@ struct Parser {
               std::string text;
               uint32_t sd;
               int fr;
-              if (key == "size" && !size(item, text)) continue;
-              if (key == "seed" && seed(item, sd)) text = std::to_string(sd);
-              if (key == "frames" && frames(item, fr)) text = std::to_string(fr);
+              if (s.key == "size" && !size(item, text)) continue;
+              if (s.key == "seed" && seed(item, sd)) text = std::to_string(sd);
+              if (s.key == "passes" && passes(item, fr)) text = std::to_string(fr);
               if (text.empty()) continue;
               jv = {text, text, locOf(item, file)};
             } else if (!value(item, key, jv)) {
@@ -392,9 +355,9 @@ struct Parser {
                      " is not supported (this strata reads version " +
                      std::to_string(kJobsFormatVersion) + ")");
     const std::vector<std::string> keys{"strata-jobs", "name", "output", "graphs",    "set", "size",
-                                        "frames",      "seed", "vary",   "turntable", "shot"};
+                                        "passes",      "seed", "vary",   "turntable", "shot"};
     forEachKey(root, keys, "the jobs file",
-               [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+               [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
                  if (key == "name" || key == "output") {
                    if (!v.IsScalar() || v.Scalar().empty()) {
                      error(v, "'" + key + "' expects a name, got " + describe(v));
@@ -411,8 +374,9 @@ struct Parser {
                  } else if (key == "size") {
                    jobs.sizeLoc = locOf(v, file);
                    size(v, jobs.size);
-                 } else if (key == "frames") {
-                   frames(v, jobs.frames);
+                 } else if (settings::currentName(key) == "passes") {  // or `frames`, its old name
+                   if (settings::acceptOldName(root, key, k, "", file, diags, jobs.warnings))
+                     passes(v, jobs.passes);
                  } else if (key == "seed") {
                    if (v.IsScalar() && v.Scalar() == "per-item")
                      jobs.seedPerItem = true;
@@ -437,7 +401,7 @@ struct Parser {
       const bool setToo = std::any_of(jobs.sets.begin(), jobs.sets.end(),
                                       [&](const Setting& x) { return x.target == s.key; });
       const bool topToo = (s.key == "size" && root["size"]) || (s.key == "seed" && root["seed"]) ||
-                          (s.key == "frames" && root["frames"]);
+                          (s.key == "passes" && (root["passes"] || root["frames"]));
       if (setToo || topToo)
         diags.error(s.loc, "", "'" + s.key + "' is both set and varied: keep one");
       for (const auto& g : jobs.graphs)
@@ -452,20 +416,6 @@ struct Parser {
 };
 
 }  // namespace
-
-bool parseSize(const std::string& text, int& width, int& height) {
-  const auto x = text.find('x');
-  if (x == std::string::npos) return false;
-  int64_t w = 0, h = 0;
-  auto a = std::from_chars(text.data(), text.data() + x, w);
-  auto b = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
-  if (a.ec != std::errc() || a.ptr != text.data() + x || b.ec != std::errc() ||
-      b.ptr != text.data() + text.size() || w < 1 || h < 1 || w > 16384 || h > 16384)
-    return false;
-  width = int(w);
-  height = int(h);
-  return true;
-}
 
 JobsFile parseJobs(const std::string& text, const std::string& file, Diagnostics& diags) {
   Parser p{file, diags};

@@ -7,13 +7,16 @@
 //   graphs: [../graphs/head.yaml, {path: g.yaml, name: g-hq, set: {beauty.diffuse_samples: 64}}]
 //   set: {cam.elevation: 10}           # overrides for every graph
 //   size: 256x256                      # every Camera
-//   frames: 8                          # progressive frames per item
+//   passes: 8                          # progressive accumulation passes per item
 //   seed: 1                            # or per-item
 //   vary:                              # sweeps; several keys give their product
 //     comp.layers[beauty.specular].gain: [0, 0.5, 1]
 //     surf.kd: {values: [0.7, 0.85], label: kd}
 //   turntable: {views: 36, degrees: 360, camera: cam}
 //   shot: {range: 1-48, step: 1}       # or `shot: true`: each graph's animation, by frames
+//
+// `passes` was `frames` before shots existed (a shot's frames are another thing): `frames` is
+// still read, top level and in `vary`, as `passes`, with a warning.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -33,7 +36,7 @@ struct JobValue {
 };
 
 // One override: a graph target (node.param, node.input.N.attr, node.input[src].attr) or one of
-// the item settings `size`, `seed`, `frames`.
+// the item settings `size`, `seed`, `passes`.
 struct Setting {
   std::string target;
   JobValue value;
@@ -82,18 +85,22 @@ struct JobsFile {
   std::string size;           // "WxH", "" = each graph's own
   SourceLoc sizeLoc;
   uint32_t seed = 1;
-  bool seedPerItem = false;  // `seed: per-item`: from each item's values, never its position
-  int frames = 1;
-  std::vector<Sweep> sweeps;  // in file order; the last varies fastest
+  bool seedPerItem = false;   // `seed: per-item`: from each item's values, never its position
+  int passes = 1;             // progressive accumulation passes per item
+  std::vector<Sweep> sweeps;  // in file order; the last varies fastest (an old `frames` sweep
+                              // is keyed `passes`)
   Turntable turntable;
   Shot shot;
+  // What is read but spelt the old way: printed as file:line:col: warning: ..., never a failure.
+  std::vector<Diagnostic> warnings;
 };
 
 // Each sweep's label in item names where the file gives none: the shortest tail of its key
 // that no other sweep's has; two sweeps with one label are an error.
 void labelSweeps(JobsFile& jobs, Diagnostics& diags);
 
-// Every problem goes to `diags`; what could be read is returned.
+// Every problem goes to `diags` (warnings to JobsFile::warnings); what could be read is
+// returned.
 JobsFile parseJobs(const std::string& text, const std::string& file, Diagnostics& diags);
 
 // A value as a file name's part: letters, digits and . + - as they are, anything else '_'; a

@@ -105,7 +105,7 @@ std::string toJsonLine(const Entry& e) {
     o.maybe("build", e.build).maybe("graph", e.graph).maybe("graph_hash", e.graphHash);
     o.raw("inputs", map(e.inputs, quote));
     o.raw("overrides", array(e.overrides, quote));
-    o.num("seed", e.seed).num("frames", e.frames).maybe("size", e.size);
+    o.num("seed", e.seed).num("passes", e.passes).maybe("size", e.size);
     o.raw("samples", map(e.samples, [](int64_t v) { return std::to_string(v); }));
     o.raw("nodes", array(e.nodes, [](const NodeRecord& n) {
             return Object()
@@ -152,7 +152,8 @@ bool parseJsonLine(const std::string& line, Entry& e) {
     if (auto ov = n["overrides"]; ov && ov.IsSequence())
       for (const auto& x : ov) e.overrides.push_back(x.as<std::string>());
     e.seed = get<uint32_t>(n, "seed", 0);
-    e.frames = get<int>(n, "frames", 0);
+    // A manifest written before shots says `frames`: its batch resumes all the same.
+    e.passes = get<int>(n, "passes", get<int>(n, "frames", 0));
     e.size = get<std::string>(n, "size", "");
     if (auto s = n["samples"]; s && s.IsMap())
       for (const auto& kv : s) e.samples[kv.first.as<std::string>()] = kv.second.as<int64_t>();

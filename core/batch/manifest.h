@@ -38,7 +38,7 @@ struct Entry {
   std::vector<std::pair<std::string, std::string>> inputs;  // file → content hash
   std::vector<std::string> overrides;                       // target=value, in order
   uint32_t seed = 0;
-  int frames = 0;
+  int passes = 0;  // progressive accumulation passes (`frames` in manifests before shots)
   std::string size;
   std::map<std::string, int64_t> samples;
   std::vector<NodeRecord> nodes;

@@ -9,7 +9,7 @@ namespace strata::batch {
 std::string itemKey(const KeyParts& k) {
   std::string text = "build=" + k.build + "\ngraph=" + k.graphHash + "\n";
   for (const auto& [path, hash] : k.inputs) text += "input " + path + "=" + hash + "\n";
-  text += "seed=" + std::to_string(k.seed) + "\nframes=" + std::to_string(k.frames) + "\n";
+  text += "seed=" + std::to_string(k.seed) + "\npasses=" + std::to_string(k.passes) + "\n";
   return hashText(text);
 }
 
@@ -34,7 +34,7 @@ Verdict decide(const std::string& item, const std::string& key, const std::vecto
     if (e.event == "failed") v.why = "failed last time";
     if (e.event != "done") continue;
     if (e.key != key) {
-      v.why = "changed since it was rendered (graph, inputs, seed, frames or build)";
+      v.why = "changed since it was rendered (graph, inputs, seed, passes or build)";
       continue;
     }
     bool intact = !e.outputs.empty();

@@ -1,9 +1,9 @@
 #pragma once
 // Whether an item must render again. It is up to date when a finished manifest entry has its
 // key — a hash of everything its pixels depend on: the build, the graph as rendered (overrides
-// applied), the content of every input file, the seed, the frames — and every file that entry
-// wrote is still there as it was written (same size, same modification time: a file a later
-// render replaced, or one copied in from elsewhere, does not count).
+// applied), the content of every input file, the seed, the accumulation passes — and every file
+// that entry wrote is still there as it was written (same size, same modification time: a file a
+// later render replaced, or one copied in from elsewhere, does not count).
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -18,7 +18,7 @@ struct KeyParts {
   std::string graphHash;                                    // of the graph as rendered
   std::vector<std::pair<std::string, std::string>> inputs;  // file → content hash
   uint32_t seed = 0;
-  int frames = 0;
+  int passes = 0;
 };
 std::string itemKey(const KeyParts& k);
 

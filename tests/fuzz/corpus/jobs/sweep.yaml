@@ -4,7 +4,7 @@ output: out
 graphs: [../graphs/head.yaml, {path: g.yaml, name: g-hq, set: {beauty.diffuse_samples: 64}}]
 set: {cam.elevation: 10}
 size: 256x256
-frames: 8
+passes: 8
 seed: per-item
 vary:
   comp.layers[beauty.specular].gain: [0, 0.5, 1]
