@@ -21,7 +21,7 @@ graph: ../../$g
 size: 64x64
 estimates: 64
 test_estimates: 8
-frames: 1
+passes: 1
 seed: 7
 reference_seed: 1000
 false_alarm: 1e-4

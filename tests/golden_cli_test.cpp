@@ -31,7 +31,7 @@ std::string sphere(double kd) {
 }
 
 const char* kSettings =
-    "strata_test: 1\nsize: 24x24\nestimates: 16\ntest_estimates: 2\nframes: 1\nseed: 7\n"
+    "strata_test: 1\nsize: 24x24\nestimates: 16\ntest_estimates: 2\npasses: 1\nseed: 7\n"
     "reference_seed: 1000\nfalse_alarm: 1e-4\npower: 0.9\n"
     "perturbations:\n"
     "  - {name: albedo -20%, set: [\"surf.kd=0.64\"], fails: [diffuse]}\n"
@@ -65,7 +65,7 @@ TEST(StrataTest, UpdateThenPassThenCatchABiasWithImagesAndJUnit) {
                 "test " + dir.file("ball.golden.yaml") + " --update -o " + dir.file("o"), &out),
             0)
       << out;
-  EXPECT_NE(out.find("UPDATED  ball: 16 estimates x 1 frames at 24x24"), std::string::npos) << out;
+  EXPECT_NE(out.find("UPDATED  ball: 16 estimates x 1 passes at 24x24"), std::string::npos) << out;
   EXPECT_NE(out.find("moved from the old reference"), std::string::npos) << out;
   for (const char* f : {"ball/ball.exr", "ball/ball.var.exr", "ball/ball.stats.yaml"})
     EXPECT_TRUE(fs::exists(dir.file(f))) << f;

@@ -174,6 +174,7 @@ void addTestCommand(CLI::App& cli, int& exitCode) {
           std::printf("wrote %s (default settings: review them)\n", file.c_str());
         }
         s = loadGoldenSettings(file);
+        for (const auto& n : s.notes) std::fprintf(stderr, "%s\n", n.c_str());
       } catch (const std::exception& e) {
         std::printf("FAIL  %s\n", e.what());
         cases.push_back({file, e.what(), "", 0});
@@ -228,7 +229,7 @@ void addTestCommand(CLI::App& cli, int& exitCode) {
           fs::create_directories(scratch, ec);
           EstimateRenderer r(session->gpu(), scratch);
           const auto refs = buildReference(
-              r, *g, s.referenceSeed, s.estimates, s.frames, s.trim, scratch, [&](int i) {
+              r, *g, s.referenceSeed, s.estimates, s.passes, s.trim, scratch, [&](int i) {
                 std::printf("\r%s: estimate %d/%d", s.name.c_str(), i, s.estimates);
                 std::fflush(stdout);
               });
@@ -244,8 +245,8 @@ void addTestCommand(CLI::App& cli, int& exitCode) {
                 break;
               }
           }
-          std::printf("\rUPDATED  %s: %d estimates x %d frames at %s, %.1f s\n", s.name.c_str(),
-                      s.estimates, s.frames, s.size.c_str(), seconds());
+          std::printf("\rUPDATED  %s: %d estimates x %d passes at %s, %.1f s\n", s.name.c_str(),
+                      s.estimates, s.passes, s.size.c_str(), seconds());
           for (const auto& [name, res] : refs) {
             writeReference(s.referenceDir, name, res);
             const std::string stats = fs::path(name).stem().string() + ".stats.yaml";
@@ -317,7 +318,7 @@ void addTestCommand(CLI::App& cli, int& exitCode) {
           std::vector<Estimates> rendered(active);
           for (int i = 0; i < s.testEstimates; ++i)
             for (size_t vi = 0; vi < active; ++vi)
-              rendered[vi].push_back(r.render(variants[vi].graph, seed + uint32_t(i), s.frames));
+              rendered[vi].push_back(r.render(variants[vi].graph, seed + uint32_t(i), s.passes));
           const double secs =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count() /
               double(active);

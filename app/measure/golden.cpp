@@ -22,15 +22,15 @@ EstimateRenderer::EstimateRenderer(GpuServices& gpu, std::string outputDir)
     : exec_(gpu, builtinRegistry()), outputDir_(std::move(outputDir)) {}
 
 std::map<std::string, io::Image> EstimateRenderer::render(const Graph& g, uint32_t seed,
-                                                          int frames) {
+                                                          int passes) {
   exec_.setGraph(g);
   RunSettings rs = runSettingsFor(g, seed, outputDir_);
   rs.work = budget_;
   rs.observer = observer_;
   RunReport last;
-  for (int f = 0; f < frames; ++f) {
-    rs.frame = f;
-    rs.writeOutputs = f + 1 == frames;
+  for (int pass = 0; pass < passes; ++pass) {
+    rs.frame = pass;
+    rs.writeOutputs = pass + 1 == passes;
     last = exec_.run(rs);
   }
   // An Output whose inputs did not change is not run again; its files are those of last time.
@@ -44,18 +44,18 @@ std::map<std::string, io::Image> EstimateRenderer::render(const Graph& g, uint32
 
 std::vector<std::map<std::string, io::Image>> EstimateRenderer::render(const Graph& g,
                                                                        uint32_t seed, int count,
-                                                                       int frames) {
+                                                                       int passes) {
   std::vector<std::map<std::string, io::Image>> out;
-  for (int i = 0; i < count; ++i) out.push_back(render(g, seed + uint32_t(i), frames));
+  for (int i = 0; i < count; ++i) out.push_back(render(g, seed + uint32_t(i), passes));
   return out;
 }
 
 std::map<std::string, stats::ReferenceBuilder::Result> buildReference(
-    EstimateRenderer& r, const Graph& g, uint32_t seed, int estimates, int frames, double trim,
+    EstimateRenderer& r, const Graph& g, uint32_t seed, int estimates, int passes, double trim,
     const std::string& scratchDir, const std::function<void(int)>& progress) {
   std::map<std::string, stats::ReferenceBuilder> builders;
   for (int i = 0; i < estimates; ++i) {
-    const auto files = r.render(g, seed + uint32_t(i), frames);
+    const auto files = r.render(g, seed + uint32_t(i), passes);
     if (i > 0 && files.size() != builders.size())
       throw Error(g.file + ": estimate " + std::to_string(i + 1) + " wrote other files");
     for (const auto& [name, img] : files) {
@@ -74,9 +74,9 @@ std::map<std::string, stats::ReferenceBuilder::Result> buildReference(
     auto res = b.finish();
     res.stats.info["graph"] = g.name;
     res.stats.info["seed"] = std::to_string(seed);
-    res.stats.info["frames"] = std::to_string(frames);
-    res.mean.attributes["strata:frames"] = res.variance.attributes["strata:frames"] =
-        std::to_string(frames);
+    res.stats.info["passes"] = std::to_string(passes);
+    res.mean.attributes["strata:passes"] = res.variance.attributes["strata:passes"] =
+        std::to_string(passes);
     out[name] = std::move(res);
   }
   return out;
@@ -193,10 +193,12 @@ Verdict judge(const Estimates& rendered, const std::string& refDir, const Golden
       v.problems.push_back(std::string(e.what()) + " (run `strata test --update " + s.file + "`)");
       continue;
     }
-    const auto fr = stats.info.find("frames");
-    if (fr != stats.info.end() && fr->second != std::to_string(s.frames)) {
+    // References written before shots existed name their passes `frames`.
+    auto fr = stats.info.find("passes");
+    if (fr == stats.info.end()) fr = stats.info.find("frames");
+    if (fr != stats.info.end() && fr->second != std::to_string(s.passes)) {
       v.problems.push_back(ref + ": the reference averages " + fr->second +
-                           " frames per estimate, the settings say " + std::to_string(s.frames) +
+                           " passes per estimate, the settings say " + std::to_string(s.passes) +
                            " (run --update)");
       continue;
     }

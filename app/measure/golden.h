@@ -5,7 +5,7 @@
 // io/image_compare.h's; this file only renders, reads and writes).
 //
 // Layout of a test named NAME (in any folder):
-//   NAME.golden.yaml   the settings (graph, size, estimates, frames, seeds, false-alarm rate)
+//   NAME.golden.yaml   the settings (graph, size, estimates, passes, seeds, false-alarm rate)
 //   NAME/              its references, written by `strata test --update`: for every EXR the
 //                      graph writes, FILE.exr (per-pixel mean), FILE.var.exr (variance of one
 //                      estimate) and FILE.stats.yaml (each estimate's layer means)
@@ -40,7 +40,7 @@ struct GoldenSettings {
   std::string size = "64x64";
   int estimates = 64;
   int testEstimates = 8;  // R: independent estimates a run averages
-  int frames = 1;
+  int passes = 1;         // progressive accumulation passes per estimate
   // A shot's graph: the frame of its animation the test renders (its tracks applied); none
   // renders the graph's own values.
   std::optional<int64_t> shotFrame;
@@ -52,6 +52,9 @@ struct GoldenSettings {
   double z = 5;
   double maxOutliers = 0.02;
   std::vector<Perturbation> perturbations;
+  // Said once where the settings are read (file:line:col: note: ...): an old spelling that still
+  // works, `frames` for `passes`.
+  std::vector<std::string> notes;
 };
 
 // Throws Error (file:line:col and what would be valid) on any problem.
@@ -70,12 +73,12 @@ std::string fmt(const char* f, double x);
 class EstimateRenderer {
  public:
   EstimateRenderer(GpuServices& gpu, std::string outputDir);
-  // `frames` progressive frames with `seed`; returns every EXR the graph's Outputs wrote, by
-  // file name. Throws Error.
-  std::map<std::string, io::Image> render(const Graph& g, uint32_t seed, int frames);
+  // `passes` progressive accumulation passes with `seed`; returns every EXR the graph's Outputs
+  // wrote, by file name. Throws Error.
+  std::map<std::string, io::Image> render(const Graph& g, uint32_t seed, int passes);
   // `count` estimates, seeds seed .. seed + count − 1.
   std::vector<std::map<std::string, io::Image>> render(const Graph& g, uint32_t seed, int count,
-                                                       int frames);
+                                                       int passes);
   const std::string& outputDir() const { return outputDir_; }
   // The work budget and the progress/cancel observer every estimate runs with.
   void setWork(const WorkBudget& budget, WorkObserver* observer) {
@@ -94,7 +97,7 @@ class EstimateRenderer {
 // M estimates (seeds seed, seed + 1, ...) folded into one reference per EXR file.
 // The estimates wait in `scratchDir` until the reference's coverage is known.
 std::map<std::string, stats::ReferenceBuilder::Result> buildReference(
-    EstimateRenderer& r, const Graph& g, uint32_t seed, int estimates, int frames, double trim,
+    EstimateRenderer& r, const Graph& g, uint32_t seed, int estimates, int passes, double trim,
     const std::string& scratchDir, const std::function<void(int)>& progress);
 // Writes FILE.exr, FILE.var.exr and FILE.stats.yaml for each, atomically.
 void writeReference(const std::string& dir, const std::string& file,

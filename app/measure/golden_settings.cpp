@@ -45,15 +45,18 @@ std::vector<std::string> stringList(const std::string& file, const YAML::Node& n
 
 const std::vector<std::string> kSettingsKeys = {
     "strata_test", "graph", "size",         "estimates",      "test_estimates",
-    "frames",      "trim",  "seed",         "reference_seed", "false_alarm",
+    "passes",      "trim",  "seed",         "reference_seed", "false_alarm",
     "power",       "z",     "max_outliers", "perturbations",  "shot_frame"};
 const std::vector<std::string> kPerturbationKeys = {"name", "set", "fails", "quick"};
+// What `passes` was called before shots existed; still read, never listed as valid.
+const char* const kOldPasses = "frames";
 
 void checkKeys(const std::string& file, const YAML::Node& map,
-               const std::vector<std::string>& valid, const std::string& what) {
+               const std::vector<std::string>& valid, const std::string& what,
+               const std::string& old = "") {
   for (const auto& kv : map) {
     const std::string k = kv.first.as<std::string>();
-    if (std::find(valid.begin(), valid.end(), k) == valid.end()) {
+    if (std::find(valid.begin(), valid.end(), k) == valid.end() && k != old) {
       std::string list;
       for (const auto& v : valid) list += (list.empty() ? "" : ", ") + v;
       throw Error(where(file, kv.first.Mark()) + ": unknown key '" + k + "' in " + what +
@@ -79,7 +82,7 @@ std::string defaultGoldenSettings(const std::string& graphRelative) {
   o << "size: " << d.size << "          # every Camera renders at this size\n"
     << "estimates: " << d.estimates << "          # independent estimates in the reference\n"
     << "test_estimates: " << d.testEstimates << "      # independent estimates a run averages\n"
-    << "frames: " << d.frames << "              # progressive frames per estimate\n"
+    << "passes: " << d.passes << "              # progressive accumulation passes per estimate\n"
     << "seed: " << d.seed << "                # the test estimate's seed\n"
     << "reference_seed: " << d.referenceSeed << "   # the reference's seeds: this and up\n"
     << "false_alarm: " << d.falseAlarm << "    # chance that an unchanged graph fails\n"
@@ -108,7 +111,7 @@ GoldenSettings loadGoldenSettings(const std::string& path) {
   }
   if (!root.IsMap() || !root["strata_test"])
     throw Error(path + ": a golden test's settings begin with 'strata_test: 1'");
-  checkKeys(path, root, kSettingsKeys, "a golden test's settings");
+  checkKeys(path, root, kSettingsKeys, "a golden test's settings", kOldPasses);
   if (as<int>(path, root["strata_test"], "strata_test", "1") != 1)
     throw Error(where(path, root["strata_test"].Mark()) +
                 ": unknown settings version (this strata reads 1)");
@@ -135,7 +138,19 @@ GoldenSettings loadGoldenSettings(const std::string& path) {
   };
   integer("estimates", 2, 100000, s.estimates);
   integer("test_estimates", 1, 100000, s.testEstimates);
-  integer("frames", 1, 1000000, s.frames);
+  integer("passes", 1, 1000000, s.passes);
+  if (root[kOldPasses]) {
+    YAML::Mark at = root[kOldPasses].Mark();
+    for (const auto& kv : root)
+      if (kv.first.as<std::string>() == kOldPasses) at = kv.first.Mark();
+    if (root["passes"])
+      throw Error(where(path, at) +
+                  ": 'frames' is the old name of 'passes', which is given too: keep 'passes'");
+    integer(kOldPasses, 1, 1000000, s.passes);
+    s.notes.push_back(where(path, at) +
+                      ": note: 'frames' is now 'passes' (progressive accumulation passes per "
+                      "estimate); 'frames' still works");
+  }
   integer("seed", 0, 2147483647, s.seed);
   integer("reference_seed", 0, 2147483647, s.referenceSeed);
   if (root["shot_frame"]) {

@@ -9,7 +9,7 @@ graph: ../../graphs/cutaway.yaml
 size: 64x64
 estimates: 128       # M: the reference's estimates (seeds 1000 and up)
 test_estimates: 48   # R: estimates a run averages (seeds 7 and up)
-frames: 1
+passes: 1
 seed: 7
 reference_seed: 1000
 false_alarm: 1e-4    # per graph, Bonferroni over its layer-mean tests

@@ -6,7 +6,7 @@ graph: ../../graphs/final.yaml
 size: 64x64
 estimates: 64        # M: the reference's estimates, seeds from reference_seed
 test_estimates: 6    # R: estimates a run averages, seeds from seed
-frames: 1
+passes: 1
 seed: 7
 reference_seed: 1000
 false_alarm: 1e-4    # per graph, Bonferroni over its layer-mean tests

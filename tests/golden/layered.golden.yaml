@@ -6,7 +6,7 @@ graph: ../../graphs/layered.yaml
 size: 64x64
 estimates: 256       # M: the reference's estimates, seeds from reference_seed
 test_estimates: 64   # R: estimates a run averages, seeds from seed (AO reach +10% moves its AO by ~0.12%: this reaches it)
-frames: 1
+passes: 1
 seed: 7
 reference_seed: 1000
 false_alarm: 1e-4    # per graph, Bonferroni over its layer-mean tests

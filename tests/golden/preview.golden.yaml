@@ -1,14 +1,14 @@
 # Golden test of graphs/preview.yaml (strata test; its references are preview/ beside this file,
 # written by scripts/update-goldens.sh). Its diffuse layer has 8 samples under a sun: one
 # estimate's layer mean spreads by 1.6%, most of it shared by all pixels (the vector texture is
-# one per seed), so more frames hardly help; 24 estimates per run bring a 3% albedo error well
+# one per seed), so more passes hardly help; 24 estimates per run bring a 3% albedo error well
 # inside reach.
 strata_test: 1
 graph: ../../graphs/preview.yaml
 size: 64x64
 estimates: 128       # M: the reference's estimates (seeds 1000 and up)
 test_estimates: 24   # R: estimates a run averages (seeds 7 and up)
-frames: 1
+passes: 1
 seed: 7
 reference_seed: 1000
 false_alarm: 1e-4    # per graph, Bonferroni over its layer-mean tests

@@ -9,7 +9,7 @@ shot_frame: 12     # mid-move, mid-fade: the tracks applied as strata render --s
 size: 64x64
 estimates: 128       # M: the reference's estimates (seeds 1000 and up)
 test_estimates: 24   # R: estimates a run averages (seeds 7 and up)
-frames: 1
+passes: 1
 seed: 7
 reference_seed: 1000
 false_alarm: 1e-4    # per graph, Bonferroni over its layer-mean tests

@@ -6,8 +6,8 @@ strata_reference_stats: 1
 estimates: 256
 size: [64, 64]
 info:
-  frames: 1
   graph: fast
+  passes: 1
   seed: 100000
 trim: 0.02
 layers:

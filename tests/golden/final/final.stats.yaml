@@ -6,8 +6,8 @@ strata_reference_stats: 1
 estimates: 64
 size: [64, 64]
 info:
-  frames: 1
   graph: final
+  passes: 1
   seed: 1000
 trim: 0.02
 layers:
