@@ -1,11 +1,11 @@
 # final.yaml's scene and layers with the scattering estimator that reaches its Scatter error
 # soonest (issue 9; measured by scripts/bench-scatter.sh, docs/performance.md, "Scatter at a tenth of its
-# cost"): the way out read from a LightCache (built once, kept across orbits, gains and frames)
+# cost"): the way out read from a LightCache (built once, kept across orbits, gains and passes)
 # instead of traced; the paper's lobe for the first leg, MIS of the light with the lobe for the
 # rays that see the sky straight through the skin (where the forest's sun made final.yaml's
 # fireflies), R2 numbers, 8 primary rays instead of 64 x 16. Of the variants measured on the MRI
 # head at 512² and the CT head at 256², the one that reaches the paper's error soonest on both.
-# The cache is a bias the user accepts: progressive frames converge to the cache's answer, not
+# The cache is a bias the user accepts: accumulation passes converge to the cache's answer, not
 # to final.yaml's (drop the light_cache link and set secondary: 2 for a traced way out by MIS).
 strata: 1
 name: final-fast

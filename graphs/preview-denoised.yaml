@@ -1,5 +1,5 @@
-# The preview stack (graphs/preview.yaml) with every stochastic layer denoised: one frame of it
-# is as close to the converged preview as 32 frames of the undenoised one, in well under a
+# The preview stack (graphs/preview.yaml) with every stochastic layer denoised: one pass of it
+# is as close to the converged preview as 32 passes of the undenoised one, in well under a
 # sixteenth of their time (docs/denoising.md; `bash scripts/bench-denoise.sh`). Each
 # layer has its own Denoise, so the Composite still re-balances them without re-running
 # anything upstream. The estimators trade the paper's random vectors for R2 sequences and
@@ -21,7 +21,7 @@ nodes:
   # The view-dependent lobe: normals kept apart more, luminance differences respected more.
   specular_dn: {type: Denoise, layer: beauty.specular, hit: hit, iterations: 4, sigma_normal: 64, sigma_luminance: 4}
   ao_dn: {type: Denoise, layer: ao, hit: hit, iterations: 4, sigma_normal: 32, sigma_luminance: 4}
-  # Scatter's variance comes from the spread between frames (from the fourth): at one frame the
+  # Scatter's variance comes from the spread between passes (from the fourth): at one pass the
   # filter estimates it from the neighbourhood,
   # and clamps the rare paths that reach the sun to 10 σ above their neighbours (at 128² this
   # halves the spread between seeds for a little bias: docs/denoising.md).
