@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(strata_test_support STATIC support/test_support.cpp support/volume_fixtures.cpp)
+add_library(strata_test_support STATIC support/test_support.cpp support/volume_fixtures.cpp
+  support/editor_session.cpp)
 target_include_directories(strata_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_test_support PUBLIC strata_nodes GTest::gtest)
 target_compile_definitions(strata_test_support PUBLIC STRATA_BINARY="$<TARGET_FILE:strata>"
@@ -115,7 +116,7 @@ if(STRATA_WITH_EDITOR)
     message(WARNING "xvfb-run not found: the editor tests will fail; scripts/setup.sh installs it")
     set(XVFB_RUN xvfb-run)
   endif()
-  add_executable(test_editor editor_test.cpp)
+  add_executable(test_editor editor_test.cpp editor_viewport_test.cpp editor_timeline_test.cpp)
   target_link_libraries(test_editor PRIVATE strata_test_support GTest::gtest_main)
   foreach(t DragsLinksFromPinToPinAndRefusesIncompatibleOnes GainSliderDragThenUndoAndRedo
       ViewportShowsTheRenderedVolume MovingAGainRerunsOnlyTheComposite QuittingWithUnsavedChangesAsks
@@ -124,7 +125,8 @@ if(STRATA_WITH_EDITOR)
       SavingKeepsTheUsersText AStepOutOfViewFailsWithItsLineAndWhatIsVisible
       ThePathPickerChoosesADicomFolder DenoisedToggleSmoothsTheViewportAndSavesNothing
       ALongFrameRendersInChunksBetweenUiFramesAndStops
-      DraggingACutsHandleMovesItWithUndoAndAPlainDragStillOrbits)
+      DraggingACutsHandleMovesItWithUndoAndAPlainDragStillOrbits
+      TimelineScrubsKeysAndSavesOnlyTheAnimation TimelinePlaysAndAKeyedSliderSetsItsKey)
     add_test(NAME editor.${t}
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_editor>
         --gtest_filter=Editor.${t})

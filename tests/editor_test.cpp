@@ -6,13 +6,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "graph/graph_yaml.h"
 #include "graph/param_view.h"
 #include "io/image_io.h"
 #include "nodes.h"
+#include "support/editor_session.h"
 #include "support/test_support.h"
 #include "support/volume_fixtures.h"
 
@@ -21,40 +21,13 @@ using namespace strata;
 namespace {
 
 // The sphere scene, small and cheap: the viewport settles in a few frames on llvmpipe.
-const char* kGraph =
-    "strata: 1\n"
-    "name: ed\n"
-    "nodes:\n"
-    "  ball: {type: Volume, procedural: sphere, dims: [32, 32, 32]}\n"
-    "  sky: {type: Environment, kind: gradient}\n"
-    "  cam: {type: Camera, width: 96, height: 96, azimuth: 30, elevation: 20, distance: 1.6}\n"
-    "  surf: {type: Surfaces, iso: [0.5], kd: 0.8, ks: 0.4, shininess: 60, color: [[0.9, 0.5, "
-    "0.3]]}\n"
-    "  hit: {type: FirstHit, volume: ball, camera: cam, surfaces: surf}\n"
-    "  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 4, "
-    "specular_samples: 4}\n"
-    "  comp:\n"
-    "    type: Composite\n"
-    "    background: environment\n"
-    "    environment: sky\n"
-    "    camera: cam\n"
-    "    layers:\n"
-    "      - {input: beauty.diffuse, gain: 0.5}\n"
-    "      - beauty.specular\n"
-    "  out: {type: Output, image: comp, path: ed.exr}\n";
+const char* kGraph = test::kSphereGraph;
 
 std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return test::readFile(path);
 }
-
 Graph loadSaved(const std::string& path) {
-  Diagnostics d;
-  Graph g = loadGraphFile(path, builtinRegistry(), d);
-  EXPECT_TRUE(d.ok()) << d.str() << "\n" << read(path);
-  return g;
+  return test::loadSavedGraph(path);
 }
 
 // Gain of link `i` of comp.layers as saved (1 when not written).
@@ -69,58 +42,9 @@ double gain(const Graph& g, int i) {
   return 1;
 }
 
-struct Session {
-  test::TempDir dir;
-  std::string graph;
-  Session(const char* text = kGraph) : graph(dir.file("ed.yaml")) { test::writeText(graph, text); }
-
-  // Runs `strata edit` on the graph with `script`; returns the exit status, fills `log`.
-  int edit(const std::string& script, std::string* log = nullptr, const std::string& extra = "",
-           const std::string& env = "") {
-    EXPECT_NE(std::getenv("DISPLAY"), nullptr)
-        << "the editor tests need an X display: ctest runs them under xvfb-run";
-    const std::string s = dir.file("script.txt");
-    test::writeText(s, script);
-    std::string out;
-    const int status = test::runStrataWith(
-        env,
-        "edit " + graph + " --script " + s + " --window 1600x1000 --preview-divisor 1 " + extra,
-        &out);
-    if (log) *log = out;
-    return status;
-  }
+struct Session : test::EditorSession {
+  Session(const char* text = kGraph) : EditorSession(text) {}
 };
-
-// The viewport crop against the batch render of the same graph (`strata render`, PNG): the
-// editor must show what batch would write. The crop is the image scaled up; sample it at each
-// batch pixel's centre. Both estimates are noisy (different frame counts), so compare means.
-void expectViewportShowsTheRender(const std::string& crop, const std::string& graph,
-                                  const test::TempDir& dir) {
-  std::string out;
-  ASSERT_EQ(test::runStrata(
-                "render " + graph + " -o " + dir.file("batch") + " --set out.png=batch.png", &out),
-            0)
-      << out;
-  const io::Image view = io::readImage(crop), ref = io::readImage(dir.file("batch/batch.png"));
-  ASSERT_GT(view.width, ref.width);
-  double diff = 0, spread = 0, mean = 0;
-  const int n = ref.width * ref.height;
-  for (int y = 0; y < ref.height; ++y)
-    for (int x = 0; x < ref.width; ++x)
-      for (int c = 0; c < 3; ++c) {
-        const int vx = int((x + 0.5) * view.width / ref.width);
-        const int vy = int((y + 0.5) * view.height / ref.height);
-        const double v = view.at(vx, vy, c), r = ref.at(x, y, c);
-        diff += std::abs(v - r);
-        mean += r;
-      }
-  mean /= 3.0 * n;
-  for (int y = 0; y < ref.height; ++y)
-    for (int x = 0; x < ref.width; ++x) spread += std::abs(ref.at(x, y, 0) - mean);
-  EXPECT_LT(diff / (3.0 * n), 0.04) << "the viewport differs from the batch render";
-  // And the render is a picture (the sphere against the sky), not a flat fill.
-  EXPECT_GT(spread / n, 0.03);
-}
 
 // Opens the layer's gain widget in the inspector: select the composite first.
 const char* kSelectComp = "settle\nclick node:comp\nwait 3\n";
@@ -185,114 +109,21 @@ TEST(Editor, GainSliderDragThenUndoAndRedo) {
 TEST(Editor, MovingAGainRerunsOnlyTheComposite) {
   Session s;
   std::string log;
-  // No refinement (--max-frames 1), so the only work after the drag is the edit's.
+  // No refinement (--max-passes 1), so the only work after the drag is the edit's.
   EXPECT_EQ(s.edit(std::string(kSelectComp) +
                        "settle\ndrag comp.layers.0.gain@0.2,0.5 comp.layers.0.gain@0.75,0.5\n"
                        "settle\nexpect-ran comp\n",
-                   &log, "--max-frames 1"),
+                   &log, "--max-passes 1"),
             0)
       << log;
   // And the check can fail: orbiting the camera re-runs everything downstream of it.
   EXPECT_EQ(s.edit("settle\ndrag viewport.image@0.5,0.5 viewport.image@0.6,0.5\nsettle\n"
                    "expect-ran comp\n",
-                   &log, "--max-frames 1"),
+                   &log, "--max-passes 1"),
             1);
   EXPECT_NE(log.find("expected the last update to run comp, it ran cam hit beauty comp"),
             std::string::npos)
       << log;
-}
-
-TEST(Editor, ViewportShowsTheRenderedVolume) {
-  Session s;
-  const std::string shot = s.dir.file("view.png"), window = s.dir.file("window.png");
-  std::string log;
-  ASSERT_EQ(
-      s.edit("settle\nwait 4\nscreenshot " + shot + " viewport.image\nscreenshot " + window + "\n",
-             &log),
-      0)
-      << log;
-  expectViewportShowsTheRender(shot, s.graph, s.dir);
-  EXPECT_TRUE(std::filesystem::exists(window));
-}
-
-// The sphere opened by a plane through its centre (removing what lies above), caps on.
-std::string cutGraph() {
-  std::string g = kGraph;
-  g.replace(g.find("hit: {type: FirstHit, volume: ball"), 34, "hit: {type: FirstHit, volume: cv");
-  g.insert(g.find("  hit:"),
-           "  lid: {type: CutPlane, space: world, point: [0, 0, 0], normal: [0, 0, 1]}\n"
-           "  cv: {type: Cutaway, volume: ball, cuts: [{input: lid}]}\n");
-  return g;
-}
-
-double number(const Graph& g, const std::string& node, const std::string& param) {
-  const NodeSpec* n = g.find(node);
-  const NodeDecl* d = n ? builtinRegistry().find(n->type) : nullptr;
-  return d ? ParamView(d->params, n->params).number(param) : -1e9;
-}
-
-TEST(Editor, DraggingACutsHandleMovesItWithUndoAndAPlainDragStillOrbits) {
-  const std::string g = cutGraph();
-  Session s(g.c_str());
-  // Up the screen is up the plane's normal (+z, the camera 20 degrees above the horizon).
-  const std::string drag = "settle\ndrag cut:lid.offset cut:lid.offset+0,-40\nsettle\n";
-  std::string log;
-  ASSERT_EQ(s.edit(drag + "key ctrl+s\n", &log, "--max-frames 1"), 0) << log;
-  Graph saved = loadSaved(s.graph);
-  const double moved = number(saved, "lid", "offset");
-  EXPECT_GT(moved, 0.02) << read(s.graph);
-  EXPECT_EQ(number(saved, "cam", "azimuth"), 30.0) << "a drag on the handle must not orbit";
-  EXPECT_EQ(number(saved, "cam", "elevation"), 20.0);
-  // One drag, one undo step: undone, the file is what it was before.
-  test::writeText(s.graph, g);
-  ASSERT_EQ(s.edit(drag + "key ctrl+z\nsettle\nkey ctrl+s\n", &log, "--max-frames 1"), 0) << log;
-  EXPECT_EQ(number(loadSaved(s.graph), "lid", "offset"), 0.0) << read(s.graph);
-  // Beside the handle, the same drag orbits the camera and leaves the cut alone.
-  test::writeText(s.graph, g);
-  ASSERT_EQ(
-      s.edit("settle\ndrag viewport.image@0.2,0.8 viewport.image@0.2,0.6\nsettle\nkey ctrl+s\n",
-             &log, "--max-frames 1"),
-      0)
-      << log;
-  saved = loadSaved(s.graph);
-  EXPECT_EQ(number(saved, "lid", "offset"), 0.0);
-  EXPECT_NE(number(saved, "cam", "elevation"), 20.0);
-}
-
-// Mean absolute difference between horizontally adjacent pixels over the image's middle
-// third (the sphere): the grain a viewport shows.
-double grain(const io::Image& img) {
-  double d = 0;
-  int n = 0;
-  for (int y = img.height / 3; y < 2 * img.height / 3; ++y)
-    for (int x = img.width / 3; x < 2 * img.width / 3; x += 2) {
-      for (int c = 0; c < 3; ++c) d += std::abs(img.at(x + 2, y, c) - img.at(x, y, c));
-      ++n;
-    }
-  return d / (3.0 * n);
-}
-
-TEST(Editor, DenoisedToggleSmoothsTheViewportAndSavesNothing) {
-  // One frame (--max-frames 1) of 4 samples, viewed through the composite: the toggle puts a
-  // Denoise behind each stochastic layer the stack reads — only those and the Composite run —
-  // the grain falls, and the saved graph is the user's text, without any Denoise.
-  Session s;
-  std::string log;
-  const std::string noisy = s.dir.file("noisy.png"), smooth = s.dir.file("smooth.png");
-  ASSERT_EQ(s.edit(std::string(kSelectComp) + "settle\nscreenshot " + noisy +
-                       " viewport.image\nclick viewport.denoised\nsettle\n"
-                       "expect-ran __denoised_beauty_diffuse __denoised_beauty_specular comp\n"
-                       "screenshot " +
-                       smooth + " viewport.image\nkey ctrl+s\n",
-                   &log, "--max-frames 1"),
-            0)
-      << log;
-  const double before = grain(io::readImage(noisy)), after = grain(io::readImage(smooth));
-  EXPECT_LT(after, 0.5 * before) << "grain " << before << " -> " << after;
-  const Graph saved = loadSaved(s.graph);
-  EXPECT_EQ(saved.nodes.size(), 8u) << read(s.graph);
-  for (const auto& n : saved.nodes) EXPECT_NE(n.type, "Denoise") << read(s.graph);
-  EXPECT_EQ(saved.find("comp")->input("layers")->links[0].from.node, "beauty");
 }
 
 TEST(Editor, QuittingWithUnsavedChangesAsks) {
@@ -485,7 +316,7 @@ TEST(Editor, AStepOutOfViewFailsWithItsLineAndWhatIsVisible) {
   const std::string drag = "drag comp.layers.5.gain@0.2,0.5 comp.layers.5.gain@0.6,0.5\n";
   std::string log;
   EXPECT_EQ(
-      s.edit("settle\nclick node:comp\nwait 3\n" + drag + "key ctrl+s\n", &log, "--max-frames 1"),
+      s.edit("settle\nclick node:comp\nwait 3\n" + drag + "key ctrl+s\n", &log, "--max-passes 1"),
       1);
   EXPECT_NE(log.find("script.txt:4: 'comp.layers.5.gain@0.2,0.5' is scrolled or clipped out of "
                      "view"),
@@ -496,7 +327,7 @@ TEST(Editor, AStepOutOfViewFailsWithItsLineAndWhatIsVisible) {
   // Scrolled into view, the same drag moves that gain, and the save changes that line alone.
   ASSERT_EQ(s.edit("settle\nclick node:comp\nwait 3\nscroll inspector -10\nwait 3\n" + drag +
                        "settle\nkey ctrl+s\n",
-                   &log, "--max-frames 1"),
+                   &log, "--max-passes 1"),
             0)
       << log;
   const std::string saved = read(s.graph);
@@ -530,23 +361,4 @@ TEST(Editor, ThePathPickerChoosesADicomFolder) {
   ASSERT_NE(path, nullptr) << read(s.graph);
   EXPECT_EQ(std::filesystem::path(std::get<std::string>(path->value)),
             std::filesystem::absolute(s.dir.file("ct")));
-}
-
-// A pass whose frame takes many UI frames (here 2^17 environment samples per pixel) renders in
-// chunks between them: the UI keeps running (the script's clicks land while the frame is in
-// progress), the node shows its progress, and Stop drops the frame part-way.
-TEST(Editor, ALongFrameRendersInChunksBetweenUiFramesAndStops) {
-  std::string g = kGraph;
-  const std::string counts = "diffuse_samples: 4, specular_samples: 4";
-  g.replace(g.find(counts), counts.size(), "diffuse_samples: 65536, specular_samples: 65536");
-  Session s(g.c_str());
-  std::string log;
-  ASSERT_EQ(s.edit("wait 6\nclick viewport.stop\nwait 2\n", &log), 0) << log;
-  EXPECT_NE(log.find("beauty: a frame of it takes longer than a UI frame"), std::string::npos)
-      << log;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(log, m, std::regex("stopped: beauty at ([0-9]+)% of its frame")))
-      << "Stop did not land while the frame was in progress:\n"
-      << log;
-  EXPECT_LT(std::stoi(m[1]), 100) << log;
 }

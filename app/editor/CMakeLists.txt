@@ -6,7 +6,8 @@ add_library(strata_editor STATIC
   editor_window.cpp
   canvas.cpp canvas_menus.cpp
   canvas_layout.cpp
-  inspector.cpp
+  inspector.cpp inspector_keys.cpp
+  timeline.cpp
   param_widgets.cpp
   viewport.cpp cut_overlay.cpp
   display_pass.cpp

@@ -10,6 +10,7 @@
 
 #include "editor/editor_app_impl.h"
 #include "editor/ui_marks.h"
+#include "graph/graph_animation.h"
 #include "graph/param_view.h"
 
 namespace strata::editor {
@@ -24,6 +25,24 @@ int EditorApp::autoDivisor() const {
   int d = 1;
   while (side / d > 256 && d < 8) d *= 2;
   return d;
+}
+
+const Graph& EditorApp::shownGraph() {
+  ctx_.frame = clampFrame(edit_.graph(), ctx_.frame);
+  if (shownFor_ != edit_.revision() || shownFrame_ != ctx_.frame) {
+    shownFor_ = edit_.revision();
+    shownFrame_ = ctx_.frame;
+    ++shownRevision_;
+    ctx_.shown = nullptr;
+    if (edit_.graph().animation) {
+      shown_ = edit_.graph();
+      if (const std::string e = applyAnimationFrame(shown_, builtinRegistry(), ctx_.frame);
+          !e.empty())
+        log_.error("frame " + std::to_string(ctx_.frame) + ": " + e);
+      ctx_.shown = &shown_;
+    }
+  }
+  return ctx_.shown ? *ctx_.shown : edit_.graph();
 }
 
 void EditorApp::updateTitle() {
@@ -56,7 +75,15 @@ void EditorApp::shortcuts() {
     }
   } else if (!io.WantTextInput && !ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId)) {
     if (pressed(GLFW_KEY_F)) canvas_.frameAll();
-    if (pressed(GLFW_KEY_DELETE)) canvas_.deleteSelection(ctx_);
+    if (pressed(GLFW_KEY_DELETE) && !timeline_.deleteSelectedKey(ctx_))
+      canvas_.deleteSelection(ctx_);
+    // Blender's: Space plays, the arrows step a frame, Home and End (or Shift+arrow) jump.
+    if (pressed(GLFW_KEY_SPACE)) timeline_.togglePlay(ctx_);
+    if (pressed(GLFW_KEY_LEFT))
+      io.KeyShift ? timeline_.jump(ctx_, false) : timeline_.step(ctx_, -1);
+    if (pressed(GLFW_KEY_RIGHT)) io.KeyShift ? timeline_.jump(ctx_, true) : timeline_.step(ctx_, 1);
+    if (pressed(GLFW_KEY_HOME)) timeline_.jump(ctx_, false);
+    if (pressed(GLFW_KEY_END)) timeline_.jump(ctx_, true);
   }
 }
 
@@ -115,8 +142,15 @@ void EditorApp::drawUi() {
   ImGui::End();
   ImGui::PopStyleVar();
 
+  // Below the canvas: the timeline, then the log.
+  const float timelineH = std::floor((h - canvasH) * 0.55f);
   ImGui::SetNextWindowPos(ImVec2(0, top + canvasH));
-  ImGui::SetNextWindowSize(ImVec2(left, h - canvasH));
+  ImGui::SetNextWindowSize(ImVec2(left, timelineH));
+  if (ImGui::Begin("Timeline", nullptr, fixed)) timeline_.draw(ctx_);
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(0, top + canvasH + timelineH));
+  ImGui::SetNextWindowSize(ImVec2(left, h - canvasH - timelineH));
   if (ImGui::Begin("Log", nullptr, fixed)) log_.draw();
   ImGui::End();
 
@@ -156,11 +190,13 @@ int EditorApp::run() {
     bool mouseHeld = false;
     for (bool b : io.MouseDown) mouseHeld = mouseHeld || b;
     const bool idle = !mouseHeld;
-    window_->beginFrame(!script_ && idle && settled() && live_.settled());
+    window_->beginFrame(!script_ && idle && settled() && live_.settled() && !timeline_.playing());
 
-    // The passes run before the UI is built, so the viewport draws this frame's texture.
-    live_.setGraph(edit_.graph(), edit_.revision(), ctx_.viewNode, viewport_.divisor);
-    live_.render(idle);
+    // The passes run before the UI is built, so the viewport draws this frame's texture. While
+    // the shot plays, each frame renders once: playback, not refinement.
+    timeline_.tick(ctx_, io.DeltaTime);
+    live_.setGraph(shownGraph(), shownRevision_, ctx_.viewNode, viewport_.divisor);
+    live_.render(idle && !timeline_.playing());
     viewport_.refresh(ctx_);
 
     if (script_) script_->feed(io, marks(), *this);

@@ -16,6 +16,7 @@
 #include "editor/live_render.h"
 #include "editor/recovery.h"
 #include "editor/script.h"
+#include "editor/timeline.h"
 #include "editor/viewport.h"
 #include "nodes.h"
 
@@ -42,7 +43,10 @@ class EditorApp : public ScriptHost {
   int run();
 
   // ScriptHost
-  bool settled() const override { return live_.revision() == edit_.revision() && live_.upToDate(); }
+  bool settled() const override {
+    return shownFor_ == edit_.revision() && shownFrame_ == ctx_.frame &&
+           live_.revision() == shownRevision_ && live_.upToDate();
+  }
   std::vector<std::string> lastExecuted() const override { return live_.lastExecuted(); }
   void requestScreenshot(const std::string& path, const MarkedRect* crop) override {
     shotPath_ = path;
@@ -68,6 +72,9 @@ class EditorApp : public ScriptHost {
   void tickRecovery();
   void updateTitle();
   int autoDivisor() const;
+  // The graph the current frame of the shot sets (ctx_.shown), rebuilt when the graph or the
+  // frame changes; what the live render gets.
+  const Graph& shownGraph();
 
   EditOptions options_;
   Log log_;
@@ -79,6 +86,10 @@ class EditorApp : public ScriptHost {
   EditorContext ctx_;
   Canvas canvas_;
   Inspector inspector_;
+  Timeline timeline_;
+  Graph shown_;
+  int shownRevision_ = 0, shownFor_ = -1;
+  int64_t shownFrame_ = -1;
   FileBrowser browser_;
   enum class BrowseFor { None, Open, SaveAs } browseFor_ = BrowseFor::None;
   std::optional<ScriptPlayer> script_;

@@ -20,6 +20,10 @@ struct EditorContext {
   std::string focus;     // the node the inspector shows: the last one clicked
   std::string viewNode;  // what the viewport shows, and its port ("" = first output)
   std::string viewPort;
+  // The shot's current frame (the timeline's) and the graph as that frame sets it: what the
+  // viewport renders and what the inspector shows of keyed values. Null without a shot.
+  int64_t frame = 1;
+  const Graph* shown = nullptr;
 
   // Applies a command's result: true when it worked, else the reason goes to the log.
   bool ok(const std::string& commandResult) {

@@ -55,7 +55,8 @@ std::unique_ptr<EditorWindow> EditorWindow::open(int width, int height, std::str
   // DejaVu (Debian's fonts-dejavu-core) carries the symbols node docs use (−, ·, σ, ³, →);
   // ImGui's built-in font is ASCII only and stays the fallback.
   static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x206F, 0x2070,
-                                   0x209F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0};
+                                   0x209F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0x25A0,
+                                   0x25FF, 0};
   const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   if (std::FILE* f = std::fopen(font, "rb")) {
     std::fclose(f);

@@ -3,6 +3,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "editor/inspector_keys.h"
 #include "editor/param_widgets.h"
 #include "editor/ui_marks.h"
 #include "graph/param_view.h"
@@ -28,6 +29,27 @@ std::string linkText(const Connection& c) {
   return c.from.text();
 }
 
+// What the shot can key: numbers, vectors and colours.
+bool keyable(const ParamDecl& d) {
+  return d.type == ParamType::Float || d.type == ParamType::Int || d.type == ParamType::Vec3 ||
+         d.type == ParamType::Color;
+}
+
+// The name a first key gives link `i` of node.input's attribute: by its source, which follows
+// the layer when the stack is reordered, unless two links share that source.
+std::string linkTrackName(const NodeSpec& n, const InputSpec& in, int i, const std::string& attr) {
+  int same = 0;
+  for (const auto& c : in.links) same += c.from.text() == in.links[i].from.text();
+  // (Appended piece by piece: GCC 12 warns falsely on "[" + a temporary string.)
+  std::string name = n.id;
+  name.append(".").append(in.name);
+  if (same == 1)
+    name.append("[").append(in.links[i].from.text()).append("]");
+  else
+    name.append(".").append(std::to_string(i));
+  return name.append(".").append(attr);
+}
+
 }  // namespace
 
 std::vector<std::string> Inspector::candidates(EditorContext& ctx, const std::string& node,
@@ -45,10 +67,26 @@ std::vector<std::string> Inspector::candidates(EditorContext& ctx, const std::st
 }
 
 void Inspector::params(EditorContext& ctx, const NodeSpec& n, const NodeDecl& d) {
+  const NodeSpec* atFrame = ctx.shown ? ctx.shown->find(n.id) : nullptr;
   for (const auto& p : d.params) {
-    const ParamEdit e =
-        paramWidget(p, shownValue(p, n.params), isWritten(p, n.params), n.id + "." + p.name);
-    if (e.kind == ParamEdit::Set)
+    const std::string name = n.id + "." + p.name;
+    KeyState key;
+    if (keyable(p)) {
+      GraphEditor::Target t;
+      t.node = n.id;
+      t.param = p.name;
+      key = keyState(ctx, t, name);
+    }
+    // A keyed value shows what the current frame sets.
+    const auto& values = key.animated && atFrame ? atFrame->params : n.params;
+    const ParamEdit e = paramWidget(p, shownValue(p, values), isWritten(p, n.params), name);
+    if (keyable(p)) {
+      ImGui::SameLine();
+      if (keyButton(key, "key:" + name)) toggleKey(ctx, key, p.name, toYaml(shownValue(p, values)));
+    }
+    if (e.kind == ParamEdit::Set && key.animated)
+      setKeyedValue(ctx, key, p.name, e.yaml);
+    else if (e.kind == ParamEdit::Set)
       ctx.ok(ctx.edit.setParam(n.id, p.name, e.yaml));
     else if (e.kind == ParamEdit::Reset)
       ctx.ok(ctx.edit.resetParam(n.id, p.name));
@@ -92,11 +130,32 @@ void Inspector::layerStack(EditorContext& ctx, const NodeSpec& n, const InputDec
     if (ImGui::SmallButton("x")) removed = ctx.ok(ctx.edit.disconnect(n.id, in.name, i));
     marks().markLastItem(base + ".remove");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("remove this layer");
+    const NodeSpec* atFrame = ctx.shown ? ctx.shown->find(n.id) : nullptr;
+    const InputSpec* inAtFrame = atFrame ? atFrame->input(in.name) : nullptr;
     if (!removed)
       for (const auto& lp : in.linkParams) {
+        KeyState key;
+        if (keyable(lp)) {
+          GraphEditor::Target t;
+          t.node = n.id;
+          t.input = in.name;
+          t.link = i;
+          t.attr = lp.name;
+          key = keyState(ctx, t, linkTrackName(n, *spec, i, lp.name));
+        }
+        const auto& attrs = key.animated && inAtFrame && int(inAtFrame->links.size()) > i
+                                ? inAtFrame->links[i].attrs
+                                : c.attrs;
         const ParamEdit e =
-            paramWidget(lp, shownValue(lp, c.attrs), isWritten(lp, c.attrs), base + "." + lp.name);
-        if (e.kind == ParamEdit::Set)
+            paramWidget(lp, shownValue(lp, attrs), isWritten(lp, c.attrs), base + "." + lp.name);
+        if (keyable(lp)) {
+          ImGui::SameLine();
+          if (keyButton(key, "key:" + base + "." + lp.name))
+            toggleKey(ctx, key, lp.name, toYaml(shownValue(lp, attrs)));
+        }
+        if (e.kind == ParamEdit::Set && key.animated)
+          setKeyedValue(ctx, key, lp.name, e.yaml);
+        else if (e.kind == ParamEdit::Set)
           ctx.ok(ctx.edit.setLinkAttr(n.id, in.name, i, lp.name, e.yaml));
         else if (e.kind == ParamEdit::Reset)
           ctx.ok(ctx.edit.resetLinkAttr(n.id, in.name, i, lp.name));
