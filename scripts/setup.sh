@@ -9,7 +9,7 @@ PACKAGES=(
   libopenimageio-dev libcli11-dev
   libinsighttoolkit5-dev libgdcm-tools
   libglfw3-dev libimgui-dev xvfb xauth libgl1 libglx-mesa0 fonts-dejavu-core
-  gnuplot-nox
+  gnuplot-nox ffmpeg
   libgtest-dev libbenchmark-dev
   slurmctld slurmd slurm-client munge
   mricron-data blender-data

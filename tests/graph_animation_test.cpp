@@ -216,3 +216,12 @@ TEST(ShotFrames, AFramesSeedDependsOnTheSeedAndTheFrameAlone) {
     for (int64_t f = 0; f < 100; ++f) seen.insert(anim::frameSeed(s, f));
   EXPECT_EQ(seen.size(), 300u);  // no two (seed, frame) pairs share a stream here
 }
+
+TEST(GraphAnimation, AShotsMovieIsNamedForItsFramesWithoutTheNumber) {
+  EXPECT_EQ(anim::moviePath("out/head.png", ""), "out/head.mp4");
+  EXPECT_EQ(anim::moviePath("head.####.png", ""), "head.mp4");
+  EXPECT_EQ(anim::moviePath("head_%04d.png", "0001-0024"), "head.0001-0024.mp4");
+  EXPECT_EQ(anim::moviePath("frame####.png", ""), "frame.mp4");
+  // Only the file name holds the number's place: a folder named take#1 stays.
+  EXPECT_EQ(anim::moviePath("take#1/head.png", "0005-0009"), "take#1/head.0005-0009.mp4");
+}

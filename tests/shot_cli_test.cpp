@@ -97,7 +97,7 @@ TEST(ShotCli, StepsRangesAndTheirErrors) {
   EXPECT_EQ(
       test::runStrata("render " + dir.file("spin.yaml") + " --range 2 -o " + dir.file("x"), &out),
       1);
-  EXPECT_NE(out.find("--range and --step go with --shot"), std::string::npos) << out;
+  EXPECT_NE(out.find("--range, --step and --no-mp4 go with --shot"), std::string::npos) << out;
   // A still has no shot to render.
   const std::string still = std::string(kShot).substr(0, std::string(kShot).find("animation:"));
   test::writeText(dir.file("still.yaml"), still);
@@ -195,4 +195,64 @@ TEST(ShotCli, CompareMeasuresASequencesFlickerAgainstAReferenceOrAlone) {
   EXPECT_EQ(test::runStrata("compare " + dir.file("a/spin.exr") + " --sequence --range 1-5", &out),
             2);
   EXPECT_NE(out.find("spin.0005.exr"), std::string::npos) << out;
+}
+
+TEST(ShotCli, ThePngFramesBecomeAnMp4PreviewWhereFfmpegIsInstalled) {
+  // setup.sh installs ffmpeg (and ffprobe, which reads the movie back here).
+  test::TempDir dir;
+  std::string g = kShot;
+  // An odd size: yuv420p needs even sides, so the preview pads to 26x26.
+  g.replace(g.find("width: 16, height: 16"), 21, "width: 25, height: 25");
+  g.replace(g.find("path: spin.exr}"), 15, "path: spin.exr, png: spin.####.png}");
+  test::writeText(dir.file("spin.yaml"), g);
+  std::string out;
+  ASSERT_EQ(
+      test::runStrata("render " + dir.file("spin.yaml") + " --shot -o " + dir.file("all"), &out), 0)
+      << out;
+  const auto movie = dir.path() / "all" / "spin.mp4";
+  ASSERT_TRUE(std::filesystem::exists(movie)) << out;
+  EXPECT_NE(out.find("spin.mp4 (4 frames at 24 fps)"), std::string::npos) << out;
+  std::string probe;
+  ASSERT_EQ(test::runCommand("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                             "stream=nb_read_frames,r_frame_rate,width,height -of default=nw=1 " +
+                                 movie.string(),
+                             &probe),
+            0)
+      << probe;
+  for (const char* want : {"width=26", "height=26", "r_frame_rate=24/1", "nb_read_frames=4"})
+    EXPECT_NE(probe.find(want), std::string::npos) << want << "\n" << probe;
+  // Nothing of the encode is left beside it.
+  for (const auto& n : names(dir.path() / "all"))
+    EXPECT_TRUE(n.ends_with(".png") || n.ends_with(".exr") || n == "spin.mp4") << n;
+
+  // Every 2nd frame of 1-3: two frames, each held two frames of the shot (12 fps), named for
+  // the range.
+  ASSERT_EQ(test::runStrata("render " + dir.file("spin.yaml") + " --shot --range 1-3 --step 2 -o " +
+                                dir.file("step"),
+                            &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("spin.0001-0003.mp4 (2 frames at 12 fps)"), std::string::npos) << out;
+
+  // Without ffmpeg on PATH: the frames, and a line saying why there is no movie.
+  ASSERT_EQ(test::runStrataWith(
+                "env PATH=/nonexistent",
+                "render " + dir.file("spin.yaml") + " --shot -o " + dir.file("bare"), &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("no MP4 preview: ffmpeg is not on PATH"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "bare" / "spin.mp4"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "bare" / "spin.0004.png"));
+  // --no-mp4: none asked for; and only with --shot.
+  ASSERT_EQ(
+      test::runStrata("render " + dir.file("spin.yaml") + " --shot --no-mp4 -o " + dir.file("none"),
+                      &out),
+      0)
+      << out;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "none" / "spin.mp4"));
+  EXPECT_EQ(out.find("MP4"), std::string::npos) << out;
+  EXPECT_NE(
+      test::runStrata("render " + dir.file("spin.yaml") + " --no-mp4 -o " + dir.file("x"), &out),
+      0);
+  EXPECT_NE(out.find("--no-mp4 go with --shot"), std::string::npos) << out;
 }

@@ -49,6 +49,8 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
                   "animation's frames)");
   cmd->add_option("--step", o->shotRequest.step, "with --shot: every Nth frame of the range")
       ->check(CLI::Range(int64_t(1), int64_t(1000000)));
+  cmd->add_flag("!--no-mp4", o->shotRequest.movie,
+                "with --shot: no MP4 preview of the PNG frames (made where ffmpeg is installed)");
   addWorkBudgetOptions(cmd, o->budget);
   cmd->callback([o, passes, &exitCode] {
     if (const std::string bad = checkRenamed({passes}); !bad.empty()) {
@@ -56,8 +58,9 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
       exitCode = 1;
       return;
     }
-    if (!o->shot && (!o->shotRequest.range.empty() || o->shotRequest.step != 1)) {
-      std::cerr << "strata render: --range and --step go with --shot\n";
+    if (!o->shot &&
+        (!o->shotRequest.range.empty() || o->shotRequest.step != 1 || !o->shotRequest.movie)) {
+      std::cerr << "strata render: --range, --step and --no-mp4 go with --shot\n";
       exitCode = 1;
       return;
     }

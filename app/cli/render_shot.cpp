@@ -4,10 +4,13 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "anim/animation.h"
 #include "cli/session.h"
+#include "cli/shot_movie.h"
 #include "graph/graph_animation.h"
 #include "nodes.h"
 
@@ -21,7 +24,7 @@ RunReport renderImage(Executor& exec, RunSettings rs, int passes, PassProgress& 
     const RunReport fr = exec.run(rs);
     progress.clear();
     if (passes > 1 && isatty(fileno(stderr)))
-      std::fprintf(stderr, "\r    frame %d/%d", f + 1, passes);
+      std::fprintf(stderr, "\r    pass %d/%d", f + 1, passes);
     if (f == 0) r = fr;
     if (rs.writeOutputs) {
       r.files = fr.files;
@@ -48,6 +51,8 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
   const Registry& reg = builtinRegistry();
   Executor exec(gpu, reg);
   const auto t0 = std::chrono::steady_clock::now();
+  // Each Output's PNG name as written, and the frames it gave, for the MP4 previews.
+  std::map<std::string, std::vector<std::string>> pngs;
   for (size_t i = 0; i < frames.size(); ++i) {
     const int64_t frame = frames[i];
     Graph gf = g;
@@ -59,8 +64,10 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
       if (n.type != "Output") continue;
       for (const char* key : {"path", "png"})
         if (const ParamSpec* p = n.param(key))
-          if (const auto* text = std::get_if<std::string>(&p->value))
+          if (const auto* text = std::get_if<std::string>(&p->value)) {
+            if (std::string(key) == "png") pngs[*text];
             n.setParam(key, anim::framePath(*text, frame));
+          }
     }
     RunSettings rs = runSettingsFor(gf, anim::frameSeed(r.seed, frame), r.outDir);
     rs.work = r.budget;
@@ -75,7 +82,13 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
       std::printf("    frame %lld (%zu/%zu): %s so far, %s left\n", static_cast<long long>(frame),
                   i + 1, frames.size(), duration(spent).c_str(), duration(left).c_str());
       for (const auto& w : rep.warnings) std::fprintf(stderr, "    warning: %s\n", w.c_str());
-      for (const auto& f : rep.files) std::printf("    wrote %s\n", f.c_str());
+      for (const auto& f : rep.files) {
+        std::printf("    wrote %s\n", f.c_str());
+        for (auto& [pattern, list] : pngs)
+          if (std::filesystem::path(f).filename() ==
+              std::filesystem::path(anim::framePath(pattern, frame)).filename())
+            list.push_back(f);
+      }
       if (r.profile) printTimings(rep);
       std::fflush(stdout);
     } catch (const Cancelled&) {
@@ -84,6 +97,20 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
       progress.clear();
       std::cerr << g.file << ": frame " << frame << ": " << e.what() << "\n";
       return false;
+    }
+  }
+  if (s.movie) {
+    char range[64] = "";
+    if (!s.range.empty() || s.step != 1)
+      std::snprintf(range, sizeof range, "%04lld-%04lld", static_cast<long long>(frames.front()),
+                    static_cast<long long>(frames.back()));
+    for (const auto& [pattern, list] : pngs) {
+      if (list.empty()) continue;
+      const std::string dir = std::filesystem::path(list.front()).parent_path().string();
+      const std::string name = std::filesystem::path(pattern).filename().string();
+      const MovieResult m = writeShotMovie(
+          list, a.fps, s.step, anim::moviePath((dir.empty() ? "" : dir + "/") + name, range));
+      std::printf("    %s\n", m.message.c_str());
     }
   }
   return true;

@@ -1,5 +1,5 @@
 #pragma once
-// Rendering one image (a still, or one frame of a shot) with its progressive frames, and a
+// Rendering one image (a still, or one frame of a shot) with its progressive passes, and a
 // graph's whole shot frame by frame: `strata render GRAPH --shot [--range A-B] [--step N]`.
 #include <string>
 
@@ -10,7 +10,7 @@ namespace strata::app {
 
 struct RenderRequest {
   uint32_t seed = 1;
-  int passes = 1;  // progressive frames per image (`--frames`)
+  int passes = 1;  // progressive passes per image (`--passes`)
   std::string outDir;
   WorkBudget budget;
   bool profile = false;
@@ -23,13 +23,15 @@ RunReport renderImage(Executor& exec, RunSettings rs, int passes, PassProgress& 
 struct ShotRequest {
   std::string range;  // "A-B" or "A"; "" = the animation's frames
   int64_t step = 1;
+  bool movie = true;  // an MP4 preview of each Output's PNGs, where ffmpeg is installed
 };
 
 // Every frame of the graph's shot: its tracks applied at the frame, its Output paths numbered
 // (anim::framePath), its seed anim::frameSeed(seed, frame), its frame and track values in the
 // EXR header. One executor for the shot keeps what a frame's values do not touch. Prints a
 // line per frame with the shot's time left; false (after saying why) when a frame failed or
-// the graph has no shot. Throws Cancelled on Ctrl-C (nothing of that frame is written).
+// the graph has no shot. Throws Cancelled on Ctrl-C (nothing of that frame is written). After
+// the last frame, each Output's PNGs become an MP4 preview beside them (cli/shot_movie.h).
 bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, GpuServices& gpu,
                 PassProgress& progress);
 

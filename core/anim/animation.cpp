@@ -139,3 +139,36 @@ std::string framePathWithSuffix(const std::string& path, const std::string& suff
 }
 
 }  // namespace strata::anim
+
+namespace strata::anim {
+
+std::string moviePath(const std::string& path, const std::string& range) {
+  const size_t slash = path.find_last_of('/');
+  const size_t nameStart = slash == std::string::npos ? 0 : slash + 1;
+  std::string name = path.substr(nameStart);
+  // The number's place: a run of #, or %d / %4d / %04d; with its separator before it.
+  size_t at = name.find('#'), end = at;
+  if (at != std::string::npos) {
+    while (end < name.size() && name[end] == '#') ++end;
+  } else {
+    for (size_t pct = name.find('%'); pct != std::string::npos; pct = name.find('%', pct + 1)) {
+      size_t j = pct + 1;
+      if (j < name.size() && name[j] == '0') ++j;
+      if (j < name.size() && std::isdigit(static_cast<unsigned char>(name[j]))) ++j;
+      if (j < name.size() && name[j] == 'd') {
+        at = pct;
+        end = j + 1;
+        break;
+      }
+    }
+  }
+  if (at != std::string::npos) {
+    if (at > 0 && (name[at - 1] == '.' || name[at - 1] == '_' || name[at - 1] == '-')) --at;
+    name.erase(at, end - at);
+  }
+  const size_t dot = name.find_last_of('.');
+  if (dot != std::string::npos && dot > 0) name.erase(dot);
+  return path.substr(0, nameStart) + name + (range.empty() ? "" : "." + range) + ".mp4";
+}
+
+}  // namespace strata::anim

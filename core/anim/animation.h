@@ -63,4 +63,10 @@ std::string framePath(const std::string& path, int64_t frame);
 // give `head_kd-0.7.0001.exr`).
 std::string framePathWithSuffix(const std::string& path, const std::string& suffix, int64_t frame);
 
+// The preview movie of a shot whose frames are `path` (as the Output names them, numbered or
+// not): the frame number's place and its separator dropped and the extension .mp4, with
+// `range` ("0001-0024", or "" for the whole shot) where the number was: `head.png`,
+// `head.####.png` and `head.%04d.png` give `head.mp4` or `head.0001-0024.mp4`.
+std::string moviePath(const std::string& path, const std::string& range);
+
 }  // namespace strata::anim

@@ -74,8 +74,12 @@ int runStrata(const std::string& args, std::string* output) {
 }
 
 int runStrataWith(const std::string& env, const std::string& args, std::string* output) {
-  const std::string cmd =
-      (env.empty() ? "" : env + " ") + std::string(STRATA_BINARY) + " " + args + " 2>&1";
+  return runCommand((env.empty() ? "" : env + " ") + std::string(STRATA_BINARY) + " " + args,
+                    output);
+}
+
+int runCommand(const std::string& command, std::string* output) {
+  const std::string cmd = command + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return -1;
   std::string text;

@@ -51,5 +51,7 @@ std::string writeSunMap(const TempDir& dir, const std::array<float, 3>& sun,
 int runStrata(const std::string& args, std::string* output = nullptr);
 // The same with an environment prefix ("env -u DISPLAY", "env STRATA_SHADER_DIR=x").
 int runStrataWith(const std::string& env, const std::string& args, std::string* output = nullptr);
+// Any shell command line, the same way (ffprobe reading a movie back).
+int runCommand(const std::string& command, std::string* output = nullptr);
 
 }  // namespace strata::test
