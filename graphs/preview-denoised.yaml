@@ -1,6 +1,6 @@
 # The preview stack (graphs/preview.yaml) with every stochastic layer denoised: one pass of it
-# is as close to the converged preview as 32 passes of the undenoised one, in well under a
-# sixteenth of their time (docs/denoising.md; `bash scripts/bench-denoise.sh`). Each
+# is closer to the converged preview than 32 passes of the undenoised one, in about a
+# fourteenth of their time at 128² on llvmpipe (docs/denoising.md; `bash scripts/bench-denoise.sh`). Each
 # layer has its own Denoise, so the Composite still re-balances them without re-running
 # anything upstream. The estimators trade the paper's random vectors for R2 sequences and
 # IsoBeauty's for importance sampling; each filter's settings were chosen per layer at 128².

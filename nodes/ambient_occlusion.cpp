@@ -73,7 +73,7 @@ class AmbientOcclusionNode : public NodeImpl {
     out->variance = e.variance;
     out->hit = hit;
     ctx.setOutput("ao", out);
-    ctx.reportSamples("frames", acc_.frames());
+    ctx.reportSamples("passes", acc_.frames());
     ctx.reportSamples("rays", p.integer("rays") * acc_.frames());
   }
 };

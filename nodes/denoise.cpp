@@ -276,7 +276,7 @@ NodeDecl denoiseDecl() {
       {"image", PortType::Color, "the filtered layer"},
       {"variance", PortType::Color,
        "the filter's estimate of the filtered layer's variance (rgb), as if its taps' errors "
-       "were independent; a = frames of history"},
+       "were independent; a = passes of history"},
   };
   d.checkLinks = checkLinks;
   d.create = [] { return std::make_unique<DenoiseNode>(); };

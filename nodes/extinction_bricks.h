@@ -4,7 +4,7 @@
 // extinction the transfer function gives any value a trilinear sample inside the brick can
 // take. A brick whose largest extinction is 0 attenuates nothing (common/scatter_march.glsl).
 // Depends on the volume and the transfer function only: a pass keeps it across camera moves,
-// gains and frames, and rebuilds it when either is another resource.
+// gains and passes, and rebuilds it when either is another resource.
 #include <memory>
 #include <vector>
 

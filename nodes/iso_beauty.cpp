@@ -75,7 +75,7 @@ class IsoBeautyNode : public NodeImpl {
     };
     layer(accDiffuse_, *frameDiffuse_, *varDiffuse_, "diffuse");
     layer(accSpecular_, *frameSpecular_, *varSpecular_, "specular");
-    ctx.reportSamples("frames", accDiffuse_.frames());
+    ctx.reportSamples("passes", accDiffuse_.frames());
     ctx.reportSamples("diffuse_samples", nd * accDiffuse_.frames());
     ctx.reportSamples("specular_samples", ns * accDiffuse_.frames());
   }

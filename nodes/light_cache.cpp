@@ -131,9 +131,9 @@ NodeDecl lightCacheDecl() {
       "The environment's light arriving through the volume's attenuation at each point of a "
       "coarse grid, as order-2 spherical harmonics (radiance and transmittance), by a fixed "
       "quadrature of uniform and environment-following directions. Depends on the volume, the "
-      "transfer function and the environment only: kept across camera moves, gains and frames. "
+      "transfer function and the environment only: kept across camera moves, gains and passes. "
       "Scatter, FastScatter and Transmission read their way out from it (light_cache input); "
-      "their progressive frames then converge to the cache's answer, not the traced one.";
+      "their progressive passes then converge to the cache's answer, not the traced one.";
   d.params = {
       intParam("resolution", 24,
                "grid points along the box's longest side (the others in "

@@ -4,7 +4,7 @@
 //   ω ↦ (L_env(ω) · T(x → exit along ω), T(x → exit along ω))
 // (RGB: the attenuated environment; A: the transmittance alone). It depends on the volume, the
 // transfer function and the environment, never on the camera, so the executor keeps it across
-// orbits, gains and frames. Scatter and FastScatter read their diffuse way out from it (the
+// orbits, gains and passes. Scatter and FastScatter read their diffuse way out from it (the
 // irradiance about the second surface's normal), Transmission its lobe-convolved light.
 #include <glm/glm.hpp>
 #include <memory>

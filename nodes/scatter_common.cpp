@@ -192,7 +192,7 @@ class ScatterNode : public NodeImpl {
   void reportSettings(ExecContext& ctx, const ParamView& p, int primary, int secondary, bool cache,
                       bool irradiance, bool skip) {
     const int64_t frames = accOut_.frames();
-    ctx.reportSamples("frames", frames);
+    ctx.reportSamples("passes", frames);
     ctx.reportSamples("primary", primary * frames);
     // Transmission with a cache traces nothing at all; Scatter with one, no secondary rays.
     if (mode_ == ScatterMode::Full && !cache) ctx.reportSamples("secondary", secondary);

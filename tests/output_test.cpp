@@ -53,7 +53,7 @@ TEST(Output, ExrHasBeautyAndNamedLayers) {
   EXPECT_EQ(exr.attributes.at("strata:graph"), "scene");
   EXPECT_EQ(exr.attributes.at("strata:seed"), "3");
   const std::string samples = exr.attributes.at("strata:samples");
-  EXPECT_NE(samples.find("beauty.diffuse_samples=16 beauty.frames=1 beauty.specular_samples=16"),
+  EXPECT_NE(samples.find("beauty.diffuse_samples=16 beauty.passes=1 beauty.specular_samples=16"),
             std::string::npos)
       << samples;
   EXPECT_NE(samples.find("hit.volume_samples_per_ray="), std::string::npos) << samples;

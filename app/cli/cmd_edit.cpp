@@ -25,7 +25,7 @@ void addEditCommand(CLI::App& cli, int& exitCode) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 3600.0));
   const RenamedOption maxPasses =
-      addRenamedOption(cmd, "--max-passes", "--max-frames", opts->maxFrames,
+      addRenamedOption(cmd, "--max-passes", "--max-frames", opts->maxPasses,
                        "stop progressive refinement after N accumulation passes",
                        "the most progressive accumulation passes after an edit")
           .check(CLI::Range(1, 1 << 20));

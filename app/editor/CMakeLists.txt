@@ -4,7 +4,7 @@ add_library(strata_editor STATIC
   editor_app.cpp
   editor_app_files.cpp
   editor_window.cpp
-  canvas.cpp canvas_menus.cpp
+  canvas.cpp canvas_node.cpp canvas_menus.cpp
   canvas_layout.cpp
   inspector.cpp inspector_keys.cpp
   timeline.cpp

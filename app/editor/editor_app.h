@@ -10,7 +10,7 @@ struct EditOptions {
   int windowWidth = 1600, windowHeight = 1000;
   int divisor = 0;              // preview resolution; 0 = largest side at most 256 px
   double recoverySeconds = 20;  // how often unsaved edits are written for crash recovery
-  int maxFrames = 256;          // progressive refinement stops here
+  int maxPasses = 256;          // progressive refinement stops here
   std::string shaderDir;
 };
 

@@ -37,7 +37,7 @@ class EditorApp : public ScriptHost {
         viewport_(gpu_),
         edit_(Graph{}, builtinRegistry()),
         ctx_{edit_, builtinRegistry(), live_, log_, {}, {}, {}, {}} {
-    live_.maxFrames = o.maxFrames;
+    live_.maxPasses = o.maxPasses;
   }
 
   int run();

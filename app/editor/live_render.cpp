@@ -189,7 +189,7 @@ void LiveRender::stop() {
   if (!inProgress_.empty()) {
     const NodeStatus& st = status_[inProgress_];
     log_.info("stopped: " + inProgress_ + " at " + std::to_string(int(100 * st.progress)) +
-              "% of its frame; refinement waits (Go on, or any edit, renders again)");
+              "% of its pass; refinement waits (Go on, or any edit, renders again)");
     status_[inProgress_].progress = -1;
     inProgress_.clear();
   } else {
@@ -210,7 +210,7 @@ void LiveRender::render(bool refine) {
   bool room = false;
   for (const auto& cn : executor_.compiled().order) {
     const std::string& id = executor_.graph().nodes[cn.node].id;
-    if (cn.decl->stochastic && executor_.frames(id) < framesAtEdit_[id] + maxFrames) room = true;
+    if (cn.decl->stochastic && executor_.frames(id) < passesAtEdit_[id] + maxPasses) room = true;
   }
   // A frame in progress is finished first: the passes before it keep theirs meanwhile.
   if (refine && room && inProgress_.empty()) ++frame_;
@@ -247,14 +247,14 @@ void LiveRender::render(bool refine) {
                 "chunks over several (its progress on the node; Stop in the viewport)");
     toldSliced_ = true;
   }
-  // Refinement goes on for maxFrames after each edit: from one frame after a reset, from what
+  // Refinement goes on for maxPasses after each edit: from one pass after a reset, from what
   // an orbit carried across after a camera move.
   if (editPending_) {
     editPending_ = false;
-    framesAtEdit_.clear();
+    passesAtEdit_.clear();
     for (const auto& cn : executor_.compiled().order) {
       const std::string& id = executor_.graph().nodes[cn.node].id;
-      framesAtEdit_[id] = std::max<int64_t>(0, executor_.frames(id) - 1);
+      passesAtEdit_[id] = std::max<int64_t>(0, executor_.frames(id) - 1);
     }
   }
   if (r.executed > 0) {

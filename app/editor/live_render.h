@@ -2,7 +2,7 @@
 // Keeps rendering whatever the edited graph allows. Each edit hands over the graph; nodes that
 // do not compile are set aside with everything downstream of them, the rest runs, and a node
 // that fails while running only stops the nodes it feeds. While the user is idle, stochastic
-// passes add frames to their estimates (progressive refinement) up to a cap.
+// passes add to their estimates, pass by pass (progressive refinement) up to a cap.
 #include <map>
 #include <memory>
 #include <string>
@@ -29,7 +29,7 @@ class LiveRender {
   // even when no Output reaches it. `divisor` shrinks every camera's image (1, 2, 4, ...).
   void setGraph(const Graph& g, int revision, const std::string& viewNode, int divisor);
   // One executor run. With `refine`, stochastic passes whose inputs did not change add a
-  // frame, until `maxFrames`.
+  // pass, until `maxPasses`.
   void render(bool refine);
 
   const NodeStatus* status(const std::string& id) const;
@@ -52,7 +52,7 @@ class LiveRender {
     compiled_ = false;
     revision_ = -1;
   }
-  int64_t maxFrames = 256;  // frames a pass refines after each edit (orbits carry history)
+  int64_t maxPasses = 256;  // passes a layer refines after each edit (orbits carry history)
   // GPU time one UI frame gives the passes: a longer frame of a pass is done in chunks over
   // several UI frames (exec/chunked_work.h), with its progress on the node.
   double sliceMs = 100;
@@ -84,7 +84,7 @@ class LiveRender {
   int revision_ = -1, divisor_ = 1;
   std::string view_;
   std::map<std::pair<std::string, std::string>, std::string> denoised_;  // layer → its Denoise
-  std::map<std::string, int64_t> framesAtEdit_;
+  std::map<std::string, int64_t> passesAtEdit_;
   bool compiled_ = false, settled_ = false, rendered_ = false, denoiseCompiled_ = false;
   bool editPending_ = false;
   std::string inProgress_;

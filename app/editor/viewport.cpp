@@ -127,7 +127,7 @@ void Viewport::draw(EditorContext& ctx) {
   std::string status;
   if (have) {
     const NodeDecl* d = ctx.reg.find(ctx.edit.graph().find(node)->type);
-    if (d && d->stochastic) status += std::to_string(ctx.live.frames(node)) + " frames · ";
+    if (d && d->stochastic) status += std::to_string(ctx.live.frames(node)) + " passes · ";
     int64_t perFrame = 0;
     std::string detail;
     for (const auto& [k, v] : ctx.live.samplesPerFrame())
@@ -136,7 +136,7 @@ void Viewport::draw(EditorContext& ctx) {
             (detail.empty() ? "" : ", ") + k.substr(node.size() + 1) + " " + std::to_string(v);
         perFrame += v;
       }
-    if (!detail.empty()) status += detail + " per frame · ";
+    if (!detail.empty()) status += detail + " per pass · ";
     if (const NodeStatus* st = ctx.live.status(node); st && st->gpuMs >= 0) {
       char buf[48];
       std::snprintf(buf, sizeof buf, "%.2f ms GPU", st->gpuMs);
@@ -156,7 +156,7 @@ void Viewport::draw(EditorContext& ctx) {
     marks().markLastItem("viewport.stop");
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip(
-          "stop rendering: the frame in progress is dropped, the last finished "
+          "stop rendering: the pass in progress is dropped, the last finished "
           "one stays on screen");
   }
   ImGui::SameLine();

@@ -27,8 +27,8 @@ void ChunkedWork::run(ExecContext& ctx, GLuint program, const WorkShape& shape,
   const int64_t limit = ctx.gpu().loopLimit();
   if (shape.samples > std::numeric_limits<int32_t>::max())
     ctx.fail("asks for " + std::to_string(shape.samples) +
-             " samples per pixel in one frame, more than 2^31 − 1: lower its counts and render "
-             "more frames instead");
+             " samples per pixel in one pass, more than 2^31 − 1: lower its counts and render "
+             "more passes instead");
   WorkBudget budget = rs.clampWorkToDriver ? effectiveBudget(rs.work, limit) : rs.work;
 
   if (!cuts_) {
