@@ -124,7 +124,7 @@ if(STRATA_WITH_EDITOR)
       BoxSelectDeleteMoveAndDropToAdd ScriptMistakesNameTheLine WithoutADisplayItSaysHowToGetOne
       SavingKeepsTheUsersText AStepOutOfViewFailsWithItsLineAndWhatIsVisible
       ThePathPickerChoosesADicomFolder DenoisedToggleSmoothsTheViewportAndSavesNothing
-      ALongFrameRendersInChunksBetweenUiFramesAndStops
+      ALongPassRendersInChunksBetweenUiFramesAndStops
       DraggingACutsHandleMovesItWithUndoAndAPlainDragStillOrbits
       TimelineScrubsKeysAndSavesOnlyTheAnimation TimelinePlaysAndAKeyedSliderSetsItsKey)
     add_test(NAME editor.${t}

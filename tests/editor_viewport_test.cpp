@@ -156,20 +156,20 @@ TEST(Editor, DenoisedToggleSmoothsTheViewportAndSavesNothing) {
   EXPECT_EQ(saved.find("comp")->input("layers")->links[0].from.node, "beauty");
 }
 
-// A pass whose frame takes many UI frames (here 2^17 environment samples per pixel) renders in
-// chunks between them: the UI keeps running (the script's clicks land while the frame is in
-// progress), the node shows its progress, and Stop drops the frame part-way.
-TEST(Editor, ALongFrameRendersInChunksBetweenUiFramesAndStops) {
+// A pass that takes many UI frames (here 2^17 environment samples per pixel) renders in
+// chunks between them: the UI keeps running (the script's clicks land while the pass is in
+// progress), the node shows its progress, and Stop drops the pass part-way.
+TEST(Editor, ALongPassRendersInChunksBetweenUiFramesAndStops) {
   std::string g = kGraph;
   const std::string counts = "diffuse_samples: 4, specular_samples: 4";
   g.replace(g.find(counts), counts.size(), "diffuse_samples: 65536, specular_samples: 65536");
   Session s(g.c_str());
   std::string log;
   ASSERT_EQ(s.edit("wait 6\nclick viewport.stop\nwait 2\n", &log), 0) << log;
-  EXPECT_NE(log.find("beauty: a frame of it takes longer than a UI frame"), std::string::npos)
+  EXPECT_NE(log.find("beauty: a pass of it takes longer than a UI frame"), std::string::npos)
       << log;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(log, m, std::regex("stopped: beauty at ([0-9]+)% of its frame")))
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("stopped: beauty at ([0-9]+)% of its pass")))
       << "Stop did not land while the frame was in progress:\n"
       << log;
   EXPECT_LT(std::stoi(m[1]), 100) << log;

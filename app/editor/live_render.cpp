@@ -243,7 +243,7 @@ void LiveRender::render(bool refine) {
     status_[inProgress_].progress = r.suspendedFraction;
     if (!toldSliced_)
       log_.info(inProgress_ +
-                ": a frame of it takes longer than a UI frame, so it renders in "
+                ": a pass of it takes longer than a UI frame, so it renders in "
                 "chunks over several (its progress on the node; Stop in the viewport)");
     toldSliced_ = true;
   }
