@@ -225,3 +225,31 @@ TEST(AnimationEdit, SavingChangesOnlyTheAnimationsLines) {
   ASSERT_TRUE(back.animation);
   EXPECT_DOUBLE_EQ(at(back, "cam", "azimuth", 10), 45);
 }
+
+TEST(AnimationEdit, AWholeNumberTrackRoundsBetweenItsKeys) {
+  // A bezier between 16 and 33 passes 23.09 at frame 5: an image width takes whole numbers, so
+  // the frame gets 23 (Blender rounds integer properties the same way), not an error.
+  GraphEditor e(load(kNodes), builtinRegistry());
+  ASSERT_EQ(e.setKey("cam.width", 1, "16"), "");
+  ASSERT_EQ(e.setKey("cam.width", 10, "33"), "");
+  Graph f = e.graph();
+  ASSERT_EQ(applyAnimationFrame(f, builtinRegistry(), 5), "");
+  const Value& v = f.find("cam")->param("width")->value;
+  ASSERT_TRUE(std::holds_alternative<int64_t>(v));
+  const anim::Curve c({{1, 16}, {10, 33}});
+  EXPECT_EQ(std::get<int64_t>(v), std::llround(c.at(5)));
+}
+
+TEST(AnimationEdit, AKeyOnAFractionalFrameIsTheKeyOfItsNearestWholeFrame) {
+  // The file may key frame 12.5; the timeline shows it on 13 and edits it there.
+  GraphEditor e(load(kNodes + "animation:\n"
+                              "  frames: [1, 24]\n"
+                              "  tracks:\n"
+                              "    cam.azimuth: [[1, 0], [12.5, 40], [24, 90]]\n"),
+                builtinRegistry());
+  ASSERT_EQ(e.setKeyInterpolation("cam.azimuth", 13, "linear", "none"), "");
+  ASSERT_EQ(e.moveKey("cam.azimuth", 13, 15), "");
+  EXPECT_EQ(frames(e.graph(), "cam.azimuth"), (std::vector<double>{1, 15, 24}));
+  ASSERT_EQ(e.removeKey("cam.azimuth", 15), "");
+  EXPECT_EQ(frames(e.graph(), "cam.azimuth"), (std::vector<double>{1, 24}));
+}

@@ -71,20 +71,17 @@ MovieResult writeShotMovie(const std::vector<std::string>& frames, double fps, i
   }
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.9g", fps / double(step));
-  // Even sizes for yuv420p; the rate fixed, so every frame shows for its time.
-  const int status = run({ffmpeg,      "-hide_banner",
-                          "-loglevel", "error",
-                          "-nostdin",  "-y",
-                          "-f",        "concat",
-                          "-safe",     "0",
-                          "-i",        list,
-                          "-r",        rate,
-                          "-vf",       "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                          "-c:v",      "libx264",
-                          "-pix_fmt",  "yuv420p",
-                          "-movflags", "+faststart",
-                          "-f",        "mp4",
-                          partial});
+  // Each input frame is one output frame (its timestamps renumbered at the rate: the concat
+  // list's durations round to microseconds, which at 60 fps dropped and doubled frames), and
+  // even sizes for yuv420p.
+  const std::string filter =
+      std::string("settb=1/") + rate + ",setpts=N,pad=ceil(iw/2)*2:ceil(ih/2)*2";
+  const std::vector<std::string> args = {
+      ffmpeg,       "-hide_banner", "-loglevel", "error",   "-nostdin", "-y",      "-f",
+      "concat",     "-safe",        "0",         "-i",      list,       "-vf",     filter,
+      "-r",         rate,           "-c:v",      "libx264", "-pix_fmt", "yuv420p", "-movflags",
+      "+faststart", "-f",           "mp4",       partial};
+  const int status = run(args);
   std::error_code ec;
   fs::remove(list, ec);
   if (status != 0) {
@@ -92,7 +89,11 @@ MovieResult writeShotMovie(const std::vector<std::string>& frames, double fps, i
     return {false, "no MP4 preview: ffmpeg failed (exit " + std::to_string(status) + ")"};
   }
   fs::rename(partial, out, ec);
-  if (ec) return {false, "no MP4 preview: cannot rename " + partial + ": " + ec.message()};
+  if (ec) {
+    const std::string why = ec.message();
+    fs::remove(partial, ec);
+    return {false, "no MP4 preview: cannot rename " + partial + ": " + why};
+  }
   char what[64];
   std::snprintf(what, sizeof what, " (%zu frames at %s fps)", frames.size(), rate);
   return {true, "wrote " + out + what};

@@ -63,7 +63,8 @@ void Timeline::jump(EditorContext& ctx, bool toLast) {
 }
 
 bool Timeline::deleteSelectedKey(EditorContext& ctx) {
-  if (!hovered_ || selTrack_.empty()) return false;
+  if (!hovered_) return false;
+  if (selTrack_.empty()) return true;  // over the timeline, Delete never reaches the nodes
   if (ctx.ok(ctx.edit.removeKey(selTrack_, selFrame_)))
     ctx.log.info("key " + selTrack_ + " @ " + std::to_string(selFrame_) + " deleted");
   selTrack_.clear();
@@ -146,13 +147,17 @@ void Timeline::trackRow(EditorContext& ctx, const std::string& track, float x0, 
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", track.c_str());
   const float cy = at.y + kRowHeight * 0.5f;
   dl->AddLine(ImVec2(x0, cy), ImVec2(x0 + width, cy), IM_COL32(70, 70, 78, 255));
-  for (const auto& k : trackKeys(ctx.edit.graph(), track)) {
+  const auto keys = trackKeys(ctx.edit.graph(), track);
+  for (size_t ki = 0; ki < keys.size(); ++ki) {
+    const auto& k = keys[ki];
     const int64_t frame = int64_t(std::llround(k.frame));
     const std::string name = "timeline.key:" + track + ":" + std::to_string(frame);
     const bool dragging = dragTrack_ == track && dragFrom_ == frame;
     const float x = xOf(double(dragging ? dragTo_ : frame), x0, width);
     ImGui::SetCursorScreenPos(ImVec2(x - 6, cy - 8));
+    ImGui::PushID(int(ki));  // two keys the file put within a frame draw on one
     ImGui::InvisibleButton(name.c_str(), ImVec2(12, 16));
+    ImGui::PopID();
     marks().markLastItem(name);
     if (ImGui::IsItemActivated()) {
       selTrack_ = track;
@@ -160,8 +165,16 @@ void Timeline::trackRow(EditorContext& ctx, const std::string& track, float x0, 
       dragTrack_ = track;
       dragFrom_ = dragTo_ = frame;
     }
-    if (ImGui::IsItemActive() && dragTrack_ == track && dragFrom_ == frame)
-      dragTo_ = frameAt(ImGui::GetIO().MousePos.x, x0, width);
+    // By how far the mouse moved, once it is a drag: a click off the diamond's centre moves
+    // nothing.
+    if (ImGui::IsItemActive() && dragTrack_ == track && dragFrom_ == frame &&
+        ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+      const double span = std::max<double>(1, double(last_ - first_));
+      const float moved = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left).x;
+      dragTo_ = std::clamp<int64_t>(
+          dragFrom_ + int64_t(std::llround(double(moved) * span / std::max(1.0f, width))), first_,
+          last_);
+    }
     if (ImGui::IsItemDeactivated() && dragTrack_ == track && dragFrom_ == frame) {
       if (dragTo_ != dragFrom_ && ctx.ok(ctx.edit.moveKey(track, dragFrom_, dragTo_)))
         selFrame_ = dragTo_;
@@ -220,6 +233,12 @@ void Timeline::draw(EditorContext& ctx) {
   const auto& anim = ctx.edit.graph().animation;
   if (!anim) {
     playing_ = false;
+    // An undo took the shot away while a key's menu was open: close it, or it keeps the
+    // keyboard's shortcuts off.
+    if (ImGui::BeginPopup("##keymenu")) {
+      ImGui::CloseCurrentPopup();
+      ImGui::EndPopup();
+    }
     ImGui::TextWrapped(
         "No shot yet. The key button beside a value in the inspector keys it at frame 1 and "
         "starts one (frames 1-48 at 24 fps).");

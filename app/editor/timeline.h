@@ -21,8 +21,9 @@ class Timeline {
   void togglePlay(EditorContext& ctx);
   void step(EditorContext& ctx, int64_t by);   // wraps nothing: stops at the ends
   void jump(EditorContext& ctx, bool toLast);  // to the shot's first or last frame
-  // Deletes the selected key when the mouse is over the timeline; false otherwise (the
-  // canvas's selection is what Delete removes then).
+  // Deletes the selected key when the mouse is over the timeline (and nothing when none is
+  // selected); false when the mouse is elsewhere: the canvas's selection is what Delete
+  // removes then.
   bool deleteSelectedKey(EditorContext& ctx);
 
  private:

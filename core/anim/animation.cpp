@@ -1,6 +1,7 @@
 #include "anim/animation.h"
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 
 namespace strata::anim {
@@ -33,6 +34,7 @@ bool readInt(const std::string& s, size_t& i, int64_t& out) {
 }  // namespace
 
 std::string Track::valueText(double frame) const {
+  if (curves.size() == 1 && whole) return std::to_string(std::llround(curves[0].at(frame)));
   if (curves.size() == 1) return valueNumber(curves[0].at(frame));
   std::string s = "[";
   for (size_t c = 0; c < curves.size(); ++c)

@@ -21,6 +21,9 @@ struct Track {
   std::string target;         // as `--set` names it
   std::vector<Curve> curves;  // one per component: 1 for a number, 2 to 4 for a vector
   SourceLoc loc;              // of the target's key in the file
+  // The target takes whole numbers (an image size, a sample count): its values round to the
+  // nearest, as Blender's integer properties do, so a curve between keys stays a valid value.
+  bool whole = false;
 
   // The track's value at `frame` as YAML text (`0.5`, `[1, 0.25, 0]`), what `--set` parses.
   std::string valueText(double frame) const;

@@ -39,14 +39,21 @@ bool keyFrame(const YAML::Node& key, double& frame) {
   return false;
 }
 
-// The index of the key on `frame` in `keys`, or -1.
+// The index of the key on `frame` in `keys`, or -1: the nearest within half a frame, so a key
+// the file put on 12.5 is the timeline's key of frame 13, where it is drawn.
 int keyAt(const YAML::Node& keys, double frame) {
   if (!keys.IsSequence()) return -1;
+  int best = -1;
+  double nearest = 0.5;
   for (size_t i = 0; i < keys.size(); ++i) {
     double f = 0;
-    if (keyFrame(keys[i], f) && f == frame) return int(i);
+    if (keyFrame(keys[i], f) && std::abs(f - frame) <= nearest) {
+      if (best >= 0 && std::abs(f - frame) == nearest) continue;
+      best = int(i);
+      nearest = std::abs(f - frame);
+    }
   }
-  return -1;
+  return best;
 }
 
 // `keys` rebuilt in frame order without key `drop` (-1: none), in its own style. (Indices are
@@ -238,7 +245,7 @@ std::string setShotFrames(Graph& g, const Registry& reg, int64_t first, int64_t 
   frames.push_back(last);
   frames.SetStyle(YAML::EmitterStyle::Flow);
   section["frames"] = frames;
-  section["fps"] = fps;
+  section["fps"] = anim::valueNumber(fps);  // 23.976, not 23.975999999999999
   return reload(g, reg, section);
 }
 

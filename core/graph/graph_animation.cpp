@@ -206,7 +206,7 @@ class AnimationLoader {
 
   // Every key's value and every extreme between keys, set on a copy of the graph as --set
   // would: the target must exist, take numbers, and accept each.
-  bool checkValues(const anim::Track& t, const Graph& g) {
+  bool checkValues(anim::Track& t, const Graph& g) {
     // A text parameter would take a number's text: say it is not a number instead.
     const size_t dot = t.target.find('.');
     if (dot != std::string::npos && t.target.find_first_of(".[", dot + 1) == std::string::npos)
@@ -221,6 +221,7 @@ class AnimationLoader {
                                toString(ty) + ", not a number a track can key");
               return false;
             }
+            t.whole = ty == ParamType::Int;
           }
     std::vector<double> frames;
     for (const auto& k : t.curves[0].keys()) frames.push_back(k.frame);
