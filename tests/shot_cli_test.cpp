@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <set>
 #include <sstream>
 
@@ -97,7 +99,7 @@ TEST(ShotCli, StepsRangesAndTheirErrors) {
   EXPECT_EQ(
       test::runStrata("render " + dir.file("spin.yaml") + " --range 2 -o " + dir.file("x"), &out),
       1);
-  EXPECT_NE(out.find("--range, --step and --no-mp4 go with --shot"), std::string::npos) << out;
+  EXPECT_NE(out.find("--no-mp4 go with --shot"), std::string::npos) << out;
   // A still has no shot to render.
   const std::string still = std::string(kShot).substr(0, std::string(kShot).find("animation:"));
   test::writeText(dir.file("still.yaml"), still);
@@ -255,4 +257,70 @@ TEST(ShotCli, ThePngFramesBecomeAnMp4PreviewWhereFfmpegIsInstalled) {
       test::runStrata("render " + dir.file("spin.yaml") + " --no-mp4 -o " + dir.file("x"), &out),
       0);
   EXPECT_NE(out.find("--no-mp4 go with --shot"), std::string::npos) << out;
+}
+
+namespace {
+
+// RMSE of channel `name` between two EXRs of one size.
+double channelRmse(const io::Image& a, const io::Image& b, const std::string& name) {
+  const auto ia = std::find(a.channels.begin(), a.channels.end(), name);
+  const auto ib = std::find(b.channels.begin(), b.channels.end(), name);
+  EXPECT_NE(ia, a.channels.end()) << name;
+  EXPECT_NE(ib, b.channels.end()) << name;
+  if (ia == a.channels.end() || ib == b.channels.end()) return -1;
+  const size_t ca = size_t(ia - a.channels.begin()), cb = size_t(ib - b.channels.begin());
+  const size_t na = a.channels.size(), nb = b.channels.size();
+  double s = 0;
+  const size_t n = size_t(a.width) * a.height;
+  for (size_t p = 0; p < n; ++p) {
+    const double d = a.pixels[p * na + ca] - b.pixels[p * nb + cb];
+    s += d * d;
+  }
+  return std::sqrt(s / double(n));
+}
+
+}  // namespace
+
+TEST(ShotCli, ReuseAlongTheShotCarriesEstimatesAndIsDeterministicForARange) {
+  test::TempDir dir;
+  std::string g = kShot;
+  g.replace(g.find("path: spin.exr}"), 15, "path: spin.exr, layers: [beauty.diffuse]}");
+  g.replace(g.find("width: 16, height: 16"), 21, "width: 48, height: 48");
+  test::writeText(dir.file("spin.yaml"), g);
+  auto render = [&](const std::string& args, const std::string& out) {
+    std::string log;
+    EXPECT_EQ(test::runStrata("render " + dir.file("spin.yaml") + " --shot --no-mp4 " + args +
+                                  " -o " + dir.file(out),
+                              &log),
+              0)
+        << log;
+    return log;
+  };
+  render("--reuse 8", "a");
+  render("--reuse 8", "b");
+  // The same range twice: the same frames, bit for bit.
+  for (const char* f : {"spin.0001.exr", "spin.0004.exr"})
+    EXPECT_EQ(io::readImage(dir.file(std::string("a/") + f)).pixels,
+              io::readImage(dir.file(std::string("b/") + f)).pixels)
+        << f;
+  // A range from frame 3 with two frames of warm-up renders 1 and 2 first, unwritten: its
+  // frames are then the whole shot's, bit for bit (the same history, the same passes).
+  const std::string log = render("--reuse 8 --range 3-4 --warmup 2", "late");
+  EXPECT_NE(log.find("2 frame(s) before 3 rendered first as history"), std::string::npos) << log;
+  EXPECT_EQ(names(dir.path() / "late"),
+            (std::vector<std::string>{"spin.0003.exr", "spin.0004.exr"}));
+  const io::Image late = io::readImage(dir.file("late/spin.0004.exr"));
+  EXPECT_EQ(late.pixels, io::readImage(dir.file("a/spin.0004.exr")).pixels);
+  EXPECT_EQ(late.attributes.at("strata:reuse_history"), "8");
+  // Frame 4 carries three frames of diffuse light reprojected across the orbit's 10° steps:
+  // against 64 passes of it, its error is well under one pass's (about half: 4 passes' worth
+  // minus what a disocclusion starts over).
+  render("--range 4 --passes 64", "ref");
+  render("--range 4", "alone");
+  const io::Image ref = io::readImage(dir.file("ref/spin.0004.exr"));
+  const double carried = channelRmse(io::readImage(dir.file("a/spin.0004.exr")), ref, "diffuse.R");
+  const double alone =
+      channelRmse(io::readImage(dir.file("alone/spin.0004.exr")), ref, "diffuse.R");
+  std::cout << "diffuse RMSE at frame 4: alone " << alone << ", carried " << carried << "\n";
+  EXPECT_LT(carried, alone / 1.4);
 }

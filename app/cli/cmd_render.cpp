@@ -49,6 +49,15 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
                   "animation's frames)");
   cmd->add_option("--step", o->shotRequest.step, "with --shot: every Nth frame of the range")
       ->check(CLI::Range(int64_t(1), int64_t(1000000)));
+  cmd->add_option("--reuse", o->shotRequest.reuse,
+                  "with --shot: reuse along the shot, carrying each estimate that may be carried "
+                  "from frame to frame with at most N passes of history (0: every frame on its "
+                  "own)")
+      ->check(CLI::Range(0, 1 << 20));
+  cmd->add_option("--warmup", o->shotRequest.warmup,
+                  "with --shot --reuse: frames before the range rendered first, unwritten, as "
+                  "its history")
+      ->check(CLI::Range(int64_t(0), int64_t(1000000)));
   cmd->add_flag("!--no-mp4", o->shotRequest.movie,
                 "with --shot: no MP4 preview of the PNG frames (made where ffmpeg is installed)");
   addWorkBudgetOptions(cmd, o->budget);
@@ -59,8 +68,10 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
       return;
     }
     if (!o->shot &&
-        (!o->shotRequest.range.empty() || o->shotRequest.step != 1 || !o->shotRequest.movie)) {
-      std::cerr << "strata render: --range, --step and --no-mp4 go with --shot\n";
+        (!o->shotRequest.range.empty() || o->shotRequest.step != 1 || !o->shotRequest.movie ||
+         o->shotRequest.reuse != 0 || o->shotRequest.warmup != 0)) {
+      std::cerr << "strata render: --range, --step, --reuse, --warmup and --no-mp4 go with "
+                   "--shot\n";
       exitCode = 1;
       return;
     }

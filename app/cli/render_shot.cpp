@@ -18,8 +18,11 @@ namespace strata::app {
 
 RunReport renderImage(Executor& exec, RunSettings rs, int passes, PassProgress& progress) {
   RunReport r;
+  const int base = rs.frame;
+  const bool frameStart = rs.shotFrameStart;
   for (int f = 0; f < passes; ++f) {
-    rs.frame = f;
+    rs.frame = base + f;
+    rs.shotFrameStart = frameStart && f == 0;
     rs.writeOutputs = f + 1 == passes;
     const RunReport fr = exec.run(rs);
     progress.clear();
@@ -50,6 +53,19 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
   }
   const Registry& reg = builtinRegistry();
   Executor exec(gpu, reg);
+  // Reuse along the shot: the frames before the range that are rendered first, unwritten, as
+  // its history (every step-th, as the range itself).
+  const int reuse = s.reuse;
+  std::vector<int64_t> warmup;
+  if (reuse > 0)
+    for (int64_t k = s.warmup; k >= 1; --k)
+      if (const int64_t f = frames.front() - k * s.step; f >= a.first) warmup.push_back(f);
+  if (!warmup.empty())
+    std::printf("    reuse along the shot: %zu frame(s) before %lld rendered first as history\n",
+                warmup.size(), static_cast<long long>(frames.front()));
+  const int64_t firstWritten = frames.front();
+  frames.insert(frames.begin(), warmup.begin(), warmup.end());
+  int pass = 0;  // every pass of the render, history frames included: reuse's running count
   const auto t0 = std::chrono::steady_clock::now();
   // Each Output's PNG name as written, and the frames it gave, for the MP4 previews.
   std::map<std::string, std::vector<std::string>> pngs;
@@ -69,25 +85,55 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
             n.setParam(key, anim::framePath(*text, frame));
           }
     }
-    RunSettings rs = runSettingsFor(gf, anim::frameSeed(r.seed, frame), r.outDir);
+    const bool history = i < warmup.size();
+    // With reuse the render's seed stays (an estimate carried to the next frame must stay one
+    // estimate) and the passes count on across frames, so each draws new samples.
+    RunSettings rs =
+        runSettingsFor(gf, reuse > 0 ? r.seed : anim::frameSeed(r.seed, frame), r.outDir);
     rs.work = r.budget;
     rs.observer = &progress;
     rs.header = shotHeader(a, frame, r.seed);
+    if (reuse > 0) {
+      rs.reuseAcrossViews = true;
+      rs.shotHistory = reuse;
+      rs.shotFrameStart = i > 0;
+      rs.frame = pass;
+      rs.header.push_back({"reuse_history", std::to_string(reuse)});
+      rs.header.push_back({"reuse_from_frame", std::to_string(frames.front())});
+    }
+    pass += r.passes;
     try {
       exec.setGraph(gf);
+      if (history) {
+        rs.writeOutputs = false;
+        for (int f = 0; f < r.passes; ++f) {
+          RunSettings h = rs;
+          h.frame = rs.frame + f;
+          h.shotFrameStart = rs.shotFrameStart && f == 0;
+          exec.run(h);
+        }
+        continue;
+      }
       const RunReport rep = renderImage(exec, rs, r.passes, progress);
       const double spent =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double left = spent / double(i + 1) * double(frames.size() - i - 1);
       std::printf("    frame %lld (%zu/%zu): %s so far, %s left\n", static_cast<long long>(frame),
-                  i + 1, frames.size(), duration(spent).c_str(), duration(left).c_str());
+                  i + 1 - warmup.size(), frames.size() - warmup.size(), duration(spent).c_str(),
+                  duration(left).c_str());
       for (const auto& w : rep.warnings) std::fprintf(stderr, "    warning: %s\n", w.c_str());
       for (const auto& f : rep.files) {
         std::printf("    wrote %s\n", f.c_str());
-        for (auto& [pattern, list] : pngs)
-          if (std::filesystem::path(f).filename() ==
-              std::filesystem::path(anim::framePath(pattern, frame)).filename())
+        // By the whole path: two Outputs may write one name to different folders.
+        for (auto& [pattern, list] : pngs) {
+          const std::filesystem::path want(anim::framePath(pattern, frame));
+          const std::filesystem::path full =
+              want.is_absolute()
+                  ? want
+                  : std::filesystem::path(rs.outputDir.empty() ? rs.graphDir : rs.outputDir) / want;
+          if (std::filesystem::path(f).lexically_normal() == full.lexically_normal())
             list.push_back(f);
+        }
       }
       if (r.profile) printTimings(rep);
       std::fflush(stdout);
@@ -102,7 +148,7 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
   if (s.movie) {
     char range[64] = "";
     if (!s.range.empty() || s.step != 1)
-      std::snprintf(range, sizeof range, "%04lld-%04lld", static_cast<long long>(frames.front()),
+      std::snprintf(range, sizeof range, "%04lld-%04lld", static_cast<long long>(firstWritten),
                     static_cast<long long>(frames.back()));
     for (const auto& [pattern, list] : pngs) {
       if (list.empty()) continue;

@@ -24,6 +24,11 @@ struct ShotRequest {
   std::string range;  // "A-B" or "A"; "" = the animation's frames
   int64_t step = 1;
   bool movie = true;  // an MP4 preview of each Output's PNGs, where ffmpeg is installed
+  // Reuse along the shot: passes of history each carried estimate keeps from frame to frame
+  // (0: every frame on its own, bit for bit what it is rendered alone), and the frames before
+  // the range rendered first as history when the range starts inside the shot.
+  int reuse = 0;
+  int64_t warmup = 0;
 };
 
 // Every frame of the graph's shot: its tracks applied at the frame, its Output paths numbered

@@ -1,5 +1,6 @@
 #include "exec/node_impl.h"
 
+#include <algorithm>
 #include <filesystem>
 
 namespace strata {
@@ -19,7 +20,8 @@ History ExecContext::history(const std::string& output) const {
   History h;
   if (accumulated_ == 0) return h;
   h.kind = History::Kind::Continue;
-  if (!viewMoved_) return h;
+  const bool newShotFrame = run_.shotHistory > 0 && run_.shotFrameStart;
+  if (!viewMoved_ && !newShotFrame) return h;
   const OutputDecl* o = decl_.output(output);
   const ViewReuse reuse = o ? o->reuse : ViewReuse::Reset;
   if (reuse == ViewReuse::Reset) {
@@ -30,6 +32,10 @@ History ExecContext::history(const std::string& output) const {
       h.bound = decl_.historyParam.empty() ? 0 : int(params_.integer(decl_.historyParam));
       if (h.bound <= 0) h.kind = History::Kind::Reset;
     }
+    // Along a shot every carried estimate keeps a bounded past, the view-dependent ones the
+    // smaller of their own bound and the shot's.
+    if (h.kind == History::Kind::Reproject && run_.shotHistory > 0)
+      h.bound = h.bound < 0 ? run_.shotHistory : std::min(h.bound, run_.shotHistory);
   }
   return h;
 }

@@ -40,6 +40,13 @@ struct RunSettings {
   // passes carry their estimates to the new view as their outputs declare (ViewReuse). Off for
   // batch renders, so an item's result never depends on what was rendered before it.
   bool reuseAcrossViews = false;
+  // Reuse along a shot (render --shot with its `reuse`): each new frame of the shot carries
+  // every estimate that may be carried (ViewReuse) to the frame's view, with at most this many
+  // passes of history surviving (so a frame weighs its recent past, and noise neither sticks
+  // nor restarts), and starts the others over; 0: off. `shotFrameStart` marks the first pass
+  // of each frame after the first (a still camera's next frame is then a carry of its own).
+  int shotHistory = 0;
+  bool shotFrameStart = false;
   // How long one dispatch may run (exec/work_plan.h), bounded by the driver's measured loop
   // limit unless clampWorkToDriver is off (tests that force a cut). A cut found is split
   // smaller and the frame redone unless splitCutWork is off.
