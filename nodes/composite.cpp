@@ -35,11 +35,15 @@ class CompositeNode : public NodeImpl {
 
     auto out = std::make_shared<ImageResource>();
     out->texture = ctx.gpu().image(w, h, std::move(accum_));
+    accumVariance_ = ctx.gpu().image(w, h, std::move(accumVariance_));
+    bool anyVariance = false;
     auto program = ctx.gpu().shaders().compute("composite.comp", {}, ctx.id());
     const GLuint prog = program->id();
     glProgramUniform2i(prog, glGetUniformLocation(prog, "uImageSize"), w, h);
     gl::setUniform(prog, "uLayer", 1);
+    gl::setUniform(prog, "uLayerVariance", 3);
     bindStorage(0, *out->texture);
+    bindStorage(2, *accumVariance_);
     gl::setUniform(prog, "uOp", 0);
     ctx.gpu().dispatch2D(prog, w, h);
     for (const auto& l : layers) {
@@ -50,6 +54,9 @@ class CompositeNode : public NodeImpl {
       gl::setUniform(prog, "uOp", l.attrs.text("mode") == "multiply" ? 2 : 1);
       gl::setUniform(prog, "uGain", gain.x, gain.y, gain.z);
       bindImageTexture(1, *img->texture);
+      bindImageTexture(3, img->variance ? *img->variance : *img->texture);
+      gl::setUniform(prog, "uHasLayerVariance", img->variance ? 1 : 0);
+      anyVariance = anyVariance || img->variance;
       ctx.gpu().dispatch2D(prog, w, h);
     }
     if (p.text("background") == "environment") {
@@ -63,11 +70,14 @@ class CompositeNode : public NodeImpl {
       ctx.gpu().dispatch2D(bg->id(), w, h);
     }
     accum_ = out->texture;
+    // The composite is an estimate when a layer is one: its variance goes with it (Output's
+    // `variance: true` writes it, strata compare subtracts it from a reference's errors).
+    if (anyVariance) out->variance = accumVariance_;
     ctx.setOutput("image", out);
   }
 
  private:
-  std::shared_ptr<gl::Texture> accum_;
+  std::shared_ptr<gl::Texture> accum_, accumVariance_;
 };
 
 void check(const NodeSpec& n, const ParamView& p, Diagnostics& diags) {

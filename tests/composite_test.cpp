@@ -87,3 +87,49 @@ TEST(Composite, EnvironmentBackgroundFillsUncoveredPixels) {
     ASSERT_GT(img.rgba[i] + img.rgba[i + 1] + img.rgba[i + 2], 0.0f);
   }
 }
+
+TEST(Composite, ItsVarianceIsTheLayersPropagatedThroughGainAndMultiply) {
+  // comp = 0.5·diffuse + 2·specular, then × (1 + 0.8·(ao − 1)): per pixel and channel
+  //   Var₁ = 0.25 Var_d + 4 Var_s,   Var = m² Var₁ + (0.8 · acc₁)² Var_ao,  m = 1 + 0.8 (ao − 1)
+  // with acc₁ = 0.5 d + 2 s, from the layers' own values and variances read back here. A
+  // dropped square on the gain, or a multiply layer's variance left out, is off by a factor.
+  test::TempDir dir;
+  Executor exec(test::gpu(), builtinRegistry());
+  const std::string comp =
+      "  ao: {type: AmbientOcclusion, hit: hit, rays: 8, steps: 6}\n"
+      "  comp: {type: Composite, layers: [{input: beauty.diffuse, gain: 0.5}, "
+      "{input: beauty.specular, gain: 2}, {input: ao, mode: multiply, gain: 0.8}]}\n";
+  exec.setGraph(test::graphFromText(
+      test::sphereScene("iso: [0.5], ks: 0.5", "kind: gradient", 32, comp, "", 4, 4),
+      dir.path().string()));
+  RunSettings rs;
+  rs.outputDir = dir.path().string();
+  exec.run(rs);
+  auto image = [&](const char* node, const char* port) {
+    return std::dynamic_pointer_cast<const ImageResource>(exec.output(node, port));
+  };
+  const auto c = image("comp", "image");
+  ASSERT_TRUE(c->variance) << "the composite of estimates is an estimate";
+  const test::Pixels var = test::readTexture(*c->variance);
+  const test::Pixels d = test::readBack(*exec.output("beauty", "diffuse"));
+  const test::Pixels s = test::readBack(*exec.output("beauty", "specular"));
+  const test::Pixels ao = test::readBack(*exec.output("ao", "ao"));
+  const test::Pixels vd = test::readTexture(*image("beauty", "diffuse")->variance);
+  const test::Pixels vs = test::readTexture(*image("beauty", "specular")->variance);
+  const test::Pixels vao = test::readTexture(*image("ao", "ao")->variance);
+  int checked = 0;
+  for (int y = 0; y < var.height; ++y)
+    for (int x = 0; x < var.width; ++x)
+      for (int ch = 0; ch < 3; ++ch) {
+        const double acc1 = 0.5 * d.at(x, y)[ch] + 2 * s.at(x, y)[ch];
+        const double v1 = 0.25 * vd.at(x, y)[ch] + 4 * vs.at(x, y)[ch];
+        // AO is a scalar layer: its one value stands for every channel.
+        const double a = ao.at(x, y)[0], va = vao.at(x, y)[0];
+        const double m = 1 + 0.8 * (a - 1);
+        const double want = m * m * v1 + (0.8 * acc1) * (0.8 * acc1) * va;
+        if (want <= 0) continue;
+        EXPECT_NEAR(var.at(x, y)[ch], want, 1e-4 * want + 1e-9) << x << "," << y << " " << ch;
+        ++checked;
+      }
+  EXPECT_GT(checked, 100);
+}
