@@ -58,6 +58,9 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
                   "with --shot --reuse: frames before the range rendered first, unwritten, as "
                   "its history")
       ->check(CLI::Range(int64_t(0), int64_t(1000000)));
+  cmd->add_flag("--same-seed", o->shotRequest.sameSeed,
+                "with --shot: every frame with --seed itself, not a seed of its own (noise that "
+                "sticks to the screen)");
   cmd->add_flag("!--no-mp4", o->shotRequest.movie,
                 "with --shot: no MP4 preview of the PNG frames (made where ffmpeg is installed)");
   addWorkBudgetOptions(cmd, o->budget);
@@ -69,9 +72,9 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
     }
     if (!o->shot &&
         (!o->shotRequest.range.empty() || o->shotRequest.step != 1 || !o->shotRequest.movie ||
-         o->shotRequest.reuse != 0 || o->shotRequest.warmup != 0)) {
-      std::cerr << "strata render: --range, --step, --reuse, --warmup and --no-mp4 go with "
-                   "--shot\n";
+         o->shotRequest.reuse != 0 || o->shotRequest.warmup != 0 || o->shotRequest.sameSeed)) {
+      std::cerr << "strata render: --range, --step, --reuse, --warmup, --same-seed and --no-mp4 "
+                   "go with --shot\n";
       exitCode = 1;
       return;
     }

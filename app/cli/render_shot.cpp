@@ -88,8 +88,8 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
     const bool history = i < warmup.size();
     // With reuse the render's seed stays (an estimate carried to the next frame must stay one
     // estimate) and the passes count on across frames, so each draws new samples.
-    RunSettings rs =
-        runSettingsFor(gf, reuse > 0 ? r.seed : anim::frameSeed(r.seed, frame), r.outDir);
+    RunSettings rs = runSettingsFor(
+        gf, reuse > 0 || s.sameSeed ? r.seed : anim::frameSeed(r.seed, frame), r.outDir);
     rs.work = r.budget;
     rs.observer = &progress;
     rs.header = shotHeader(a, frame, r.seed);

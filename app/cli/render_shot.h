@@ -29,6 +29,9 @@ struct ShotRequest {
   // the range rendered first as history when the range starts inside the shot.
   int reuse = 0;
   int64_t warmup = 0;
+  // Every frame with the render's seed itself (not one of its own): the noise sticks to the
+  // screen and slides over the moving image. For measuring that, mostly.
+  bool sameSeed = false;
 };
 
 // Every frame of the graph's shot: its tracks applied at the frame, its Output paths numbered

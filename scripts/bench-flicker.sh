@@ -1,0 +1,112 @@
+#!/usr/bin/env bash
+# Flicker of graphs/shot-orbit.yaml, measured side by side in one run (docs/shots.md, the
+# README's table): over frames 1-FRAMES at SIZE², per layer and for the composite, the
+# per-frame RMSE and the temporal-difference RMSE against a reference of REF passes per frame
+# whose own noise is taken out (every reference layer carries its variance, the composite's
+# propagated by Composite), for
+#   - the preview, every frame with its own seed (strata render --shot's default);
+#   - the preview with one seed for every frame (--same-seed: noise that sticks to the screen);
+#   - the preview's estimators as graphs/preview-denoised.yaml has them, denoised per frame;
+#   - the same with reuse along the shot (--reuse HISTORY);
+#   - the preview accumulated over BASE passes per frame: the bar to reach;
+# each over SEEDS seeds (mean ± sd), and the wall time per frame of each.
+# Usage: bash scripts/bench-flicker.sh [SIZE] [FRAMES]   (default 128 24; SEEDS=4 REF=256
+#   BASE=128 HISTORY=8). Writes out/flicker/SIZE/{flicker.md,flicker.csv}; the reference
+# frames stay in out/flicker/SIZE/ref and are reused by later runs (delete them to redo).
+# At 128² on llvmpipe (2 cores) the reference takes ~16 min, the bar ~8, the rest ~2.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh >/dev/null
+bash scripts/build.sh >/dev/null
+size=${1:-128}
+frames=${2:-24}
+seeds=${SEEDS:-4}
+refPasses=${REF:-256}
+basePasses=${BASE:-128}
+history=${HISTORY:-8}
+out=out/flicker/$size
+mkdir -p "$out"
+strata=./build/app/strata
+range="1-$frames"
+common=(--shot --range "$range" --size "${size}x${size}" --no-mp4)
+
+# The shot's graph with the layers every run writes, named alike across the stacks.
+layers() {  # $1: the layer inputs (diffuse specular ao scatter), $2: variance true/false
+  local v=$2
+  read -r d s a c <<<"$1"
+  echo "[{input: comp, name: comp, variance: $v}, {input: $d, name: diffuse, variance: $v}, {input: $s, name: specular, variance: $v}, {input: $a, name: ao, variance: $v}, {input: $c, name: scatter, variance: $v}]"
+}
+graph() {  # $1: file, $2: layers line
+  sed -e "s|^    layers: \[beauty.diffuse.*|    layers: $2|" -e "s|^    path: shot-orbit.exr|    path: f.exr|" \
+    -e "s|^    png: shot-orbit.png|    png: f.png|" graphs/shot-orbit.yaml >"$1"
+}
+graph "$out/preview.yaml" "$(layers "beauty.diffuse beauty.specular ao sss" false)"
+graph "$out/reference.yaml" "$(layers "beauty.diffuse beauty.specular ao sss" true)"
+# The denoised stack: preview-denoised.yaml's estimators and filters in the shot.
+{
+  sed -n '/^nodes:/,/^  comp:/p' graphs/preview-denoised.yaml | sed '$d' | sed 's/^name: .*//'
+  sed -n '/^  comp:/,$p' graphs/shot-orbit.yaml
+} >"$out/denoised.body"
+sed -e 's/^      - {input: beauty.diffuse, gain: 0.6}/      - {input: diffuse_dn, gain: 0.6}/' \
+  -e 's/^      - {input: ao, mode: multiply}/      - {input: ao_dn, mode: multiply}/' \
+  -e 's/^      - {input: beauty.specular, gain: 0.6}/      - {input: specular_dn, gain: 0.6}/' \
+  -e 's/^      - {input: sss, gain: 0.8}/      - {input: sss_dn, gain: 0.8}/' \
+  -e "s|^    layers: \[beauty.diffuse.*|    layers: $(layers "diffuse_dn specular_dn ao_dn sss_dn" false)|" \
+  -e "s|^    path: shot-orbit.exr|    path: f.exr|" -e "s|^    png: shot-orbit.png|    png: f.png|" \
+  -e 's/comp.layers\[sss\].gain/comp.layers[sss_dn].gain/' \
+  "$out/denoised.body" | { echo "strata: 1"; echo "name: shot-orbit-denoised"; cat; } >"$out/denoised.yaml"
+rm "$out/denoised.body"
+$strata validate "$out/preview.yaml" "$out/reference.yaml" "$out/denoised.yaml" >/dev/null
+
+seconds() {  # wall time of a command, in seconds
+  local t0 t1
+  t0=$(date +%s.%N)
+  "$@" >/dev/null
+  t1=$(date +%s.%N)
+  echo "$t1 - $t0" | bc -l
+}
+if [ ! -f "$out/ref/f.$(printf %04d "$frames").exr" ]; then
+  echo "reference: $refPasses passes per frame"
+  seconds $strata render "$out/reference.yaml" "${common[@]}" --passes "$refPasses" -o "$out/ref" >"$out/ref.seconds"
+fi
+declare -A label args
+label[independent]="preview, a seed per frame"
+args[independent]="$out/preview.yaml"
+label[fixed]="preview, one seed for every frame"
+args[fixed]="$out/preview.yaml --same-seed"
+label[denoised]="denoised per frame"
+args[denoised]="$out/denoised.yaml"
+label[reuse]="denoised, reuse along the shot ($history passes of history)"
+args[reuse]="$out/denoised.yaml --reuse $history"
+label[base]="preview, $basePasses passes per frame"
+args[base]="$out/preview.yaml --passes $basePasses"
+order=(independent fixed denoised reuse base)
+echo "config,seed,seconds_per_frame,layer,frame_rmse,temporal_rmse" >"$out/flicker.csv"
+for c in "${order[@]}"; do
+  n=$seeds
+  [ "$c" = base ] && n=1
+  for ((s = 1; s <= n; ++s)); do
+    dir="$out/$c/$s"
+    # shellcheck disable=SC2086
+    t=$(seconds $strata render ${args[$c]} "${common[@]}" --seed "$s" -o "$dir")
+    per=$(echo "$t / $frames" | bc -l)
+    $strata compare "$dir/f.exr" "$out/ref/f.exr" --sequence --range "$range" |
+      awk -v c="$c" -v s="$s" -v p="$per" '$1 ~ /^(comp|diffuse|specular|ao|scatter)$/ && $2 ~ /^[0-9.e+-]+$/ {print c "," s "," p "," $1 "," $2 "," $3}' >>"$out/flicker.csv"
+    echo "$c seed $s: $(printf %.2f "$per") s per frame"
+  done
+done
+
+# The table: mean ± sd over seeds per config and layer.
+awk -F, -v frames="$frames" -v size="$size" -v ref="$refPasses" '
+  NR > 1 { k = $1 SUBSEP $4; n[k]++; f[k] += $5; ff[k] += $5 * $5; t[k] += $6; tt[k] += $6 * $6;
+           sec[$1] += $3; ns[$1]++; if (!($1 in seen)) { seen[$1] = 1; order[++no] = $1 } }
+  function ms(s, ss, m) { mu = s / m; sd = m > 1 ? sqrt((ss - m * mu * mu) / (m - 1)) : 0;
+                          return sprintf("%.4f ± %.4f", mu, sd < 0 ? 0 : sd) }
+  END {
+    printf "Frames 1-%d of graphs/shot-orbit.yaml at %d², against %d passes per frame with the reference noise taken out.\n\n", frames, size, ref
+    printf "| render | layer | frame RMSE | temporal-difference RMSE | s per frame |\n| --- | --- | ---: | ---: | ---: |\n"
+    split("comp diffuse specular ao scatter", L, " ")
+    for (i = 1; i <= no; ++i) { c = order[i]
+      for (j = 1; j <= 5; ++j) { k = c SUBSEP L[j]; if (!(k in n)) continue
+        printf "| %s | %s | %s | %s | %.2f |\n", c, L[j], ms(f[k], ff[k], n[k]), ms(t[k], tt[k], n[k]), sec[c] / ns[c] } }
+  }' "$out/flicker.csv" | tee "$out/flicker.md"
