@@ -1,6 +1,9 @@
-# A shot to start from (strata render graphs/shot-orbit.yaml --shot): the preview stack on the
-# MRI head, the camera orbiting 60 degrees while it rises 10, and the scattering layer fading
-# in over the first second. Two seconds at 24 fps; each frame is shot-orbit.NNNN.exr.
+# A shot to start from (strata render graphs/shot-orbit.yaml --shot): the MRI head, the camera
+# orbiting 60 degrees while it rises 10, and the scattering layer fading in over the first
+# second; two seconds at 24 fps, each frame shot-orbit.NNNN.exr and an MP4 of the PNGs. The
+# stack is graphs/preview-denoised.yaml's, and each frame carries the layers' estimates of the
+# frames before it (reuse along the shot): the README's flicker table measured these defaults
+# against the preview's, frame by frame and frame to frame (docs/shots.md).
 strata: 1
 name: shot-orbit
 nodes:
@@ -10,30 +13,38 @@ nodes:
   cam: {type: Camera, width: 512, height: 512, azimuth: 35, elevation: 2, distance: 2.1}
   layers: {type: Surfaces, iso: [40, 80], kd: [0.85, 0.9], ks: [0.15, 0.1], shininess: [30, 10], kt: [0.8, 0.5], q: [8, 4], color: [[0.92, 0.64, 0.52], [0.95, 0.55, 0.5]]}
   hit: {type: FirstHit, volume: head, camera: cam, surfaces: layers}
-  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 8, specular_samples: 16}
-  ao: {type: AmbientOcclusion, hit: hit, rays: 32, steps: 10}
-  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 4, secondary: 4}
+  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 32, specular_samples: 32, sampler: importance, random: r2}
+  ao: {type: AmbientOcclusion, hit: hit, rays: 64, steps: 10, random: r2}
+  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 8, secondary: 2, random: r2}
+  # Each layer's filter as preview-denoised.yaml chose it at 128² (docs/denoising.md).
+  diffuse_dn: {type: Denoise, layer: beauty.diffuse, hit: hit, albedo: hit.albedo, iterations: 4, sigma_normal: 16, sigma_luminance: 16}
+  specular_dn: {type: Denoise, layer: beauty.specular, hit: hit, iterations: 4, sigma_normal: 64, sigma_luminance: 4}
+  ao_dn: {type: Denoise, layer: ao, hit: hit, iterations: 4, sigma_normal: 32, sigma_luminance: 4}
+  sss_dn: {type: Denoise, layer: sss, hit: hit, iterations: 4, sigma_normal: 32, sigma_luminance: 16, firefly: 10}
   comp:
     type: Composite
     background: environment
     environment: sky
     camera: cam
     layers:
-      - {input: beauty.diffuse, gain: 0.6}
-      - {input: ao, mode: multiply}
-      - {input: beauty.specular, gain: 0.6}
-      - {input: sss, gain: 0.8}
+      - {input: diffuse_dn, gain: 0.6}
+      - {input: ao_dn, mode: multiply}
+      - {input: specular_dn, gain: 0.6}
+      - {input: sss_dn, gain: 0.8}
   out:
     type: Output
     image: comp
     path: shot-orbit.exr
     png: shot-orbit.png
     exposure: -1
-    layers: [beauty.diffuse, beauty.specular, ao, sss, sss.attenuation, hit.depth, hit.normal]
+    layers: [diffuse_dn, specular_dn, ao_dn, sss_dn, beauty.diffuse, beauty.specular, ao, sss, hit.depth, hit.normal]
 animation:
   frames: [1, 48]
   fps: 24
+  # Reuse along the shot: 8 passes of history from frame to frame; a range that starts inside
+  # the shot renders the 2 frames before it first (strata render --reuse / --warmup override).
+  reuse: {history: 8, warmup: 2}
   tracks:
     cam.azimuth: [[1, 35], [48, 95]]
     cam.elevation: [[1, 2], [48, 12]]
-    comp.layers[sss].gain: [[1, 0, linear], [24, 0.8]]
+    comp.layers[sss_dn].gain: [[1, 0, linear], [24, 0.8]]

@@ -67,7 +67,9 @@ seconds() {  # wall time of a command, in seconds
 }
 if [ ! -f "$out/ref/f.$(printf %04d "$frames").exr" ]; then
   echo "reference: $refPasses passes per frame"
-  seconds $strata render "$out/reference.yaml" "${common[@]}" --passes "$refPasses" -o "$out/ref" >"$out/ref.seconds"
+  # A seed no run below uses: sharing the reference's samples would hide their error.
+  seconds $strata render "$out/reference.yaml" "${common[@]}" --passes "$refPasses" --seed 1000 \
+    -o "$out/ref" >"$out/ref.seconds"
 fi
 declare -A label args
 label[independent]="preview, a seed per frame"
@@ -87,12 +89,31 @@ for c in "${order[@]}"; do
   [ "$c" = base ] && n=1
   for ((s = 1; s <= n; ++s)); do
     dir="$out/$c/$s"
-    # shellcheck disable=SC2086
-    t=$(seconds $strata render ${args[$c]} "${common[@]}" --seed "$s" -o "$dir")
-    per=$(echo "$t / $frames" | bc -l)
+    # A run already made (its frames and its time) is measured again, not rendered again.
+    if [ ! -f "$dir/seconds" ]; then
+      # shellcheck disable=SC2086
+      seconds $strata render ${args[$c]} "${common[@]}" --seed "$s" -o "$dir" >"$dir.seconds"
+      mv "$dir.seconds" "$dir/seconds"
+    fi
+    per=$(echo "$(cat "$dir/seconds") / $frames" | bc -l)
     $strata compare "$dir/f.exr" "$out/ref/f.exr" --sequence --range "$range" |
       awk -v c="$c" -v s="$s" -v p="$per" '$1 ~ /^(comp|diffuse|specular|ao|scatter)$/ && $2 ~ /^[0-9.e+-]+$/ {print c "," s "," p "," $1 "," $2 "," $3}' >>"$out/flicker.csv"
     echo "$c seed $s: $(printf %.2f "$per") s per frame"
+  done
+done
+
+# How many frames of warm-up a range needs (a shard, with reuse): the composite's RMSE over the
+# range's first two frames (from the middle of the shot) after K frames of history.
+mid=$(((frames + 1) / 2))
+two="$mid-$((mid + 1))"
+echo "warmup,seed,comp_rmse" >"$out/warmup.csv"
+for k in 0 1 2 4 8; do
+  for ((s = 1; s <= seeds; ++s)); do
+    dir="$out/warmup/$k/$s"
+    $strata render "$out/denoised.yaml" --shot --range "$two" --size "${size}x${size}" --no-mp4 \
+      --reuse "$history" --warmup "$k" --seed "$s" -o "$dir" >/dev/null
+    $strata compare "$dir/f.exr" "$out/ref/f.exr" --sequence --range "$two" |
+      awk -v k="$k" -v s="$s" '$1 == "comp" {print k "," s "," $2}' >>"$out/warmup.csv"
   done
 done
 
@@ -110,3 +131,6 @@ awk -F, -v frames="$frames" -v size="$size" -v ref="$refPasses" '
       for (j = 1; j <= 5; ++j) { k = c SUBSEP L[j]; if (!(k in n)) continue
         printf "| %s | %s | %s | %s | %.2f |\n", c, L[j], ms(f[k], ff[k], n[k]), ms(t[k], tt[k], n[k]), sec[c] / ns[c] } }
   }' "$out/flicker.csv" | tee "$out/flicker.md"
+awk -F, -v mid="$mid" 'NR > 1 { n[$1]++; f[$1] += $3; if (!($1 in seen)) { seen[$1] = 1; o[++no] = $1 } }
+  END { printf "\nWarm-up before a range that starts at frame %d (reuse): the composite RMSE over its first two frames, mean over seeds.\n\n| warm-up frames | frame RMSE |\n| ---: | ---: |\n", mid
+        for (i = 1; i <= no; ++i) printf "| %s | %.4f |\n", o[i], f[o[i]] / n[o[i]] }' "$out/warmup.csv" | tee -a "$out/flicker.md"

@@ -225,3 +225,19 @@ TEST(GraphAnimation, AShotsMovieIsNamedForItsFramesWithoutTheNumber) {
   // Only the file name holds the number's place: a folder named take#1 stays.
   EXPECT_EQ(anim::moviePath("take#1/head.png", "0005-0009"), "take#1/head.0005-0009.mp4");
 }
+
+TEST(GraphAnimation, AShotSaysHowItReusesAndWhatIsWrongWithIt) {
+  Diagnostics d;
+  const Graph g = load(
+      "animation:\n  frames: [1, 10]\n  reuse: {history: 8, warmup: 4}\n  tracks:\n"
+      "    cam.azimuth: [[1, 0], [10, 90]]\n",
+      d);
+  ASSERT_TRUE(d.ok()) << d.str();
+  EXPECT_EQ(g.animation->reuseHistory, 8);
+  EXPECT_EQ(g.animation->reuseWarmup, 4);
+  Diagnostics bad;
+  load("animation:\n  frames: [1, 10]\n  reuse: {histroy: 8, warmup: -1}\n", bad);
+  EXPECT_NE(bad.str().find("did you mean 'history'"), std::string::npos) << bad.str();
+  EXPECT_NE(bad.str().find("'warmup' is a whole number from 0"), std::string::npos) << bad.str();
+  EXPECT_NE(bad.str().find("shot.yaml:14:"), std::string::npos) << bad.str();
+}

@@ -324,3 +324,22 @@ TEST(ShotCli, ReuseAlongTheShotCarriesEstimatesAndIsDeterministicForARange) {
   std::cout << "diffuse RMSE at frame 4: alone " << alone << ", carried " << carried << "\n";
   EXPECT_LT(carried, alone / 1.4);
 }
+
+TEST(ShotCli, SameSeedGivesEveryFrameTheRendersSeed) {
+  // --same-seed: the noise sticks to the screen (each frame draws the render seed's samples);
+  // the frames still differ where the camera moved.
+  test::TempDir dir;
+  test::writeText(dir.file("spin.yaml"), kShot);
+  std::string out;
+  ASSERT_EQ(
+      test::runStrata("render " + dir.file("spin.yaml") +
+                          " --shot --same-seed --seed 7 --range 1-2 --no-mp4 -o " + dir.file("s"),
+                      &out),
+      0)
+      << out;
+  const io::Image a = io::readImage(dir.file("s/spin.0001.exr"));
+  const io::Image b = io::readImage(dir.file("s/spin.0002.exr"));
+  EXPECT_EQ(a.attributes.at("strata:seed"), "7");
+  EXPECT_EQ(b.attributes.at("strata:seed"), "7");
+  EXPECT_NE(a.pixels, b.pixels);
+}

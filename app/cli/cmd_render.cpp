@@ -52,11 +52,11 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
   cmd->add_option("--reuse", o->shotRequest.reuse,
                   "with --shot: reuse along the shot, carrying each estimate that may be carried "
                   "from frame to frame with at most N passes of history (0: every frame on its "
-                  "own)")
+                  "own; default: the animation's reuse: history)")
       ->check(CLI::Range(0, 1 << 20));
   cmd->add_option("--warmup", o->shotRequest.warmup,
-                  "with --shot --reuse: frames before the range rendered first, unwritten, as "
-                  "its history")
+                  "with --shot and reuse: frames before the range rendered first, unwritten, as "
+                  "its history (default: the animation's reuse: warmup)")
       ->check(CLI::Range(int64_t(0), int64_t(1000000)));
   cmd->add_flag("--same-seed", o->shotRequest.sameSeed,
                 "with --shot: every frame with --seed itself, not a seed of its own (noise that "
@@ -72,7 +72,7 @@ void addRenderCommand(CLI::App& cli, int& exitCode) {
     }
     if (!o->shot &&
         (!o->shotRequest.range.empty() || o->shotRequest.step != 1 || !o->shotRequest.movie ||
-         o->shotRequest.reuse != 0 || o->shotRequest.warmup != 0 || o->shotRequest.sameSeed)) {
+         o->shotRequest.reuse >= 0 || o->shotRequest.warmup >= 0 || o->shotRequest.sameSeed)) {
       std::cerr << "strata render: --range, --step, --reuse, --warmup, --same-seed and --no-mp4 "
                    "go with --shot\n";
       exitCode = 1;

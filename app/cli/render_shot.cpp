@@ -55,10 +55,11 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
   Executor exec(gpu, reg);
   // Reuse along the shot: the frames before the range that are rendered first, unwritten, as
   // its history (every step-th, as the range itself).
-  const int reuse = s.reuse;
+  const int reuse = s.reuse >= 0 ? s.reuse : a.reuseHistory;
+  const int64_t warmupFrames = s.warmup >= 0 ? s.warmup : a.reuseWarmup;
   std::vector<int64_t> warmup;
   if (reuse > 0)
-    for (int64_t k = s.warmup; k >= 1; --k)
+    for (int64_t k = warmupFrames; k >= 1; --k)
       if (const int64_t f = frames.front() - k * s.step; f >= a.first) warmup.push_back(f);
   if (!warmup.empty())
     std::printf("    reuse along the shot: %zu frame(s) before %lld rendered first as history\n",

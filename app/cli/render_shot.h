@@ -27,8 +27,8 @@ struct ShotRequest {
   // Reuse along the shot: passes of history each carried estimate keeps from frame to frame
   // (0: every frame on its own, bit for bit what it is rendered alone), and the frames before
   // the range rendered first as history when the range starts inside the shot.
-  int reuse = 0;
-  int64_t warmup = 0;
+  int reuse = -1;  // -1: the animation's `reuse: history` (0 when it says none)
+  int64_t warmup = -1;
   // Every frame with the render's seed itself (not one of its own): the noise sticks to the
   // screen and slides over the moving image. For measuring that, mostly.
   bool sameSeed = false;

@@ -42,6 +42,11 @@ struct Animation {
   double fps = 24;
   std::vector<Track> tracks;
   std::vector<PoseTrack> poses;
+  // Reuse along the shot by default (`reuse: {history, warmup}`; strata render --reuse and
+  // --warmup override): passes of history carried from frame to frame (0: every frame on its
+  // own), and frames rendered before a range as its history.
+  int reuseHistory = 0;
+  int64_t reuseWarmup = 0;
   SourceLoc loc;
   std::string yaml;  // the section as written, saved back whole by the saver's own layout
 };

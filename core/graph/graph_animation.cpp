@@ -38,10 +38,10 @@ class AnimationLoader {
     }
     for (const auto& kv : node) {
       const std::string key = kv.first.Scalar();
-      if (key != "frames" && key != "fps" && key != "tracks")
+      if (key != "frames" && key != "fps" && key != "tracks" && key != "reuse")
         error(kv.first, "",
               "unknown key '" + key + "' in 'animation'" +
-                  suggestion(key, {"frames", "fps", "tracks"}));
+                  suggestion(key, {"frames", "fps", "tracks", "reuse"}));
     }
     const YAML::Node frames = node["frames"];
     int64_t first = 0, last = 0;
@@ -66,6 +66,7 @@ class AnimationLoader {
       if (!toDouble(fps, a.fps) || !(a.fps > 0) || a.fps > 1000)
         error(fps, "", "'fps' is a number of frames per second in (0, 1000]");
     }
+    if (const YAML::Node reuse = node["reuse"]) loadReuse(reuse, a);
     if (const YAML::Node tracks = node["tracks"]) {
       if (!tracks.IsMap()) {
         error(tracks, "", "'tracks' is a map of a target (as --set names it) to its keys");
@@ -86,6 +87,29 @@ class AnimationLoader {
   }
 
  private:
+  // `reuse: {history: N, warmup: K}`: the shot's reuse along it, what --reuse / --warmup say.
+  void loadReuse(const YAML::Node& n, anim::Animation& a) {
+    const std::string form =
+        "'reuse' is {history: N, warmup: K}: passes of history carried from frame to frame "
+        "(0: none) and frames rendered before a range as its history";
+    if (!n.IsMap()) return error(n, "", form);
+    for (const auto& kv : n) {
+      const std::string key = kv.first.Scalar();
+      int64_t v = 0;
+      if (key != "history" && key != "warmup")
+        error(kv.first, "",
+              "unknown key '" + key + "' in 'reuse'" + suggestion(key, {"history", "warmup"}));
+      else if (!toInt(kv.second, v) || v < 0 || v > (key == "history" ? 1 << 20 : 1000000))
+        error(kv.second, "",
+              "'" + key + "' is a whole number from 0 to " +
+                  (key == "history" ? std::to_string(1 << 20) : std::string("1000000")));
+      else if (key == "history")
+        a.reuseHistory = int(v);
+      else
+        a.reuseWarmup = v;
+    }
+  }
+
   void error(const YAML::Node& at, const std::string& track, const std::string& what) {
     diags_.error(locOf(at, file_), "", (track.empty() ? "" : "track '" + track + "': ") + what);
   }

@@ -1,8 +1,7 @@
 # Golden test of graphs/shot-orbit.yaml at frame 12 of its shot (strata test; references in
-# shot-orbit/ beside this file, written by scripts/update-goldens.sh). The preview's counts (its
-# stack at 64x64): with 64 / 8 estimates a 5-degree turn of the sky and a 10% longer AO reach
-# went unseen. No AO perturbation: at this view a 10% or even 50% longer reach moves the ao
-# layer's mean by less than the 0.21% this test can see (t -2.5 and -2.9 of 4.8).
+# shot-orbit/ beside this file, written by scripts/update-goldens.sh): its stack (the preview's
+# estimators denoised, as preview-denoised.yaml has them) at 64x64, each estimate one frame
+# without reuse along the shot. The perturbations look at the layers before their filters.
 strata_test: 1
 graph: ../../graphs/shot-orbit.yaml
 shot_frame: 12     # mid-move, mid-fade: the tracks applied as strata render --shot does
