@@ -86,7 +86,8 @@ TEST(OldSpellingsCli, HelpShowsOnlyTheNewNames) {
   EXPECT_TRUE(has(out, "--baseline-passes") && has(out, "--reference-passes")) << out;
   EXPECT_FALSE(has(out, "--baseline-frames") || has(out, "--reference-frames")) << out;
   EXPECT_TRUE(has(out, "--frames")) << out;  // the camera path's frames: a frame's meaning now
-  if (test::runStrata("edit --help", &out) == 0) {  // built with the editor
+  // Built with the editor (without it, `edit --help` is the main help: no --script).
+  if (test::runStrata("edit --help", &out) == 0 && has(out, "--script")) {
     EXPECT_TRUE(has(out, "--max-passes")) << out;
     EXPECT_FALSE(has(out, "--max-frames")) << out;
   }
@@ -118,7 +119,8 @@ TEST(OldSpellingsCli, ReferenceBenchAndEditTakeTheirOldFlags) {
   EXPECT_TRUE(has(out, "strata bench: --reference-frames and --reference-passes are one option"))
       << out;
 
-  if (test::runStrata("edit --help", &out) != 0) return;  // built without the editor
+  // Built without the editor, `edit --help` is the main help, which has no --script.
+  if (test::runStrata("edit --help", &out) != 0 || !has(out, "--script")) return;
   // A window too small fails after the flags are checked, without opening anything.
   EXPECT_EQ(test::runStrata("edit --max-frames 2 --window 10x10", &out), 2);
   EXPECT_TRUE(has(out, "note: --max-frames is now --max-passes")) << out;
