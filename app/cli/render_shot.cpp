@@ -19,11 +19,11 @@ namespace strata::app {
 RunReport renderImage(Executor& exec, RunSettings rs, int passes, PassProgress& progress) {
   RunReport r;
   const int base = rs.frame;
-  const bool frameStart = rs.shotFrameStart;
+  const bool frameStart = rs.shotFrameStart, write = rs.writeOutputs;
   for (int f = 0; f < passes; ++f) {
     rs.frame = base + f;
     rs.shotFrameStart = frameStart && f == 0;
-    rs.writeOutputs = f + 1 == passes;
+    rs.writeOutputs = write && f + 1 == passes;
     const RunReport fr = exec.run(rs);
     progress.clear();
     if (passes > 1 && isatty(fileno(stderr)))
@@ -105,14 +105,9 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
     pass += r.passes;
     try {
       exec.setGraph(gf);
-      if (history) {
+      if (history) {  // its passes, nothing written
         rs.writeOutputs = false;
-        for (int f = 0; f < r.passes; ++f) {
-          RunSettings h = rs;
-          h.frame = rs.frame + f;
-          h.shotFrameStart = rs.shotFrameStart && f == 0;
-          exec.run(h);
-        }
+        renderImage(exec, rs, r.passes, progress);
         continue;
       }
       const RunReport rep = renderImage(exec, rs, r.passes, progress);

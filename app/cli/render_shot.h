@@ -16,7 +16,8 @@ struct RenderRequest {
   bool profile = false;
 };
 
-// The progressive loop of one image: `passes` runs, the outputs written after the last. The
+// The progressive loop of one image: `passes` runs, the outputs written after the last (none
+// when `rs.writeOutputs` is off: a shot's history frame). The
 // report holds the first run's times (everything ran) and the last run's files and samples.
 RunReport renderImage(Executor& exec, RunSettings rs, int passes, PassProgress& progress);
 
