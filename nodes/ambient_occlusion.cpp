@@ -35,7 +35,7 @@ class AmbientOcclusionNode : public NodeImpl {
     const float voxel = hit->volume->minVoxelWorld();
     bindVolume(prog, *hit->volume);
     bindCut(prog, *hit->volume, cut::View::Light);
-    bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.accumulatedFrames()));
+    bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.sampleIndex()));
     gl::setUniform(prog, "uRays", int(p.integer("rays")));
     gl::setUniform(prog, "uSteps", int(p.integer("steps")));
     gl::setUniform(prog, "uStepLength", float(p.number("step_length")) * voxel);

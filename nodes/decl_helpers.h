@@ -88,8 +88,9 @@ inline ParamDecl randomParam() {
 // The bound on what a view-dependent output keeps across a camera move (ViewReuse::Bounded).
 inline ParamDecl viewHistoryParam() {
   return intParam("view_history", 4,
-                  "interactive use: passes of a view-dependent layer's estimate kept across a "
-                  "camera move (0 starts it over; more is smoother but lets highlights trail)",
+                  "passes of a view-dependent layer's estimate kept across a camera move (the "
+                  "editor's, a shot's next frame with reuse; 0 starts it over; more is smoother "
+                  "but lets highlights trail)",
                   0, 1 << 20);
 }
 

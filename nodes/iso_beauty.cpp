@@ -50,7 +50,7 @@ class IsoBeautyNode : public NodeImpl {
     bindHit(prog, *hit);
     bindEnvironment(prog, *env);
     if (p.text("sampler") == "mis") bindEnvironmentSampling(prog, *env);
-    bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.accumulatedFrames()));
+    bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.sampleIndex()));
 
     frameDiffuse_ = ctx.gpu().image(w, h, std::move(frameDiffuse_));
     frameSpecular_ = ctx.gpu().image(w, h, std::move(frameSpecular_));

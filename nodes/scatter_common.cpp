@@ -86,7 +86,7 @@ class ScatterNode : public NodeImpl {
         z.push_back(float(focusedLobeNormalization(s.q[k], alphaT[k])));
       gl::setUniformArray(prog, "uLobeNorm", z);
     }
-    bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.accumulatedFrames()));
+    bindRandom(prog, ctx.gpu(), ctx.run().seed, int(ctx.sampleIndex()));
     glBindTextureUnit(kUnitTransfer, tf->lut->id());
     gl::setUniform(prog, "uTransfer", kUnitTransfer);
     gl::setUniform(prog, "uSigmaScale", sigmaScale(*hit->volume, *tf));
@@ -128,12 +128,13 @@ class ScatterNode : public NodeImpl {
     work_.run(ctx, prog,
               workShape(*hit, p, primary, secondary, cache != nullptr, irradiance, estimator == 2),
               [&] { counter_.reset(); });
-    const bool reset = ctx.accumulatedFrames() == 0;
     // The layer goes out as an estimate: its variance from the spread between frames (from the
     // fourth on; unknown before, where a Denoise estimates it from the neighbourhood), and the
-    // hit it was computed on. The pass measures no variance among its own samples yet.
-    History history;
-    history.kind = reset ? History::Kind::Reset : History::Kind::Continue;
+    // hit it was computed on. The pass measures no variance among its own samples yet. Across
+    // a camera move (the editor's orbit, a shot's next frame) it keeps at most `view_history`
+    // passes, reprojected: the lobe about the refracted view follows the eye, as specular does.
+    const History history = ctx.history(outputName());
+    const bool reset = history.kind != History::Kind::Continue;
     const Estimate e = accOut_.add(ctx.gpu(), *frameOut_, nullptr, history, hit, ctx.id());
     auto out = std::make_shared<ImageResource>();
     out->texture = e.mean;
@@ -284,6 +285,7 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
                "the surface the layer starts on (pixels whose first hit is another show 0)", 0, 7),
       floatParam("step", 1.0, "march step, in voxels", 1e-3, 64),
       randomParam(),
+      viewHistoryParam(),
   };
   d.params.push_back(enumParam(
       "lobe", "paper", {"paper", "phong"},
@@ -341,8 +343,10 @@ NodeDecl scatterFamilyDecl(ScatterMode mode) {
                 false),
   };
   const std::string out = mode == ScatterMode::Transmission ? "transmission" : "scatter";
-  d.outputs = {{out, PortType::Color, "the layer"},
+  // The attenuation starts over on a move: it is read at the first hit, which moved.
+  d.outputs = {{out, PortType::Color, "the layer", ViewReuse::Bounded},
                {"attenuation", PortType::Scalar, "mean transmittance of the first leg"}};
+  d.historyParam = "view_history";
   d.check = [mode](const NodeSpec& n, const ParamView& p, Diagnostics& diags) {
     check(mode, n, p, diags);
   };

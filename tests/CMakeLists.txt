@@ -81,8 +81,8 @@ endif()
 gtest_discover_tests(test_io DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
 # The command line as a user meets it: bad input, batch behaviour, compare exit codes.
-add_executable(test_cli cli_test.cpp bad_input_test.cpp batch_cli_test.cpp volume_report_test.cpp
-  golden_cli_test.cpp shot_cli_test.cpp old_spellings_cli_test.cpp)
+add_executable(test_cli cli_test.cpp bad_input_test.cpp batch_cli_test.cpp batch_shot_test.cpp
+  volume_report_test.cpp golden_cli_test.cpp shot_cli_test.cpp old_spellings_cli_test.cpp)
 target_link_libraries(test_cli PRIVATE strata_test_support GTest::gtest_main)
 gtest_discover_tests(test_cli DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 

@@ -217,6 +217,22 @@ TEST(ShotFrames, AFramesSeedDependsOnTheSeedAndTheFrameAlone) {
   EXPECT_EQ(seen.size(), 300u);  // no two (seed, frame) pairs share a stream here
 }
 
+TEST(ShotFrames, AWarmUpIsTheFramesBeforeARunAndAPassIndexIsTheFramesAlone) {
+  anim::Animation a;
+  a.first = 5;
+  a.last = 30;
+  using F = std::vector<int64_t>;
+  EXPECT_EQ(anim::warmupFrames(a, 10, 1, 2), (F{8, 9}));
+  EXPECT_EQ(anim::warmupFrames(a, 11, 3, 2), (F{5, 8}));  // every step-th, as the range
+  EXPECT_EQ(anim::warmupFrames(a, 6, 1, 4), (F{5}));      // none before the shot's first
+  EXPECT_EQ(anim::warmupFrames(a, 5, 1, 4), (F{}));
+  EXPECT_EQ(anim::warmupFrames(a, 10, 1, 0), (F{}));
+  // 3 passes a frame: frame 5 holds passes 0-2, frame 7 passes 6-8, whichever range renders it.
+  EXPECT_EQ(anim::shotPass(a, 5, 3, 0), 0);
+  EXPECT_EQ(anim::shotPass(a, 7, 3, 2), 8);
+  EXPECT_EQ(anim::shotPass(a, 6, 1, 0), 1);
+}
+
 TEST(GraphAnimation, AShotsMovieIsNamedForItsFramesWithoutTheNumber) {
   EXPECT_EQ(anim::moviePath("out/head.png", ""), "out/head.mp4");
   EXPECT_EQ(anim::moviePath("head.####.png", ""), "head.mp4");

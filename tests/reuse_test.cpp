@@ -112,21 +112,28 @@ NodeDecl probeDecl(const std::string& type, ViewReuse reuse) {
 }  // namespace
 
 TEST(Reuse, WhatReusesIsDeclaredOnTheNodes) {
-  // View-independent layers reproject; view-dependent ones keep a bounded history; the
-  // scatter family (its estimator is being rewritten) starts over; the camera declares which
-  // of its parameters are its pose.
+  // View-independent layers reproject; view-dependent ones (specular, the scatter family's
+  // lobe about the refracted view) keep a bounded history, the attenuation beside it starts
+  // over; the camera declares which of its parameters are its pose.
   EXPECT_EQ(out("IsoBeauty", "diffuse").reuse, ViewReuse::Reproject);
   EXPECT_EQ(out("IsoBeauty", "specular").reuse, ViewReuse::Bounded);
   EXPECT_EQ(builtinRegistry().find("IsoBeauty")->historyParam, "view_history");
   EXPECT_EQ(out("AmbientOcclusion", "ao").reuse, ViewReuse::Reproject);
-  for (const char* t : {"Scatter", "FastScatter", "Transmission"})
-    for (const auto& o : builtinRegistry().find(t)->outputs) EXPECT_EQ(o.reuse, ViewReuse::Reset);
+  for (const char* t : {"Scatter", "FastScatter", "Transmission"}) {
+    const NodeDecl& d = *builtinRegistry().find(t);
+    EXPECT_EQ(d.historyParam, "view_history") << t;
+    EXPECT_EQ(d.outputs.at(0).reuse, ViewReuse::Bounded) << t;
+    EXPECT_EQ(d.outputs.at(1).name, "attenuation") << t;
+    EXPECT_EQ(d.outputs.at(1).reuse, ViewReuse::Reset) << t;
+  }
   EXPECT_EQ(
       builtinRegistry().find("Camera")->viewParams,
       (std::vector<std::string>{"azimuth", "elevation", "distance", "fov", "target", "jitter"}));
   // Every other node reuses nothing.
   for (const auto& d : builtinRegistry().all()) {
-    if (d.type == "IsoBeauty" || d.type == "AmbientOcclusion") continue;
+    if (d.type == "IsoBeauty" || d.type == "AmbientOcclusion" || d.type == "Scatter" ||
+        d.type == "FastScatter" || d.type == "Transmission")
+      continue;
     for (const auto& o : d.outputs) EXPECT_EQ(o.reuse, ViewReuse::Reset) << d.type;
   }
 }

@@ -343,3 +343,68 @@ TEST(ShotCli, SameSeedGivesEveryFrameTheRendersSeed) {
   EXPECT_EQ(b.attributes.at("strata:seed"), "7");
   EXPECT_NE(a.pixels, b.pixels);
 }
+
+namespace {
+
+// Two nested spheres in a medium, the camera turning 10° a frame: Scatter's layer alone.
+std::string scatterShot(const std::string& history) {
+  return "strata: 1\nname: glow\nnodes:\n"
+         "  ball: {type: Volume, procedural: sphere, dims: [32, 32, 32]}\n"
+         "  sky: {type: Environment, kind: gradient}\n"
+         "  tf: {type: TransferFunction, opacity: [[0, 0], [0.25, 0], [0.3, 0.05], [1, 0.1]]}\n"
+         "  cam: {type: Camera, width: 32, height: 32, elevation: 20}\n"
+         "  surf: {type: Surfaces, iso: [0.3, 0.6], kd: 0.8, kt: 0.8}\n"
+         "  hit: {type: FirstHit, volume: ball, camera: cam, surfaces: surf}\n"
+         "  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 2, "
+         "secondary: 1, view_history: " +
+         history +
+         "}\n"
+         "  comp: {type: Composite, layers: [{input: sss}]}\n"
+         "  out: {type: Output, image: comp, path: g.exr, layers: [sss]}\n"
+         "animation:\n  frames: [1, 4]\n  tracks:\n    cam.azimuth: [[1, 0, linear], [4, 30]]\n";
+}
+
+}  // namespace
+
+TEST(ShotCli, ReuseDrawsEachFramesOwnSamplesAndCarriesTheScatteringLayer) {
+  test::TempDir dir;
+  auto render = [&](const std::string& graph, const std::string& args, const std::string& out) {
+    std::string log;
+    EXPECT_EQ(test::runStrata(
+                  "render " + dir.file(graph) + " --shot --no-mp4 " + args + " -o " + dir.file(out),
+                  &log),
+              0)
+        << log;
+  };
+  auto scatter = [&](const std::string& file) {
+    const io::Image im = io::readImage(dir.file(file));
+    const auto c = std::find(im.channels.begin(), im.channels.end(), "scatter.R");
+    EXPECT_NE(c, im.channels.end()) << file;
+    std::vector<float> v;
+    for (size_t p = 0; p < size_t(im.width) * im.height; ++p)
+      v.push_back(im.pixels[p * im.channels.size() + size_t(c - im.channels.begin())]);
+    return v;
+  };
+  // view_history 0: Scatter starts over on every frame, so a frame's layer is its own passes
+  // alone: the shot's pass 3 at frame 4 whichever range renders it (no warm-up needed), and
+  // never pass 0's samples again, which a one-seed render draws at every frame.
+  test::writeText(dir.file("reset.yaml"), scatterShot("0"));
+  render("reset.yaml", "--reuse 8", "whole");
+  render("reset.yaml", "--reuse 8 --range 4 --warmup 0", "alone");
+  render("reset.yaml", "--same-seed --range 4", "stuck");
+  EXPECT_EQ(scatter("whole/g.0004.exr"), scatter("alone/g.0004.exr"));
+  EXPECT_NE(scatter("whole/g.0004.exr"), scatter("stuck/g.0004.exr"));
+  // The default view_history (4 passes) carries the layer across the orbit's 10° steps: frame
+  // 4 against 64 passes of it is under 1/1.7 of one frame's error (about 4 passes carried, less
+  // what the orbit disoccludes; measured 0.019 against 0.045).
+  test::writeText(dir.file("carry.yaml"), scatterShot("4"));
+  render("carry.yaml", "--reuse 8", "carried");
+  render("carry.yaml", "--range 4", "own");
+  render("carry.yaml", "--range 4 --passes 64 --seed 9", "ref");
+  const io::Image ref = io::readImage(dir.file("ref/g.0004.exr"));
+  const double carried =
+      channelRmse(io::readImage(dir.file("carried/g.0004.exr")), ref, "scatter.R");
+  const double own = channelRmse(io::readImage(dir.file("own/g.0004.exr")), ref, "scatter.R");
+  std::cout << "scatter RMSE at frame 4: alone " << own << ", carried " << carried << "\n";
+  EXPECT_LT(carried, own / 1.7);
+}

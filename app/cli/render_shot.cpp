@@ -19,9 +19,11 @@ namespace strata::app {
 RunReport renderImage(Executor& exec, RunSettings rs, int passes, PassProgress& progress) {
   RunReport r;
   const int base = rs.frame;
+  const int64_t shotBase = rs.shotPass;
   const bool frameStart = rs.shotFrameStart, write = rs.writeOutputs;
   for (int f = 0; f < passes; ++f) {
     rs.frame = base + f;
+    if (shotBase >= 0) rs.shotPass = shotBase + f;
     rs.shotFrameStart = frameStart && f == 0;
     rs.writeOutputs = write && f + 1 == passes;
     const RunReport fr = exec.run(rs);
@@ -37,6 +39,17 @@ RunReport renderImage(Executor& exec, RunSettings rs, int passes, PassProgress& 
   }
   if (passes > 1 && isatty(fileno(stderr))) std::fprintf(stderr, "\n");
   return r;
+}
+
+void setShotReuse(RunSettings& rs, const anim::Animation& a, int history, int64_t frame, int passes,
+                  bool continues, int64_t from) {
+  rs.reuseAcrossViews = true;
+  rs.shotHistory = history;
+  rs.shotFrameStart = continues;
+  rs.shotPass = anim::shotPass(a, frame, passes, 0);
+  rs.frameTarget = 0;  // a carried estimate holds more passes than one frame's
+  rs.header.push_back({"reuse_history", std::to_string(history)});
+  rs.header.push_back({"reuse_from_frame", std::to_string(from)});
 }
 
 bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, GpuServices& gpu,
@@ -57,16 +70,15 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
   // its history (every step-th, as the range itself).
   const int reuse = s.reuse >= 0 ? s.reuse : a.reuseHistory;
   const int64_t warmupFrames = s.warmup >= 0 ? s.warmup : a.reuseWarmup;
-  std::vector<int64_t> warmup;
-  if (reuse > 0)
-    for (int64_t k = warmupFrames; k >= 1; --k)
-      if (const int64_t f = frames.front() - k * s.step; f >= a.first) warmup.push_back(f);
+  const std::vector<int64_t> warmup =
+      reuse > 0 ? anim::warmupFrames(a, frames.front(), s.step, warmupFrames)
+                : std::vector<int64_t>{};
   if (!warmup.empty())
     std::printf("    reuse along the shot: %zu frame(s) before %lld rendered first as history\n",
                 warmup.size(), static_cast<long long>(frames.front()));
   const int64_t firstWritten = frames.front();
   frames.insert(frames.begin(), warmup.begin(), warmup.end());
-  int pass = 0;  // every pass of the render, history frames included: reuse's running count
+  int pass = 0;  // every pass of the render, history frames included: each a new RunSettings::frame
   const auto t0 = std::chrono::steady_clock::now();
   // Each Output's PNG name as written, and the frames it gave, for the MP4 previews.
   std::map<std::string, std::vector<std::string>> pngs;
@@ -88,19 +100,16 @@ bool renderShot(const Graph& g, const RenderRequest& r, const ShotRequest& s, Gp
     }
     const bool history = i < warmup.size();
     // With reuse the render's seed stays (an estimate carried to the next frame must stay one
-    // estimate) and the passes count on across frames, so each draws new samples.
+    // estimate) and each pass draws the samples of its index in the whole shot: new ones every
+    // frame, the same ones whichever range renders the frame.
     RunSettings rs = runSettingsFor(
         gf, reuse > 0 || s.sameSeed ? r.seed : anim::frameSeed(r.seed, frame), r.outDir);
     rs.work = r.budget;
     rs.observer = &progress;
     rs.header = shotHeader(a, frame, r.seed);
     if (reuse > 0) {
-      rs.reuseAcrossViews = true;
-      rs.shotHistory = reuse;
-      rs.shotFrameStart = i > 0;
+      setShotReuse(rs, a, reuse, frame, r.passes, i > 0, frames.front());
       rs.frame = pass;
-      rs.header.push_back({"reuse_history", std::to_string(reuse)});
-      rs.header.push_back({"reuse_from_frame", std::to_string(frames.front())});
     }
     pass += r.passes;
     try {

@@ -3,6 +3,7 @@
 // graph's whole shot frame by frame: `strata render GRAPH --shot [--range A-B] [--step N]`.
 #include <string>
 
+#include "anim/animation.h"
 #include "cli/pass_progress.h"
 #include "exec/executor.h"
 
@@ -34,6 +35,13 @@ struct ShotRequest {
   // screen and slides over the moving image. For measuring that, mostly.
   bool sameSeed = false;
 };
+
+// Reuse along the shot for the passes of `frame` (RunSettings::shotHistory and shotPass; the
+// seed stays the caller's): each carried estimate keeps at most `history` passes; `continues`
+// is false for the first frame of a run, which has nothing before it to carry; `from`, the
+// frame the run began at, goes into the header beside the history.
+void setShotReuse(RunSettings& rs, const anim::Animation& a, int history, int64_t frame, int passes,
+                  bool continues, int64_t from);
 
 // Every frame of the graph's shot: its tracks applied at the frame, its Output paths numbered
 // (anim::framePath), its seed anim::frameSeed(seed, frame), its frame and track values in the

@@ -150,6 +150,12 @@ std::optional<BatchPlan> planBatch(const BatchOptions& o) {
     p.graph = batch::applyItem(*graphs[item.graph], item, reg, d, &p.overrides);
     report.add(d);
     if (!d.ok()) continue;
+    if (item.shot && p.graph.animation) {
+      const batch::Shot& shot = plan.jobs.shot;
+      p.item.reuse = shot.reuse >= 0 ? shot.reuse : p.graph.animation->reuseHistory;
+      p.item.warmup = shot.warmup >= 0 ? shot.warmup : p.graph.animation->reuseWarmup;
+      p.item.step = shot.step;
+    }
     Diagnostics c;
     const CompiledGraph compiled = compileGraph(p.graph, reg, c);
     report.add(c, item.name);
@@ -201,7 +207,17 @@ std::string itemKeyOf(const PlannedItem& it, const BatchPlan& plan, batch::FileH
   // The graph as it renders: overrides applied, editor positions (which batch ignores) left out.
   Graph g = it.graph;
   g.editor.clear();
-  k.graphHash = batch::hashText(saveGraph(g, builtinRegistry()));
+  std::string text = saveGraph(g, builtinRegistry());
+  // With reuse along the shot a frame's pixels depend on its history too (the jobs file may
+  // set it over the graph's); without it the key is what it always was.
+  if (it.item.reuse > 0)
+    text.append("\nreuse ")
+        .append(std::to_string(it.item.reuse))
+        .append(" warmup ")
+        .append(std::to_string(it.item.warmup))
+        .append(" step ")
+        .append(std::to_string(it.item.step));
+  k.graphHash = batch::hashText(text);
   for (const auto& f : it.inputs) k.inputs.emplace_back(f, hashes.of(f));
   k.seed = it.item.seed;
   k.passes = it.item.passes;

@@ -15,6 +15,7 @@
 #include "batch/resume.h"
 #include "batch/stale_temps.h"
 #include "cli/pass_progress.h"
+#include "cli/render_shot.h"
 #include "cli/session.h"
 #include "exec/executor.h"
 #include "farm/batch.h"
@@ -74,6 +75,27 @@ void merge(std::vector<batch::NodeRecord>& into, const RunReport& r) {
     it->gpuMs += n.gpuMs;
     it->cpuMs += n.cpuMs;
   }
+}
+
+// Reuse along the shot: the run of frames whose estimates the executor holds, and the frame it
+// rendered last. A frame that follows it (the same graph and sweep values, the next frame by the
+// shot's step) carries them on; any other starts a run of its own, with its warm-up.
+struct ShotRun {
+  bool on = false;
+  size_t graph = 0;
+  std::string suffix, size;
+  uint32_t seed = 0;
+  int64_t frame = 0, from = 0;
+  bool follows(const batch::Item& it) const {
+    return on && graph == it.graph && suffix == it.suffix && size == it.size && seed == it.seed &&
+           frame + it.step == it.frame;
+  }
+};
+
+std::string frameList(const std::vector<int64_t>& frames, int64_t step) {
+  const std::string a = std::to_string(frames.front()), b = std::to_string(frames.back());
+  if (frames.size() == 1) return "frame " + a;
+  return "frames " + a + "-" + b + (step > 1 ? " (every " + std::to_string(step) + ")" : "");
 }
 
 class Progress {
@@ -144,6 +166,7 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force, const Wor
   PassProgress passes("  ");
   std::vector<std::string> failures;
   int64_t tick = 0;  // a new RunSettings::frame for every pass the executor runs, across items
+  ShotRun shotRun;
   const auto t0 = std::chrono::steady_clock::now();
   for (size_t i = range.first; i < range.last; ++i) {
     const PlannedItem& it = plan.items[i];
@@ -193,30 +216,87 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force, const Wor
     e.size = it.item.size;
     try {
       log << "gl " << session->info().platform << ", " << session->info().renderer << "\n";
-      if (!exec || execGraph != it.item.graph) {
+      const anim::Animation* shot =
+          it.item.shot && it.graph.animation ? &*it.graph.animation : nullptr;
+      const bool reuse = shot && it.item.reuse > 0;
+      const bool follows = reuse && shotRun.follows(it.item);
+      // A run of a shot with reuse starts from a fresh executor: no estimate of another run
+      // (another sweep value, the frames before a gap) may be carried into it.
+      if (!exec || execGraph != it.item.graph || (reuse && !follows)) {
         exec = std::make_unique<Executor>(session->gpu(), builtinRegistry());
         execGraph = it.item.graph;
       }
-      exec->setGraph(it.graph);
       // A shot's frame: its own seed from the item's and its number (never from the shard or
       // the order), and the frame and its track values in the header, as `render --shot` has.
+      // With reuse the item's seed itself, as `render --shot` keeps the render's.
       const uint32_t seed =
-          it.item.shot ? anim::frameSeed(it.item.seed, it.item.frame) : it.item.seed;
+          it.item.shot && !reuse ? anim::frameSeed(it.item.seed, it.item.frame) : it.item.seed;
       RunSettings rs = runSettingsFor(it.graph, seed, plan.outputDir);
-      if (it.item.shot && it.graph.animation)
-        rs.header = shotHeader(*it.graph.animation, it.item.frame, it.item.seed);
+      if (shot) rs.header = shotHeader(*shot, it.item.frame, it.item.seed);
       rs.frameTarget = it.item.passes;
       rs.work = budget;
       rs.observer = &passes;
+      // The passes of one frame; with reuse, each draws the samples of its index in the shot.
+      auto renderPasses = [&](RunSettings r, bool write, RunReport& last) {
+        const int64_t shotBase = r.shotPass;
+        const bool frameStart = r.shotFrameStart;
+        for (int pass = 0; pass < it.item.passes; ++pass) {
+          progress.show(at, it.item.name, pass + 1, it.item.passes);
+          r.frame = int(tick++ % 1000000000);
+          if (shotBase >= 0) r.shotPass = shotBase + pass;
+          r.shotFrameStart = frameStart && pass == 0;
+          r.writeOutputs = write && pass + 1 == it.item.passes;
+          last = exec->run(r);
+          passes.clear();
+          merge(e.nodes, last);
+        }
+      };
       RunReport last;
-      for (int pass = 0; pass < it.item.passes; ++pass) {
-        progress.show(at, it.item.name, pass + 1, it.item.passes);
-        rs.frame = int(tick++ % 1000000000);
-        rs.writeOutputs = pass + 1 == it.item.passes;
-        last = exec->run(rs);
-        passes.clear();
-        merge(e.nodes, last);
+      if (reuse) {
+        bool continues = follows;
+        if (!follows) {
+          // The frames before the run, rendered first as its history and never written (the
+          // graph at each of them: its tracks applied over this frame's).
+          const std::vector<int64_t> warm =
+              anim::warmupFrames(*shot, it.item.frame, it.item.step, it.item.warmup);
+          shotRun = {true,
+                     it.item.graph,
+                     it.item.suffix,
+                     it.item.size,
+                     it.item.seed,
+                     it.item.frame,
+                     warm.empty() ? it.item.frame : warm.front()};
+          if (!warm.empty()) {
+            const std::string what = "reuse along the shot: " + frameList(warm, it.item.step) +
+                                     " rendered first as history";
+            progress.clear();
+            std::printf("[%zu/%zu] %s: %s\n", at + 1, count, it.item.name.c_str(), what.c_str());
+            std::fflush(stdout);
+            log << what << "\n";
+          }
+          for (size_t w = 0; w < warm.size(); ++w) {
+            Graph g = it.graph;
+            if (const std::string err = applyAnimationFrame(g, builtinRegistry(), warm[w]);
+                !err.empty())
+              throw std::runtime_error("frame " + std::to_string(warm[w]) + ": " + err);
+            exec->setGraph(g);
+            RunSettings h = runSettingsFor(g, seed, plan.outputDir);
+            h.work = budget;
+            h.observer = &passes;
+            setShotReuse(h, *shot, it.item.reuse, warm[w], it.item.passes, w > 0, shotRun.from);
+            RunReport ignored;
+            renderPasses(h, false, ignored);
+          }
+          continues = !warm.empty();
+        }
+        setShotReuse(rs, *shot, it.item.reuse, it.item.frame, it.item.passes, continues,
+                     shotRun.from);
+        log << "reuse along the shot: " << it.item.reuse << " passes of history, from frame "
+            << shotRun.from << "\n";
       }
+      exec->setGraph(it.graph);
+      renderPasses(rs, true, last);
+      if (reuse) shotRun.frame = it.item.frame;
       e.samples = last.samples;
       for (const auto& f : last.files) e.outputs.push_back(batch::recordOf(f, plan.outputDir));
       e.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
@@ -266,8 +346,9 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force, const Wor
       failures.push_back(it.item.name + ": " + ex.what() + " (log " +
                          (logs / (it.item.name + ".log")).string() + ")");
       // Whatever the failed node left behind is dropped with its executor; the next item
-      // starts clean.
+      // starts clean (a shot's next frame with its warm-up).
       exec.reset();
+      shotRun.on = false;
     }
     std::fflush(stdout);
   }

@@ -1,5 +1,6 @@
 #include "anim/animation.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -61,6 +62,17 @@ std::string shotFrames(const Animation& a, const std::string& range, int64_t ste
   }
   for (int64_t f = first; f <= last; f += step) frames.push_back(f);
   return "";
+}
+
+std::vector<int64_t> warmupFrames(const Animation& a, int64_t frame, int64_t step, int64_t warmup) {
+  std::vector<int64_t> out;
+  for (int64_t k = std::max<int64_t>(warmup, 0); k >= 1; --k)
+    if (const int64_t f = frame - k * step; f >= a.first) out.push_back(f);
+  return out;
+}
+
+int64_t shotPass(const Animation& a, int64_t frame, int passes, int pass) {
+  return (frame - a.first) * passes + pass;
 }
 
 uint32_t frameSeed(uint32_t seed, int64_t frame) {

@@ -57,6 +57,15 @@ struct Animation {
 std::string shotFrames(const Animation& a, const std::string& range, int64_t step,
                        std::vector<int64_t>& frames);
 
+// Reuse along the shot: the frames a run of it that starts at `frame` renders first, unwritten,
+// as its history: up to `warmup` of them, every `step`th before it, none before the shot's first.
+std::vector<int64_t> warmupFrames(const Animation& a, int64_t frame, int64_t step, int64_t warmup);
+
+// Reuse along the shot: the index of pass `pass` (of `passes`) of `frame` in the whole shot,
+// which the stochastic passes draw that pass's samples by. It depends on the frame alone, never
+// on where a range or a shard began, so a frame draws the same new samples wherever it renders.
+int64_t shotPass(const Animation& a, int64_t frame, int passes, int pass);
+
 // The seed of one frame of a shot: a hash of the render's seed and the frame number alone, so
 // a frame rendered alone is the frame rendered within its shot, whatever order frames run in.
 uint32_t frameSeed(uint32_t seed, int64_t frame);

@@ -36,6 +36,12 @@ struct Item {
   bool shot = false;
   int64_t frame = 0;
   SourceLoc shotLoc;
+  // Reuse along the shot, as planned from the jobs file's `shot:` and the graph's `reuse:`:
+  // passes of history (0: every frame on its own), the frames a run renders first as history,
+  // and the shot's step (the frame before this one in the run is frame − step).
+  int reuse = 0;
+  int64_t warmup = 0;
+  int64_t step = 1;
 };
 
 // The most items one jobs file may expand into (a turntable of 1000 views over a 100-value

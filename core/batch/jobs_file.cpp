@@ -271,7 +271,8 @@ struct Parser {
     if (!n["views"]) error(n, "turntable needs 'views: N' (the number of camera positions)");
   }
 
-  // shot: true | "A-B" | A | {range: A-B, step: N}: every graph's animation, frame by frame.
+  // shot: true | "A-B" | A | {range: A-B, step: N, reuse: N, warmup: K}: every graph's
+  // animation, frame by frame.
   void shot(const YAML::Node& n, Shot& s) {
     s.loc = locOf(n, file);
     bool on = false;
@@ -281,7 +282,7 @@ struct Parser {
     }
     const std::string form =
         "'shot' is true (every frame of each graph's animation), a range \"A-B\" or a frame, "
-        "or {range: A-B, step: N}";
+        "or {range: A-B, step: N, reuse: N, warmup: K}";
     if (n.IsScalar() && !n.Scalar().empty()) {
       s.on = true;
       s.range = n.Scalar();
@@ -292,15 +293,32 @@ struct Parser {
       return;
     }
     s.on = true;
-    forEachKey(n, {"range", "step"}, "shot",
+    forEachKey(n, {"range", "step", "reuse", "warmup"}, "shot",
                [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+                 int64_t x = 0;
                  if (key == "range") {
                    if (!v.IsScalar() || v.Scalar().empty())
                      error(v, "shot 'range' is \"A-B\" or one frame, got " + describe(v));
                    else
                      s.range = v.Scalar();
-                 } else if (!toInt(v, s.step) || s.step < 1 || s.step > 1000000) {
-                   error(v, "shot 'step' expects an integer 1..1000000, got " + describe(v));
+                 } else if (key == "step") {
+                   if (!toInt(v, s.step) || s.step < 1 || s.step > 1000000)
+                     error(v, "shot 'step' expects an integer 1..1000000, got " + describe(v));
+                 } else if (key == "reuse") {
+                   if (!toInt(v, x) || x < 0 || x > (1 << 20))
+                     error(v,
+                           "shot 'reuse' expects an integer 0..1048576 (passes of history "
+                           "carried from frame to frame, 0: none), got " +
+                               describe(v));
+                   else
+                     s.reuse = int(x);
+                 } else if (!toInt(v, x) || x < 0 || x > 1000000) {
+                   error(v,
+                         "shot 'warmup' expects an integer 0..1000000 (frames a shard renders "
+                         "before its run as history), got " +
+                             describe(v));
+                 } else {
+                   s.warmup = x;
                  }
                });
   }

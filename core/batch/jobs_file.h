@@ -13,7 +13,8 @@
 //     comp.layers[beauty.specular].gain: [0, 0.5, 1]
 //     surf.kd: {values: [0.7, 0.85], label: kd}
 //   turntable: {views: 36, degrees: 360, camera: cam}
-//   shot: {range: 1-48, step: 1}       # or `shot: true`: each graph's animation, by frames
+//   shot: {range: 1-48, step: 1}       # or `shot: true`: each graph's animation, by frames;
+//                                      # also reuse: N, warmup: K (the graph's `reuse:`)
 //
 // `passes` was `frames` before shots existed (a shot's frames are another thing): `frames` is
 // still read, top level and in `vary`, as `passes`, with a warning.
@@ -72,6 +73,11 @@ struct Shot {
   bool on = false;
   std::string range;  // "A-B" or "A"; "": the animation's frames
   int64_t step = 1;
+  // Reuse along the shot (each graph's `animation: reuse:` unless given): passes of history
+  // carried from frame to frame (0: every frame on its own), and frames a shard renders before
+  // its run, unwritten, as its history. -1: the graph's.
+  int reuse = -1;
+  int64_t warmup = -1;
   SourceLoc loc;
 };
 

@@ -47,6 +47,12 @@ struct RunSettings {
   // of each frame after the first (a still camera's next frame is then a carry of its own).
   int shotHistory = 0;
   bool shotFrameStart = false;
+  // Reuse along a shot: this pass's index in the whole shot (anim::shotPass), which stochastic
+  // passes draw their samples by instead of their running count, so a frame's new samples are
+  // the same in whichever range or shard renders it, and a pass that starts over on each frame
+  // still draws new ones (with its running count it would draw the first pass's every frame:
+  // noise stuck to the screen). -1: the running count (stills, progressive renders, the editor).
+  int64_t shotPass = -1;
   // How long one dispatch may run (exec/work_plan.h), bounded by the driver's measured loop
   // limit unless clampWorkToDriver is off (tests that force a cut). A cut found is split
   // smaller and the frame redone unless splitCutWork is off.
@@ -91,6 +97,8 @@ class ExecContext {
   // Frames already in a stochastic pass's running estimate: 0 means start over. Also the
   // index of the frame being rendered, so a result depends only on (seed, frame count).
   int64_t accumulatedFrames() const { return accumulated_; }
+  // The index this pass draws its samples by (RunSettings::shotPass, else the running count).
+  int64_t sampleIndex() const { return run_.shotPass >= 0 ? run_.shotPass : accumulated_; }
   void setAccumulatedFrames(int64_t n) { accumulated_ = n; }
   // True when the estimate so far was made from another view of the same scene: only
   // parameters that a node declares as view parameters changed upstream (NodeDecl::viewParams).
