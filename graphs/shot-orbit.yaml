@@ -14,7 +14,9 @@ nodes:
   layers: {type: Surfaces, iso: [40, 80], kd: [0.85, 0.9], ks: [0.15, 0.1], shininess: [30, 10], kt: [0.8, 0.5], q: [8, 4], color: [[0.92, 0.64, 0.52], [0.95, 0.55, 0.5]]}
   hit: {type: FirstHit, volume: head, camera: cam, surfaces: layers}
   beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 32, specular_samples: 32, sampler: importance, random: r2}
-  ao: {type: AmbientOcclusion, hit: hit, rays: 64, steps: 10, random: r2}
+  # AO starts over on every frame along the shot (view_history: 0): its filter takes out the
+  # noise, and carried from frame to frame it blurs more than it gains (the flicker table).
+  ao: {type: AmbientOcclusion, hit: hit, rays: 64, steps: 10, random: r2, view_history: 0}
   sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 8, secondary: 2, random: r2}
   # Each layer's filter as preview-denoised.yaml chose it at 128² (docs/denoising.md).
   diffuse_dn: {type: Denoise, layer: beauty.diffuse, hit: hit, albedo: hit.albedo, iterations: 4, sigma_normal: 16, sigma_luminance: 16}
@@ -42,8 +44,9 @@ animation:
   frames: [1, 48]
   fps: 24
   # Reuse along the shot: 8 passes of history from frame to frame; a range that starts inside
-  # the shot renders the 2 frames before it first (strata render --reuse / --warmup override).
-  reuse: {history: 8, warmup: 2}
+  # the shot (a shard) renders the 8 frames before it first, the history a frame holds (strata
+  # render --reuse / --warmup and a jobs file's shot: {reuse, warmup} override).
+  reuse: {history: 8, warmup: 8}
   tracks:
     cam.azimuth: [[1, 35], [48, 95]]
     cam.elevation: [[1, 2], [48, 12]]

@@ -96,14 +96,22 @@ NodeDecl ambientOcclusionDecl() {
                  1e-3, 1e4),
       floatParam("offset", 1.0, "start this many voxels off the surface, along the normal", 0, 100),
       randomParam(),
+      // Occlusion does not depend on the view: by default a move keeps all of it. A shot that
+      // denoises AO may keep none (each reprojection's bilinear read blurs it a little).
+      intParam("view_history", 1 << 20,
+               "passes of the estimate kept across a camera move (the editor's, a shot's next "
+               "frame with reuse): by default all of them; 0 starts it over",
+               0, 1 << 20),
       boolParam("skip_empty", false,
                 "jump over bricks of 8³ voxels that hold no isovalue: same result, fewer samples, "
                 "but AO's rays point every way, and on a SIMD CPU rasterizer the divergence "
                 "costs more than the samples saved (measured 2x slower on llvmpipe)"),
   };
   d.inputs = {inputPort("hit", {PortType::Hit}, "FirstHit's G-buffer")};
-  // Occlusion at a surface point does not depend on where it is seen from.
-  d.outputs = {{"ao", PortType::Scalar, "unoccluded fraction, 0..1", ViewReuse::Reproject}};
+  // Occlusion at a surface point does not depend on where it is seen from: its history is
+  // bounded only by `view_history` (all of it by default).
+  d.outputs = {{"ao", PortType::Scalar, "unoccluded fraction, 0..1", ViewReuse::Bounded}};
+  d.historyParam = "view_history";
   d.create = [] { return std::make_unique<AmbientOcclusionNode>(); };
   return d;
 }

@@ -4,16 +4,17 @@
 # per-frame RMSE and the temporal-difference RMSE against a reference of REF passes per frame
 # whose own noise is taken out (every reference layer carries its variance, the composite's
 # propagated by Composite), for
-#   - the preview, every frame with its own seed (strata render --shot's default);
+#   - the preview (graphs/preview.yaml's passes in the shot), every frame with its own seed;
 #   - the preview with one seed for every frame (--same-seed: noise that sticks to the screen);
-#   - the preview's estimators as graphs/preview-denoised.yaml has them, denoised per frame;
-#   - the same with reuse along the shot (--reuse HISTORY);
+#   - the shot's own stack (preview-denoised's passes and filters), every frame on its own;
+#   - the same with reuse along the shot (--reuse HISTORY: the shot's default);
 #   - the preview accumulated over BASE passes per frame: the bar to reach;
 # each over SEEDS seeds (mean ± sd), and the wall time per frame of each.
 # Usage: bash scripts/bench-flicker.sh [SIZE] [FRAMES]   (default 128 24; SEEDS=4 REF=256
-#   BASE=128 HISTORY=8). Writes out/flicker/SIZE/{flicker.md,flicker.csv}; the reference
-# frames stay in out/flicker/SIZE/ref and are reused by later runs (delete them to redo).
-# At 128² on llvmpipe (2 cores) the reference takes ~16 min, the bar ~8, the rest ~2.
+#   BASE=128 HISTORY=8 PASSES=1, the last the shot's passes per frame). Writes
+#   out/flicker/SIZE/{flicker.md,flicker.csv}; the reference frames stay in out/flicker/SIZE/ref
+#   and are reused by later runs (delete them to redo).
+# At 96² on llvmpipe (2 cores) the reference takes ~26 min, the bar ~11, the rest ~4.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh >/dev/null
@@ -24,6 +25,7 @@ seeds=${SEEDS:-4}
 refPasses=${REF:-256}
 basePasses=${BASE:-128}
 history=${HISTORY:-8}
+shotPasses=${PASSES:-1}
 out=out/flicker/$size
 mkdir -p "$out"
 strata=./build/app/strata
@@ -36,26 +38,34 @@ layers() {  # $1: the layer inputs (diffuse specular ao scatter), $2: variance t
   read -r d s a c <<<"$1"
   echo "[{input: comp, name: comp, variance: $v}, {input: $d, name: diffuse, variance: $v}, {input: $s, name: specular, variance: $v}, {input: $a, name: ao, variance: $v}, {input: $c, name: scatter, variance: $v}]"
 }
-graph() {  # $1: file, $2: layers line
-  sed -e "s|^    layers: \[beauty.diffuse.*|    layers: $2|" -e "s|^    path: shot-orbit.exr|    path: f.exr|" \
-    -e "s|^    png: shot-orbit.png|    png: f.png|" graphs/shot-orbit.yaml >"$1"
+# The shot's own stack is preview-denoised's: the preview's graph is that stack with the
+# composite fed the noisy layers and the filters left unread (so never run).
+plain=(-e 's/{input: diffuse_dn,/{input: beauty.diffuse,/' -e 's/{input: ao_dn,/{input: ao,/'
+  -e 's/{input: specular_dn,/{input: beauty.specular,/' -e 's/{input: sss_dn,/{input: sss,/'
+  -e 's/comp.layers\[sss_dn\]/comp.layers[sss]/')
+graph() {  # $1: file, $2: layers line, then more sed arguments
+  local file=$1 line=$2
+  shift 2
+  sed "$@" -e "s|^    layers: \[diffuse_dn.*|    layers: $line|" -e "s|^    path: shot-orbit.exr|    path: f.exr|" \
+    -e "s|^    png: shot-orbit.png|    png: f.png|" graphs/shot-orbit.yaml >"$file"
+  # A shot whose lines moved would otherwise measure other layers without a word.
+  if ! grep -q "name: scatter" "$file" || { [ $# -gt 0 ] && grep -q "input: diffuse_dn" "$file"; }; then
+    echo "bench-flicker: graphs/shot-orbit.yaml no longer has the lines this script rewrites" >&2
+    exit 1
+  fi
 }
-graph "$out/preview.yaml" "$(layers "beauty.diffuse beauty.specular ao sss" false)"
-graph "$out/reference.yaml" "$(layers "beauty.diffuse beauty.specular ao sss" true)"
-# The denoised stack: preview-denoised.yaml's estimators and filters in the shot.
-{
-  sed -n '/^nodes:/,/^  comp:/p' graphs/preview-denoised.yaml | sed '$d' | sed 's/^name: .*//'
-  sed -n '/^  comp:/,$p' graphs/shot-orbit.yaml
-} >"$out/denoised.body"
-sed -e 's/^      - {input: beauty.diffuse, gain: 0.6}/      - {input: diffuse_dn, gain: 0.6}/' \
-  -e 's/^      - {input: ao, mode: multiply}/      - {input: ao_dn, mode: multiply}/' \
-  -e 's/^      - {input: beauty.specular, gain: 0.6}/      - {input: specular_dn, gain: 0.6}/' \
-  -e 's/^      - {input: sss, gain: 0.8}/      - {input: sss_dn, gain: 0.8}/' \
-  -e "s|^    layers: \[beauty.diffuse.*|    layers: $(layers "diffuse_dn specular_dn ao_dn sss_dn" false)|" \
-  -e "s|^    path: shot-orbit.exr|    path: f.exr|" -e "s|^    png: shot-orbit.png|    png: f.png|" \
-  -e 's/comp.layers\[sss\].gain/comp.layers[sss_dn].gain/' \
-  "$out/denoised.body" | { echo "strata: 1"; echo "name: shot-orbit-denoised"; cat; } >"$out/denoised.yaml"
-rm "$out/denoised.body"
+# The preview's passes as graphs/preview.yaml has them (the paper's samplers and counts).
+previewPasses=()
+for n in beauty ao sss; do
+  line=$(grep "^  $n: " graphs/preview.yaml)
+  previewPasses+=(-e "s|^  $n: .*|$line|")
+done
+graph "$out/preview.yaml" "$(layers "beauty.diffuse beauty.specular ao sss" false)" "${plain[@]}" \
+  "${previewPasses[@]}"
+# The reference: the shot's own passes (importance sampling, R2; the same limit as the
+# preview's to 0.1% in every layer's mean, and less noise per pass) without their filters.
+graph "$out/reference.yaml" "$(layers "beauty.diffuse beauty.specular ao sss" true)" "${plain[@]}"
+graph "$out/denoised.yaml" "$(layers "diffuse_dn specular_dn ao_dn sss_dn" false)"
 $strata validate "$out/preview.yaml" "$out/reference.yaml" "$out/denoised.yaml" >/dev/null
 
 seconds() {  # wall time of a command, in seconds
@@ -68,27 +78,30 @@ seconds() {  # wall time of a command, in seconds
 if [ ! -f "$out/ref/f.$(printf %04d "$frames").exr" ]; then
   echo "reference: $refPasses passes per frame"
   # A seed no run below uses: sharing the reference's samples would hide their error.
-  seconds $strata render "$out/reference.yaml" "${common[@]}" --passes "$refPasses" --seed 1000 \
+  seconds $strata render "$out/reference.yaml" "${common[@]}" --reuse 0 --passes "$refPasses" --seed 1000 \
     -o "$out/ref" >"$out/ref.seconds"
 fi
 declare -A label args
 label[independent]="preview, a seed per frame"
-args[independent]="$out/preview.yaml"
+args[independent]="$out/preview.yaml --reuse 0"
 label[fixed]="preview, one seed for every frame"
-args[fixed]="$out/preview.yaml --same-seed"
-label[denoised]="denoised per frame"
-args[denoised]="$out/denoised.yaml"
+args[fixed]="$out/preview.yaml --reuse 0 --same-seed"
+label[denoised]="the shot's stack, denoised per frame"
+args[denoised]="$out/denoised.yaml --reuse 0 --passes $shotPasses"
 label[reuse]="denoised, reuse along the shot ($history passes of history)"
-args[reuse]="$out/denoised.yaml --reuse $history"
+args[reuse]="$out/denoised.yaml --reuse $history --passes $shotPasses"
 label[base]="preview, $basePasses passes per frame"
-args[base]="$out/preview.yaml --passes $basePasses"
+args[base]="$out/preview.yaml --reuse 0 --passes $basePasses"
 order=(independent fixed denoised reuse base)
 echo "config,seed,seconds_per_frame,layer,frame_rmse,temporal_rmse" >"$out/flicker.csv"
 for c in "${order[@]}"; do
   n=$seeds
   [ "$c" = base ] && n=1
   for ((s = 1; s <= n; ++s)); do
+    # The shot's rows by their passes per frame, so a run with other PASSES is another run.
     dir="$out/$c/$s"
+    case $c in denoised | reuse) dir="$out/$c-p$shotPasses/$s" ;; esac
+    mkdir -p "$(dirname "$dir")"
     # A run already made (its frames and its time) is measured again, not rendered again.
     if [ ! -f "$dir/seconds" ]; then
       # shellcheck disable=SC2086
@@ -109,9 +122,9 @@ two="$mid-$((mid + 1))"
 echo "warmup,seed,comp_rmse" >"$out/warmup.csv"
 for k in 0 1 2 4 8; do
   for ((s = 1; s <= seeds; ++s)); do
-    dir="$out/warmup/$k/$s"
+    dir="$out/warmup-p$shotPasses/$k/$s"
     $strata render "$out/denoised.yaml" --shot --range "$two" --size "${size}x${size}" --no-mp4 \
-      --reuse "$history" --warmup "$k" --seed "$s" -o "$dir" >/dev/null
+      --reuse "$history" --passes "$shotPasses" --warmup "$k" --seed "$s" -o "$dir" >/dev/null
     $strata compare "$dir/f.exr" "$out/ref/f.exr" --sequence --range "$two" |
       awk -v k="$k" -v s="$s" '$1 == "comp" {print k "," s "," $2}' >>"$out/warmup.csv"
   done

@@ -112,13 +112,18 @@ NodeDecl probeDecl(const std::string& type, ViewReuse reuse) {
 }  // namespace
 
 TEST(Reuse, WhatReusesIsDeclaredOnTheNodes) {
-  // View-independent layers reproject; view-dependent ones (specular, the scatter family's
-  // lobe about the refracted view) keep a bounded history, the attenuation beside it starts
-  // over; the camera declares which of its parameters are its pose.
+  // View-independent layers reproject (AO with a bound it may lower); view-dependent ones
+  // (specular, the scatter family's lobe about the refracted view) keep a bounded history, the
+  // attenuation beside it starts over; the camera declares which of its parameters are its pose.
   EXPECT_EQ(out("IsoBeauty", "diffuse").reuse, ViewReuse::Reproject);
   EXPECT_EQ(out("IsoBeauty", "specular").reuse, ViewReuse::Bounded);
   EXPECT_EQ(builtinRegistry().find("IsoBeauty")->historyParam, "view_history");
-  EXPECT_EQ(out("AmbientOcclusion", "ao").reuse, ViewReuse::Reproject);
+  // AO's bound is all of its history unless a graph says less.
+  EXPECT_EQ(out("AmbientOcclusion", "ao").reuse, ViewReuse::Bounded);
+  EXPECT_EQ(builtinRegistry().find("AmbientOcclusion")->historyParam, "view_history");
+  EXPECT_EQ(
+      std::get<int64_t>(builtinRegistry().find("AmbientOcclusion")->param("view_history")->def),
+      int64_t(1) << 20);
   for (const char* t : {"Scatter", "FastScatter", "Transmission"}) {
     const NodeDecl& d = *builtinRegistry().find(t);
     EXPECT_EQ(d.historyParam, "view_history") << t;
