@@ -108,3 +108,22 @@ TEST_P(RandomDirections, AreUniformOnTheSphere) {
 
 INSTANTIATE_TEST_SUITE_P(EverySource, RandomDirections,
                          ::testing::Values("paper", "independent", "r2"));
+
+TEST(RandomVectors, AShotWithASeedPerFrameKeepsAFewTexturesAndTheSameVectorsPerSeed) {
+  GpuServices& gpu = test::gpu();
+  auto read = [&](uint32_t seed) {
+    const gl::Texture& t = gpu.randomVectors(seed);
+    std::vector<float> v(size_t(GpuServices::kRandomSize) * GpuServices::kRandomSize *
+                         GpuServices::kRandomSize * 4);
+    glGetTextureImage(t.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(v.size() * sizeof(float)), v.data());
+    return v;
+  };
+  const std::vector<float> first = read(1001);
+  // 48 frames, a seed each: never more than kRandomKept textures (4 MiB each) at once.
+  for (uint32_t s = 0; s < 48; ++s) {
+    gpu.randomVectors(2000 + s);
+    EXPECT_LE(gpu.randomTexturesKept(), GpuServices::kRandomKept);
+  }
+  // A seed's texture dropped and made again holds the same vectors.
+  EXPECT_EQ(read(1001), first);
+}

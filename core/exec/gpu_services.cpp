@@ -52,16 +52,23 @@ std::vector<float> makeRandomVectors(uint32_t seed, int size) {
 }
 
 const gl::Texture& GpuServices::randomVectors(uint32_t seed) {
-  auto& slot = random_[seed];
-  if (!slot) {
-    const std::vector<float> data = makeRandomVectors(seed, kRandomSize);
-    slot = std::make_unique<gl::Texture>(
-        gl::Texture::create3D(GL_RGBA32F, kRandomSize, kRandomSize, kRandomSize));
-    slot->setFilter(GL_NEAREST, GL_REPEAT);
-    glTextureSubImage3D(slot->id(), 0, 0, 0, 0, kRandomSize, kRandomSize, kRandomSize, GL_RGBA,
-                        GL_FLOAT, data.data());
+  if (!random_.count(seed) && random_.size() >= kRandomKept) {
+    auto oldest = random_.begin();
+    for (auto it = random_.begin(); it != random_.end(); ++it)
+      if (it->second.lastUse < oldest->second.lastUse) oldest = it;
+    random_.erase(oldest);
   }
-  return *slot;
+  RandomTexture& slot = random_[seed];
+  slot.lastUse = ++randomUses_;
+  if (!slot.texture) {
+    const std::vector<float> data = makeRandomVectors(seed, kRandomSize);
+    slot.texture = std::make_unique<gl::Texture>(
+        gl::Texture::create3D(GL_RGBA32F, kRandomSize, kRandomSize, kRandomSize));
+    slot.texture->setFilter(GL_NEAREST, GL_REPEAT);
+    glTextureSubImage3D(slot.texture->id(), 0, 0, 0, 0, kRandomSize, kRandomSize, kRandomSize,
+                        GL_RGBA, GL_FLOAT, data.data());
+  }
+  return *slot.texture;
 }
 
 }  // namespace strata

@@ -37,15 +37,25 @@ class GpuServices {
   void dispatch2D(GLuint program, int w, int h);
 
   // The paper's pre-computed random unit vectors (section 5): kRandomSize³ texels, RGBA32F,
-  // xyz uniform on the sphere, w uniform in [0, 1). One texture per seed, made on first use.
+  // xyz uniform on the sphere, w uniform in [0, 1). One texture per seed, made on first use;
+  // at most kRandomKept are kept (4 MiB each), the least recently used going first, so a shot
+  // with a seed per frame does not hold one per frame. A run draws with one seed, so the
+  // texture just returned is never the one dropped before its dispatch.
   static constexpr int kRandomSize = 64;
+  static constexpr size_t kRandomKept = 4;
   const gl::Texture& randomVectors(uint32_t seed);
+  size_t randomTexturesKept() const { return random_.size(); }
 
  private:
   gl::ShaderLibrary shaders_;
   gl::ContextInfo info_;
   GpuCounters counters_;
-  std::map<uint32_t, std::unique_ptr<gl::Texture>> random_;
+  struct RandomTexture {
+    std::unique_ptr<gl::Texture> texture;
+    uint64_t lastUse = 0;
+  };
+  std::map<uint32_t, RandomTexture> random_;
+  uint64_t randomUses_ = 0;
 };
 
 // The same vectors on the CPU, for tests and reference implementations.

@@ -1,3 +1,8 @@
+// GCC 12 at -O1 (the sanitizer build) warns falsely that <regex>'s std::function members may
+// be used uninitialized; the pragma must come before the first header that brings them in.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include "gl/shader_library.h"
 
 #include <algorithm>
