@@ -16,22 +16,25 @@
 
 namespace strata::app {
 
-RunReport renderImage(Executor& exec, RunSettings rs, int passes, PassProgress& progress) {
+RunSettings passOf(const RunSettings& first, int pass, int passes) {
+  RunSettings rs = first;
+  if (first.shotPass >= 0) rs.shotPass = first.shotPass + pass;
+  rs.shotFrameStart = first.shotFrameStart && pass == 0;
+  rs.writeOutputs = first.writeOutputs && pass + 1 == passes;
+  return rs;
+}
+
+RunReport renderImage(Executor& exec, const RunSettings& rs, int passes, PassProgress& progress) {
   RunReport r;
-  const int base = rs.frame;
-  const int64_t shotBase = rs.shotPass;
-  const bool frameStart = rs.shotFrameStart, write = rs.writeOutputs;
   for (int f = 0; f < passes; ++f) {
-    rs.frame = base + f;
-    if (shotBase >= 0) rs.shotPass = shotBase + f;
-    rs.shotFrameStart = frameStart && f == 0;
-    rs.writeOutputs = write && f + 1 == passes;
-    const RunReport fr = exec.run(rs);
+    RunSettings pass = passOf(rs, f, passes);
+    pass.frame = rs.frame + f;
+    const RunReport fr = exec.run(pass);
     progress.clear();
     if (passes > 1 && isatty(fileno(stderr)))
       std::fprintf(stderr, "\r    pass %d/%d", f + 1, passes);
     if (f == 0) r = fr;
-    if (rs.writeOutputs) {
+    if (pass.writeOutputs) {
       r.files = fr.files;
       r.samples = fr.samples;
       r.notes = fr.notes;

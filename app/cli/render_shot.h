@@ -20,7 +20,12 @@ struct RenderRequest {
 // The progressive loop of one image: `passes` runs, the outputs written after the last (none
 // when `rs.writeOutputs` is off: a shot's history frame). The
 // report holds the first run's times (everything ran) and the last run's files and samples.
-RunReport renderImage(Executor& exec, RunSettings rs, int passes, PassProgress& progress);
+RunReport renderImage(Executor& exec, const RunSettings& rs, int passes, PassProgress& progress);
+
+// Pass `pass` of `passes` of one image, from its first pass's settings: a shot's pass index
+// counted on, a shot frame's start only at the first pass, the outputs written only after the
+// last. RunSettings::frame stays the caller's to count.
+RunSettings passOf(const RunSettings& first, int pass, int passes);
 
 struct ShotRequest {
   std::string range;  // "A-B" or "A"; "" = the animation's frames

@@ -237,15 +237,11 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force, const Wor
       rs.work = budget;
       rs.observer = &passes;
       // The passes of one frame; with reuse, each draws the samples of its index in the shot.
-      auto renderPasses = [&](RunSettings r, bool write, RunReport& last) {
-        const int64_t shotBase = r.shotPass;
-        const bool frameStart = r.shotFrameStart;
+      auto renderPasses = [&](const RunSettings& first, RunReport& last) {
         for (int pass = 0; pass < it.item.passes; ++pass) {
           progress.show(at, it.item.name, pass + 1, it.item.passes);
+          RunSettings r = passOf(first, pass, it.item.passes);
           r.frame = int(tick++ % 1000000000);
-          if (shotBase >= 0) r.shotPass = shotBase + pass;
-          r.shotFrameStart = frameStart && pass == 0;
-          r.writeOutputs = write && pass + 1 == it.item.passes;
           last = exec->run(r);
           passes.clear();
           merge(e.nodes, last);
@@ -284,8 +280,9 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force, const Wor
             h.work = budget;
             h.observer = &passes;
             setShotReuse(h, *shot, it.item.reuse, warm[w], it.item.passes, w > 0, shotRun.from);
+            h.writeOutputs = false;
             RunReport ignored;
-            renderPasses(h, false, ignored);
+            renderPasses(h, ignored);
           }
           continues = !warm.empty();
         }
@@ -295,7 +292,7 @@ int renderShard(const BatchPlan& plan, batch::Shard shard, bool force, const Wor
             << shotRun.from << "\n";
       }
       exec->setGraph(it.graph);
-      renderPasses(rs, true, last);
+      renderPasses(rs, last);
       if (reuse) shotRun.frame = it.item.frame;
       e.samples = last.samples;
       for (const auto& f : last.files) e.outputs.push_back(batch::recordOf(f, plan.outputDir));
