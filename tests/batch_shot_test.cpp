@@ -25,6 +25,13 @@ std::string ball(const std::string& animationExtra = "") {
          "  tracks:\n    cam.azimuth: [[1, 30, linear], [4, 60]]\n";
 }
 
+// `strata ARGS`, which must succeed; its output.
+std::string run(const std::string& args) {
+  std::string out;
+  EXPECT_EQ(test::runStrata(args, &out), 0) << args << "\n" << out;
+  return out;
+}
+
 std::string frameFile(const std::string& stem, int f) {
   return stem + ".000" + std::to_string(f) + ".exr";
 }
@@ -37,20 +44,12 @@ TEST(BatchShot, AShotRendersFrameByFrameInAnyShardAndResumes) {
   test::writeText(dir.file("j.yaml"),
                   "strata-jobs: 1\ngraphs: [ball.yaml]\nvary: {surf.kd: [0.5, 0.8]}\nshot: true\n");
   std::string out;
-  ASSERT_EQ(test::runStrata("batch " + dir.file("j.yaml") + " -o " + dir.file("one"), &out), 0)
-      << out;
+  out = run("batch " + dir.file("j.yaml") + " -o " + dir.file("one"));
   for (const char* s : {"2/3", "0/3", "1/3"})
-    ASSERT_EQ(test::runStrata(
-                  "batch " + dir.file("j.yaml") + " -o " + dir.file("two") + " --shard " + s, &out),
-              0)
-        << out;
+    out = run("batch " + dir.file("j.yaml") + " -o " + dir.file("two") + " --shard " + s);
   // `strata render --shot` of the same graph at kd 0.5: the same frames, bit for bit (a frame's
   // seed comes from the seed and its number, never from the shard or the order).
-  ASSERT_EQ(test::runStrata("render " + dir.file("ball.yaml") + " --shot --set surf.kd=0.5 -o " +
-                                dir.file("shot"),
-                            &out),
-            0)
-      << out;
+  out = run("render " + dir.file("ball.yaml") + " --shot --set surf.kd=0.5 -o " + dir.file("shot"));
   for (int f = 1; f <= 4; ++f)
     for (const char* kd : {"0.5", "0.8"}) {
       const std::string name = frameFile(std::string("ball_kd-") + kd, f);
@@ -66,10 +65,10 @@ TEST(BatchShot, AShotRendersFrameByFrameInAnyShardAndResumes) {
       }
     }
   // Resumed frame by frame: everything is up to date; one frame's file gone, that frame alone.
-  ASSERT_EQ(test::runStrata("batch " + dir.file("j.yaml") + " -o " + dir.file("one"), &out), 0);
+  out = run("batch " + dir.file("j.yaml") + " -o " + dir.file("one"));
   EXPECT_EQ(out.find(": ok,"), std::string::npos) << out;
   fs::remove(dir.file("one/ball_kd-0.8.0003.exr"));
-  ASSERT_EQ(test::runStrata("batch " + dir.file("j.yaml") + " -o " + dir.file("one"), &out), 0);
+  out = run("batch " + dir.file("j.yaml") + " -o " + dir.file("one"));
   EXPECT_NE(out.find("ball_kd-0.8.0003: ok"), std::string::npos) << out;
   EXPECT_EQ(out.find("ball_kd-0.8.0002: ok"), std::string::npos) << out;
   // A graph without a shot is refused, naming it, before anything renders.
@@ -86,37 +85,23 @@ TEST(BatchShot, ReuseAlongTheShotRendersAShardsHistoryFirstAndResumesWithIt) {
   test::writeText(dir.file("ball.yaml"), ball("  reuse: {history: 8, warmup: 2}\n"));
   test::writeText(dir.file("j.yaml"), "strata-jobs: 1\ngraphs: [ball.yaml]\nshot: true\n");
   std::string out;
-  ASSERT_EQ(test::runStrata("batch " + dir.file("j.yaml") + " -o " + dir.file("one"), &out), 0)
-      << out;
+  out = run("batch " + dir.file("j.yaml") + " -o " + dir.file("one"));
   // The whole shot in one shard carries its estimates from frame 1 on, with nothing to warm.
   EXPECT_EQ(out.find("rendered first as history"), std::string::npos) << out;
   // Shard 1 of 2 gets frames 3-4: it renders 1 and 2 first as their history, unwritten.
-  ASSERT_EQ(test::runStrata(
-                "batch " + dir.file("j.yaml") + " -o " + dir.file("two") + " --shard 1/2", &out),
-            0)
-      << out;
+  out = run("batch " + dir.file("j.yaml") + " -o " + dir.file("two") + " --shard 1/2");
   EXPECT_NE(out.find("ball.0003: reuse along the shot: frames 1-2 rendered first as history"),
             std::string::npos)
       << out;
   EXPECT_FALSE(fs::exists(dir.file("two/" + frameFile("ball", 1))));
   EXPECT_FALSE(fs::exists(dir.file("two/" + frameFile("ball", 2))));
-  ASSERT_EQ(test::runStrata(
-                "batch " + dir.file("j.yaml") + " -o " + dir.file("two") + " --shard 0/2", &out),
-            0)
-      << out;
+  out = run("batch " + dir.file("j.yaml") + " -o " + dir.file("two") + " --shard 0/2");
   EXPECT_EQ(out.find("rendered first as history"), std::string::npos) << out;
   // `strata render --shot` of the graph: its reuse, its frames.
-  ASSERT_EQ(
-      test::runStrata("render " + dir.file("ball.yaml") + " --shot --no-mp4 -o " + dir.file("shot"),
-                      &out),
-      0)
-      << out;
+  out = run("render " + dir.file("ball.yaml") + " --shot --no-mp4 -o " + dir.file("shot"));
   // Without reuse but with the seed reuse keeps (the render's, not one per frame).
-  ASSERT_EQ(test::runStrata("render " + dir.file("ball.yaml") +
-                                " --shot --reuse 0 --same-seed --no-mp4 -o " + dir.file("alone"),
-                            &out),
-            0)
-      << out;
+  out = run("render " + dir.file("ball.yaml") + " --shot --reuse 0 --same-seed --no-mp4 -o " +
+            dir.file("alone"));
   for (int f = 1; f <= 4; ++f) {
     const std::string name = frameFile("ball", f);
     const io::Image a = io::readImage(dir.file("one/" + name));
@@ -138,7 +123,7 @@ TEST(BatchShot, ReuseAlongTheShotRendersAShardsHistoryFirstAndResumesWithIt) {
   // (not items: they stay up to date), and frame 3 comes back as it was.
   fs::remove(dir.file("one/" + frameFile("ball", 3)));
   const io::Image before = io::readImage(dir.file("two/" + frameFile("ball", 3)));
-  ASSERT_EQ(test::runStrata("batch " + dir.file("j.yaml") + " -o " + dir.file("one"), &out), 0);
+  out = run("batch " + dir.file("j.yaml") + " -o " + dir.file("one"));
   EXPECT_NE(out.find("ball.0003: reuse along the shot: frames 1-2 rendered first as history"),
             std::string::npos)
       << out;
@@ -155,13 +140,9 @@ TEST(BatchShot, TheJobsFileSetsTheShotsReuseAndWarmUp) {
   // `reuse: 0`: every frame on its own, as a graph without `reuse:` renders it.
   test::writeText(dir.file("off.yaml"),
                   "strata-jobs: 1\ngraphs: [ball.yaml]\nshot: {range: 2-3, reuse: 0}\n");
-  ASSERT_EQ(test::runStrata("batch " + dir.file("off.yaml") + " -o " + dir.file("off"), &out), 0)
-      << out;
-  ASSERT_EQ(test::runStrata("render " + dir.file("ball.yaml") +
-                                " --shot --reuse 0 --range 2-3 --no-mp4 -o " + dir.file("alone"),
-                            &out),
-            0)
-      << out;
+  out = run("batch " + dir.file("off.yaml") + " -o " + dir.file("off"));
+  out = run("render " + dir.file("ball.yaml") + " --shot --reuse 0 --range 2-3 --no-mp4 -o " +
+            dir.file("alone"));
   for (int f = 2; f <= 3; ++f) {
     const io::Image a = io::readImage(dir.file("off/" + frameFile("ball", f)));
     EXPECT_EQ(a.pixels, io::readImage(dir.file("alone/" + frameFile("ball", f))).pixels);
@@ -171,17 +152,9 @@ TEST(BatchShot, TheJobsFileSetsTheShotsReuseAndWarmUp) {
   // whole shot's, and says where its history began.
   test::writeText(dir.file("cold.yaml"),
                   "strata-jobs: 1\ngraphs: [ball.yaml]\nshot: {warmup: 0}\n");
-  ASSERT_EQ(
-      test::runStrata("batch " + dir.file("cold.yaml") + " -o " + dir.file("cold") + " --shard 1/2",
-                      &out),
-      0)
-      << out;
+  out = run("batch " + dir.file("cold.yaml") + " -o " + dir.file("cold") + " --shard 1/2");
   EXPECT_EQ(out.find("rendered first as history"), std::string::npos) << out;
-  ASSERT_EQ(
-      test::runStrata("render " + dir.file("ball.yaml") + " --shot --no-mp4 -o " + dir.file("shot"),
-                      &out),
-      0)
-      << out;
+  out = run("render " + dir.file("ball.yaml") + " --shot --no-mp4 -o " + dir.file("shot"));
   const io::Image cold = io::readImage(dir.file("cold/" + frameFile("ball", 3)));
   EXPECT_NE(cold.pixels, io::readImage(dir.file("shot/" + frameFile("ball", 3))).pixels);
   EXPECT_EQ(cold.attributes.at("strata:reuse_from_frame"), "3");
