@@ -2,8 +2,13 @@
 // through the exact hit positions of the isosurface: each new hit is projected into the
 // previous camera, and the history there is read bilinearly over the four texels around that
 // sub-pixel position, each kept only when it saw the same point — the same surface id, a
-// normal within ~25°, and a hit within uPlaneTolerance pixel footprints of the new point's
-// tangent plane (a depth test that allows for the surface's slope). The bilinear weights are
+// normal within ~25°, a hit within kPlaneTolerance pixel footprints of the new point's tangent
+// plane (a depth test that allows for the surface's slope) and within kDistanceTolerance
+// footprints of the point itself. The last is for grazing views: there one pixel spans a long
+// stretch of surface, so a texel beside the new point on its tangent plane may have seen a
+// point far along it, lit otherwise: accepted, such texels made the silhouettes' specular
+// drift bright along an orbit (the layer's mean +5.7% by frame 24 of graphs/shot-orbit.yaml
+// with 4 passes of history; +2.2% with this test; docs/shots.md). The bilinear weights are
 // renormalized over the texels that pass; none passing (a disocclusion, a new surface, a point
 // outside the old view) leaves no history. Blending sums and counts with the same weights
 // keeps the mean a weighted mean of the neighbours' means.
@@ -33,6 +38,7 @@ uniform float uBound;  // at most this many frames survive (< 0: all)
 
 const float kNormalCos = 0.9;        // ~25°
 const float kPlaneTolerance = 2.0;   // pixel footprints
+const float kDistanceTolerance = 1.5;  // pixel footprints
 
 void main() {
   ivec2 px = ivec2(gl_GlobalInvocationID.xy);
@@ -62,6 +68,7 @@ void main() {
         if (Q.w < 0.0 || int(Q.w + 0.5) != id) continue;
         if (dot(n, texelFetch(uPrevNormal, q, 0).xyz) < kNormalCos) continue;
         if (abs(dot(Q.xyz - P.xyz, n)) > kPlaneTolerance * footprint) continue;
+        if (length(Q.xyz - P.xyz) > kDistanceTolerance * footprint) continue;
         float w = (o.x == 1 ? t.x : 1.0 - t.x) * (o.y == 1 ? t.y : 1.0 - t.y);
         if (w <= 0.0) continue;
         sum += w * (texelFetch(uPrevSum, q, 0) - texelFetch(uPrevCompensation, q, 0));

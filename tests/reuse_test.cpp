@@ -268,6 +268,9 @@ TEST(Reuse, NothingIsReusedAcrossADisocclusion) {
   // own geometry, A hid that point from the old camera must start over (one frame of history);
   // each that saw it before keeps its frames. Both are classified analytically, with a margin
   // of 0.04 world units (2.5 voxels, 2 pixel footprints) so the boundary decides nothing.
+  // "Saw it" means facing the old camera within 60°: there the old texels lie at most 2.2
+  // footprints apart on the surface, so the nearest is within the reprojection's 1.5 of any
+  // point (further round, the old view saw the surface too thinly to carry it).
   const std::string yaml =
       "strata: 1\nname: occ\nnodes:\n"
       "  vol: {type: Volume, path: occ.raw, dims: [64, 64, 64], voxel: uint8}\n"
@@ -291,7 +294,7 @@ TEST(Reuse, NothingIsReusedAcrossADisocclusion) {
       if (std::abs(glm::length(P - kCentreB) - kRadiusB) > 0.02) continue;  // on B
       const double pass = segmentDistance(oldCam, P, kCentreA);
       const bool facedOld =
-          glm::dot(glm::normalize(P - kCentreB), glm::normalize(oldCam - P)) > 0.2;
+          glm::dot(glm::normalize(P - kCentreB), glm::normalize(oldCam - P)) > 0.5;
       const float frames = v.at(x, y)[3];
       if (pass < kRadiusA - 0.04) {
         ++uncovered;
@@ -302,7 +305,7 @@ TEST(Reuse, NothingIsReusedAcrossADisocclusion) {
       }
     }
   EXPECT_GT(uncovered, 15) << "the orbit must uncover part of B";
-  EXPECT_GT(seen, 300);
+  EXPECT_GT(seen, 200);
 }
 
 TEST(Reuse, AGainChangeStillReRunsOnlyTheComposite) {
@@ -337,4 +340,85 @@ TEST(Reuse, AGainChangeStillReRunsOnlyTheComposite) {
   EXPECT_EQ(ran, (std::vector<std::string>{"comp", "out"}));
   for (const char* id : {"beauty", "ao", "d1", "d2", "hit"})
     EXPECT_EQ(exec.executions(id), 1) << id;
+}
+
+namespace {
+
+// The orbit camera's frame (nodes/camera.cpp's convention, restated): position and basis.
+struct View {
+  glm::dvec3 pos, forward, right, up;
+  View(double azimuthDeg, double elevationDeg, double distance) {
+    const double az = glm::radians(azimuthDeg), el = glm::radians(elevationDeg);
+    pos = distance *
+          glm::dvec3(std::cos(el) * std::sin(az), std::cos(el) * std::cos(az), std::sin(el));
+    forward = glm::normalize(-pos);
+    right = glm::normalize(glm::cross(forward, glm::dvec3(0, 0, 1)));
+    up = glm::cross(right, forward);
+  }
+  // Continuous pixel coordinates of P (texel centres at integers) for a square image of `size`
+  // with a 30° vertical field of view; z is the camera-space depth.
+  glm::dvec2 project(glm::dvec3 P, int size, double& z) const {
+    const glm::dvec3 d = P - pos;
+    z = glm::dot(d, forward);
+    const double t = std::tan(glm::radians(15.0));
+    const glm::dvec2 s(glm::dot(d, right) / (z * t), glm::dot(d, up) / (z * t));
+    return glm::dvec2((s.x + 1) * 0.5, (1 - s.y) * 0.5) * double(size) - 0.5;
+  }
+};
+
+}  // namespace
+
+TEST(Reuse, HistoryComesOnlyFromTexelsThatSawThePointItself) {
+  // The sphere seen from azimuth 30° for 4 frames, then 36°. Each new hit is projected into
+  // the old view by the test's own camera; of the four texels around it, those whose old hit
+  // is within 1.5 pixel footprints of the new point (and on it: normal within 25°) saw it.
+  // Where none did, by a margin, the pixel starts over; where one did, it keeps its frames.
+  // At grazing views neighbouring texels see points far apart on the surface: a reprojection
+  // that only asks for the tangent plane carries their light to the silhouette.
+  const int size = 64;
+  const double from = 30, to = 36, elevation = 20, distance = 1.6;
+  Orbit old(sphere(2, "", size), from, from, 0, false);
+  Orbit o(sphere(2, "", size), from, to, 4, true);
+  const auto oldPos = old.image("hit", "position"), oldNormal = old.image("hit", "normal");
+  const auto pos = o.image("hit", "position"), normal = o.image("hit", "normal");
+  const auto v = o.variance("beauty", "diffuse");
+  const View before(from, elevation, distance), after(to, elevation, distance);
+  int farFromAll = 0, nearOne = 0;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const float* p = pos.at(x, y);
+      if (p[3] < 0) continue;
+      const glm::dvec3 P(p[0], p[1], p[2]);
+      const glm::dvec3 n(normal.at(x, y)[0], normal.at(x, y)[1], normal.at(x, y)[2]);
+      double z = 0;
+      // The test's camera must put the new hit back on its own pixel.
+      const glm::dvec2 self = after.project(P, size, z);
+      ASSERT_NEAR(self.x, x, 1e-2);
+      ASSERT_NEAR(self.y, y, 1e-2);
+      const glm::dvec2 f = before.project(P, size, z);
+      const double footprint = 2 * z * std::tan(glm::radians(15.0)) / size;
+      const glm::ivec2 i0(int(std::floor(f.x)), int(std::floor(f.y)));
+      double nearest = 1e9;
+      for (int k = 0; k < 4; ++k) {
+        const glm::ivec2 q = i0 + glm::ivec2(k & 1, k >> 1);
+        if (q.x < 0 || q.y < 0 || q.x >= size || q.y >= size) continue;
+        const float* Q = oldPos.at(q.x, q.y);
+        const float* m = oldNormal.at(q.x, q.y);
+        if (Q[3] < 0 || glm::dot(n, glm::dvec3(m[0], m[1], m[2])) < 0.92) continue;
+        nearest = std::min(nearest, glm::length(glm::dvec3(Q[0], Q[1], Q[2]) - P) / footprint);
+      }
+      const float frames = v.at(x, y)[3];
+      if (nearest > 1.7 && nearest < 1e8) {
+        ++farFromAll;
+        EXPECT_EQ(frames, 1.0f) << "pixel " << x << "," << y << ": the nearest old texel saw "
+                                << nearest << " footprints away";
+      } else if (nearest < 1.3) {
+        ++nearOne;
+        EXPECT_GT(frames, 1.5f) << "pixel " << x << "," << y;
+      }
+    }
+  std::cout << "new hits far from every old texel: " << farFromAll << ", near one: " << nearOne
+            << "\n";
+  EXPECT_GT(farFromAll, 10) << "the orbit must put grazing pixels between far-apart texels";
+  EXPECT_GT(nearOne, 1000);
 }
