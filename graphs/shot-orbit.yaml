@@ -13,11 +13,15 @@ nodes:
   cam: {type: Camera, width: 512, height: 512, azimuth: 35, elevation: 2, distance: 2.1}
   layers: {type: Surfaces, iso: [40, 80], kd: [0.85, 0.9], ks: [0.15, 0.1], shininess: [30, 10], kt: [0.8, 0.5], q: [8, 4], color: [[0.92, 0.64, 0.52], [0.95, 0.55, 0.5]]}
   hit: {type: FirstHit, volume: head, camera: cam, surfaces: layers}
-  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 32, specular_samples: 32, sampler: importance, random: r2}
+  # The view-dependent layers (specular, scattering) carry one pass of history from frame to
+  # frame (view_history: 1), the diffuse all the shot's: more lags the highlights behind the
+  # view and drifts the layers' means (specular +5.7%, scattering +14% by frame 24 with 4;
+  # the flicker table and docs/shots.md).
+  beauty: {type: IsoBeauty, hit: hit, environment: sky, diffuse_samples: 32, specular_samples: 32, sampler: importance, random: r2, view_history: 1}
   # AO starts over on every frame along the shot (view_history: 0): its filter takes out the
   # noise, and carried from frame to frame it blurs more than it gains (the flicker table).
   ao: {type: AmbientOcclusion, hit: hit, rays: 64, steps: 10, random: r2, view_history: 0}
-  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 8, secondary: 2, random: r2}
+  sss: {type: Scatter, hit: hit, environment: sky, transfer: tf, primary: 8, secondary: 2, random: r2, view_history: 1}
   # Each layer's filter as preview-denoised.yaml chose it at 128² (docs/denoising.md).
   diffuse_dn: {type: Denoise, layer: beauty.diffuse, hit: hit, albedo: hit.albedo, iterations: 4, sigma_normal: 16, sigma_luminance: 16}
   specular_dn: {type: Denoise, layer: beauty.specular, hit: hit, iterations: 4, sigma_normal: 64, sigma_luminance: 4}

@@ -12,8 +12,12 @@
 # each over SEEDS seeds (mean ± sd), and the wall time per frame of each.
 # Usage: bash scripts/bench-flicker.sh [SIZE] [FRAMES]   (default 128 24; SEEDS=4 REF=256
 #   BASE=128 HISTORY=8 PASSES=1, the last the shot's passes per frame). Writes
-#   out/flicker/SIZE/{flicker.md,flicker.csv}; the reference frames stay in out/flicker/SIZE/ref
-#   and are reused by later runs (delete them to redo).
+#   out/flicker/SIZE/{flicker.md,flicker.csv,means.csv}. Every run is kept with a stamp of
+#   what made it (its graph, and the code for the measured rows): a later run measures again
+#   what is unchanged and renders again what changed. The reference frames in
+#   out/flicker/SIZE/ref are stamped with their graph alone, less its comments and view_history
+#   settings (the reference renders without reuse, where they do nothing): after a change to the
+#   estimators' code, delete them to redo.
 # At 96² on llvmpipe (2 cores) the reference takes ~26 min, the bar ~11, the rest ~4.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -68,6 +72,15 @@ graph "$out/reference.yaml" "$(layers "beauty.diffuse beauty.specular ao sss" tr
 graph "$out/denoised.yaml" "$(layers "diffuse_dn specular_dn ao_dn sss_dn" false)"
 $strata validate "$out/preview.yaml" "$out/reference.yaml" "$out/denoised.yaml" >/dev/null
 
+# What made a run: the graph file given, and for the measured rows the code that renders it.
+codeStamp=$( { git rev-parse HEAD:core HEAD:nodes HEAD:shaders; git diff HEAD -- core nodes shaders; } |
+  sha1sum | cut -c1-16)
+stamp() {  # $1: graph file, $2: its other arguments
+  { cat "$1"; echo "$2 $codeStamp"; } | sha1sum | cut -c1-16
+}
+refStamp=$( { sed -E -e '/^ *#/d' -e 's/, view_history: [0-9]+//' "$out/reference.yaml"; echo "$refPasses"; } |
+  sha1sum | cut -c1-16)
+
 seconds() {  # wall time of a command, in seconds
   local t0 t1
   t0=$(date +%s.%N)
@@ -75,11 +88,13 @@ seconds() {  # wall time of a command, in seconds
   t1=$(date +%s.%N)
   echo "$t1 - $t0" | bc -l
 }
-if [ ! -f "$out/ref/f.$(printf %04d "$frames").exr" ]; then
+if [ ! -f "$out/ref/f.$(printf %04d "$frames").exr" ] || [ "$(cat "$out/ref/stamp" 2>/dev/null)" != "$refStamp" ]; then
   echo "reference: $refPasses passes per frame"
+  rm -rf "$out/ref"
   # A seed no run below uses: sharing the reference's samples would hide their error.
   seconds $strata render "$out/reference.yaml" "${common[@]}" --reuse 0 --passes "$refPasses" --seed 1000 \
     -o "$out/ref" >"$out/ref.seconds"
+  echo "$refStamp" >"$out/ref/stamp"
 fi
 declare -A label args
 label[independent]="preview, a seed per frame"
@@ -94,6 +109,7 @@ label[base]="preview, $basePasses passes per frame"
 args[base]="$out/preview.yaml --reuse 0 --passes $basePasses"
 order=(independent fixed denoised reuse base)
 echo "config,seed,seconds_per_frame,layer,frame_rmse,temporal_rmse" >"$out/flicker.csv"
+echo "config,seed,frame,layer,mean,reference_mean" >"$out/means.csv"
 for c in "${order[@]}"; do
   n=$seeds
   [ "$c" = base ] && n=1
@@ -102,15 +118,27 @@ for c in "${order[@]}"; do
     dir="$out/$c/$s"
     case $c in denoised | reuse) dir="$out/$c-p$shotPasses/$s" ;; esac
     mkdir -p "$(dirname "$dir")"
-    # A run already made (its frames and its time) is measured again, not rendered again.
-    if [ ! -f "$dir/seconds" ]; then
+    # A run already made by the same graph and code (its frames and its time) is measured
+    # again, not rendered again.
+    read -r file rest <<<"${args[$c]}"
+    st=$(stamp "$file" "$rest --seed $s")
+    if [ ! -f "$dir/seconds" ] || [ "$(cat "$dir/stamp" 2>/dev/null)" != "$st" ]; then
+      rm -rf "$dir"
       # shellcheck disable=SC2086
       seconds $strata render ${args[$c]} "${common[@]}" --seed "$s" -o "$dir" >"$dir.seconds"
       mv "$dir.seconds" "$dir/seconds"
+      echo "$st" >"$dir/stamp"
     fi
     per=$(echo "$(cat "$dir/seconds") / $frames" | bc -l)
     $strata compare "$dir/f.exr" "$out/ref/f.exr" --sequence --range "$range" |
       awk -v c="$c" -v s="$s" -v p="$per" '$1 ~ /^(comp|diffuse|specular|ao|scatter)$/ && $2 ~ /^[0-9.e+-]+$/ {print c "," s "," p "," $1 "," $2 "," $3}' >>"$out/flicker.csv"
+    # Each frame's layer means beside the reference's: a bias shows as a drift of their ratio.
+    for ((f = 1; f <= frames; ++f)); do
+      F=$(printf %04d "$f")
+      # (compare fails on the reference's variance layers, which the run has not: no matter.)
+      { $strata compare "$dir/f.$F.exr" "$out/ref/f.$F.exr" || true; } |
+        awk -v c="$c" -v s="$s" -v f="$f" '$1 ~ /^(comp|diffuse|specular|ao|scatter)$/ && $6 ~ /^[0-9.e+-]+$/ {print c "," s "," f "," $1 "," $6 "," $7}' >>"$out/means.csv"
+    done
     echo "$c seed $s: $(printf %.2f "$per") s per frame"
   done
 done
@@ -130,20 +158,29 @@ for k in 0 1 2 4 8; do
   done
 done
 
-# The table: mean ± sd over seeds per config and layer.
+# The table: mean ± sd over seeds per config and layer, and the drift of the layer's mean: the
+# largest over frames of |seeds' mean / reference's mean − 1| (the seeds' noise averaged out,
+# a bias left; a layer whose mean is 0, the scattering at gain 0, says nothing).
+awk -F, 'NR > 1 { k = $1 SUBSEP $4 SUBSEP $3; a[k] += $5; b[k] += $6; key[$1 SUBSEP $4] = 1 }
+  END { for (k in a) { split(k, p, SUBSEP); if (b[k] <= 0) continue
+          d = a[k] / b[k] - 1; d = d < 0 ? -d : d; m = p[1] SUBSEP p[2]
+          if (!(m in worst) || d > worst[m]) worst[m] = d }
+        for (m in worst) { split(m, p, SUBSEP); print p[1] "," p[2] "," worst[m] } }' \
+  "$out/means.csv" >"$out/drift.csv"
 awk -F, -v frames="$frames" -v size="$size" -v ref="$refPasses" '
-  NR > 1 { k = $1 SUBSEP $4; n[k]++; f[k] += $5; ff[k] += $5 * $5; t[k] += $6; tt[k] += $6 * $6;
+  FNR == NR { drift[$1 SUBSEP $2] = $3; next }
+  FNR > 1 { k = $1 SUBSEP $4; n[k]++; f[k] += $5; ff[k] += $5 * $5; t[k] += $6; tt[k] += $6 * $6;
            sec[$1] += $3; ns[$1]++; if (!($1 in seen)) { seen[$1] = 1; order[++no] = $1 } }
   function ms(s, ss, m) { mu = s / m; sd = m > 1 ? sqrt((ss - m * mu * mu) / (m - 1)) : 0;
                           return sprintf("%.4f ± %.4f", mu, sd < 0 ? 0 : sd) }
   END {
     printf "Frames 1-%d of graphs/shot-orbit.yaml at %d², against %d passes per frame with the reference noise taken out.\n\n", frames, size, ref
-    printf "| render | layer | frame RMSE | temporal-difference RMSE | s per frame |\n| --- | --- | ---: | ---: | ---: |\n"
+    printf "| render | layer | frame RMSE | temporal-difference RMSE | mean drift | s per frame |\n| --- | --- | ---: | ---: | ---: | ---: |\n"
     split("comp diffuse specular ao scatter", L, " ")
     for (i = 1; i <= no; ++i) { c = order[i]
       for (j = 1; j <= 5; ++j) { k = c SUBSEP L[j]; if (!(k in n)) continue
-        printf "| %s | %s | %s | %s | %.2f |\n", c, L[j], ms(f[k], ff[k], n[k]), ms(t[k], tt[k], n[k]), sec[c] / ns[c] } }
-  }' "$out/flicker.csv" | tee "$out/flicker.md"
+        printf "| %s | %s | %s | %s | %.1f%% | %.2f |\n", c, L[j], ms(f[k], ff[k], n[k]), ms(t[k], tt[k], n[k]), 100 * drift[k], sec[c] / ns[c] } }
+  }' "$out/drift.csv" "$out/flicker.csv" | tee "$out/flicker.md"
 awk -F, -v mid="$mid" 'NR > 1 { n[$1]++; f[$1] += $3; if (!($1 in seen)) { seen[$1] = 1; o[++no] = $1 } }
   END { printf "\nWarm-up before a range that starts at frame %d (reuse): the composite RMSE over its first two frames, mean over seeds.\n\n| warm-up frames | frame RMSE |\n| ---: | ---: |\n", mid
         for (i = 1; i <= no; ++i) printf "| %s | %.4f |\n", o[i], f[o[i]] / n[o[i]] }' "$out/warmup.csv" | tee -a "$out/flicker.md"
