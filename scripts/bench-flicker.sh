@@ -6,7 +6,8 @@
 # propagated by Composite), for
 #   - the preview (graphs/preview.yaml's passes in the shot), every frame with its own seed;
 #   - the preview with one seed for every frame (--same-seed: noise that sticks to the screen);
-#   - the shot's own stack (preview-denoised's passes and filters), every frame on its own;
+#   - the shot's own stack (preview-denoised's passes with MIS, its own filters), every frame on
+#     its own;
 #   - the same with reuse along the shot (--reuse HISTORY: the shot's default);
 #   - the preview accumulated over BASE passes per frame: the bar to reach;
 # each over SEEDS seeds (mean ± sd), and the wall time per frame of each.
@@ -15,8 +16,8 @@
 #   out/flicker/SIZE/{flicker.md,flicker.csv,means.csv}. Every run is kept with a stamp of
 #   what made it (its graph, and the code for the measured rows): a later run measures again
 #   what is unchanged and renders again what changed. The reference frames in
-#   out/flicker/SIZE/ref are stamped with their graph alone, less its comments and view_history
-#   settings (the reference renders without reuse, where they do nothing): after a change to the
+#   out/flicker/SIZE/ref are stamped with their graph alone, less its comments, filters (the
+#   *_dn nodes) and reuse settings (the reference renders without either): after a change to the
 #   estimators' code, delete them to redo.
 # At 96² on llvmpipe (2 cores) the reference takes ~26 min, the bar ~11, the rest ~4.
 set -euo pipefail
@@ -66,9 +67,12 @@ for n in beauty ao sss; do
 done
 graph "$out/preview.yaml" "$(layers "beauty.diffuse beauty.specular ao sss" false)" "${plain[@]}" \
   "${previewPasses[@]}"
-# The reference: the shot's own passes (importance sampling, R2; the same limit as the
-# preview's to 0.1% in every layer's mean, and less noise per pass) without their filters.
-graph "$out/reference.yaml" "$(layers "beauty.diffuse beauty.specular ao sss" true)" "${plain[@]}"
+# The reference: the shot's own passes without their filters, but other samplers for the same
+# limit (importance sampling for IsoBeauty, the paper's for Scatter, where the shot has MIS;
+# each agrees with the preview's limit to 0.1% in every layer's mean): an error the shot's
+# estimator made in its reference too would not show.
+graph "$out/reference.yaml" "$(layers "beauty.diffuse beauty.specular ao sss" true)" "${plain[@]}" \
+  -e '/^  beauty: /s/sampler: mis/sampler: importance/' -e '/^  sss: /s/sampler: mis, //'
 graph "$out/denoised.yaml" "$(layers "diffuse_dn specular_dn ao_dn sss_dn" false)"
 $strata validate "$out/preview.yaml" "$out/reference.yaml" "$out/denoised.yaml" >/dev/null
 
@@ -78,7 +82,8 @@ codeStamp=$( { git rev-parse HEAD:core HEAD:nodes HEAD:shaders; git diff HEAD --
 stamp() {  # $1: graph file, $2: its other arguments
   { cat "$1"; echo "$2 $codeStamp"; } | sha1sum | cut -c1-16
 }
-refStamp=$( { sed -E -e '/^ *#/d' -e 's/, view_history: [0-9]+//' "$out/reference.yaml"; echo "$refPasses"; } |
+refStamp=$( { sed -E -e '/^ *#/d' -e 's/, view_history: [0-9]+//' -e '/^  [a-z_]+_dn: /d' \
+  -e '/^  reuse: /d' "$out/reference.yaml"; echo "$refPasses"; } |
   sha1sum | cut -c1-16)
 
 seconds() {  # wall time of a command, in seconds
@@ -110,6 +115,7 @@ args[base]="$out/preview.yaml --reuse 0 --passes $basePasses"
 order=(independent fixed denoised reuse base)
 echo "config,seed,seconds_per_frame,layer,frame_rmse,temporal_rmse" >"$out/flicker.csv"
 echo "config,seed,frame,layer,mean,reference_mean" >"$out/means.csv"
+echo "config,layer,frame_rmse_between_two_seeds" >"$out/pairs.csv"
 for c in "${order[@]}"; do
   n=$seeds
   [ "$c" = base ] && n=1
@@ -141,6 +147,16 @@ for c in "${order[@]}"; do
     done
     echo "$c seed $s: $(printf %.2f "$per") s per frame"
   done
+  # Two seeds' frames differ by their noise alone (2σ² per pixel): against each seed's squared
+  # error (bias² + σ²) that leaves the bias, the error no number of seeds averages away.
+  for ((s = 1; s < n; ++s)); do
+    for ((t = s + 1; t <= n; ++t)); do
+      a="$out/$c/$s" b="$out/$c/$t"
+      case $c in denoised | reuse) a="$out/$c-p$shotPasses/$s" b="$out/$c-p$shotPasses/$t" ;; esac
+      $strata compare "$a/f.exr" "$b/f.exr" --sequence --range "$range" |
+        awk -v c="$c" '$1 ~ /^(comp|diffuse|specular|ao|scatter)$/ && $2 ~ /^[0-9.e+-]+$/ {print c "," $1 "," $2}' >>"$out/pairs.csv"
+    done
+  done
 done
 
 # How many frames of warm-up a range needs (a shard, with reuse): the composite's RMSE over the
@@ -158,7 +174,8 @@ for k in 0 1 2 4 8; do
   done
 done
 
-# The table: mean ± sd over seeds per config and layer, and the drift of the layer's mean: the
+# The table: mean ± sd over seeds per config and layer, the bias (sqrt of the seeds' mean squared
+# frame RMSE less half the mean squared RMSE between two seeds), and the drift of the layer's mean: the
 # largest over frames of |seeds' mean / reference's mean − 1| (the seeds' noise averaged out,
 # a bias left; a layer whose mean is 0, the scattering at gain 0, says nothing).
 awk -F, 'NR > 1 { k = $1 SUBSEP $4 SUBSEP $3; a[k] += $5; b[k] += $6; key[$1 SUBSEP $4] = 1 }
@@ -167,20 +184,25 @@ awk -F, 'NR > 1 { k = $1 SUBSEP $4 SUBSEP $3; a[k] += $5; b[k] += $6; key[$1 SUB
           if (!(m in worst) || d > worst[m]) worst[m] = d }
         for (m in worst) { split(m, p, SUBSEP); print p[1] "," p[2] "," worst[m] } }' \
   "$out/means.csv" >"$out/drift.csv"
+awk -F, 'NR > 1 { k = $1 SUBSEP $2; n[k]++; d2[k] += $3 * $3 }
+  END { for (k in n) { split(k, p, SUBSEP); print p[1] "," p[2] "," d2[k] / n[k] / 2 } }' \
+  "$out/pairs.csv" >"$out/noise.csv"
 awk -F, -v frames="$frames" -v size="$size" -v ref="$refPasses" '
-  FNR == NR { drift[$1 SUBSEP $2] = $3; next }
+  FILENAME ~ /drift.csv$/ { drift[$1 SUBSEP $2] = $3; next }
+  FILENAME ~ /noise.csv$/ { noise[$1 SUBSEP $2] = $3; next }
   FNR > 1 { k = $1 SUBSEP $4; n[k]++; f[k] += $5; ff[k] += $5 * $5; t[k] += $6; tt[k] += $6 * $6;
            sec[$1] += $3; ns[$1]++; if (!($1 in seen)) { seen[$1] = 1; order[++no] = $1 } }
   function ms(s, ss, m) { mu = s / m; sd = m > 1 ? sqrt((ss - m * mu * mu) / (m - 1)) : 0;
                           return sprintf("%.4f ± %.4f", mu, sd < 0 ? 0 : sd) }
   END {
     printf "Frames 1-%d of graphs/shot-orbit.yaml at %d², against %d passes per frame with the reference noise taken out.\n\n", frames, size, ref
-    printf "| render | layer | frame RMSE | temporal-difference RMSE | mean drift | s per frame |\n| --- | --- | ---: | ---: | ---: | ---: |\n"
+    printf "| render | layer | frame RMSE | of it, bias | temporal-difference RMSE | mean drift | s per frame |\n| --- | --- | ---: | ---: | ---: | ---: | ---: |\n"
     split("comp diffuse specular ao scatter", L, " ")
     for (i = 1; i <= no; ++i) { c = order[i]
       for (j = 1; j <= 5; ++j) { k = c SUBSEP L[j]; if (!(k in n)) continue
-        printf "| %s | %s | %s | %s | %.1f%% | %.2f |\n", c, L[j], ms(f[k], ff[k], n[k]), ms(t[k], tt[k], n[k]), 100 * drift[k], sec[c] / ns[c] } }
-  }' "$out/drift.csv" "$out/flicker.csv" | tee "$out/flicker.md"
+        b = k in noise ? sprintf("%.4f", sqrt(ff[k] / n[k] > noise[k] ? ff[k] / n[k] - noise[k] : 0)) : "–"
+        printf "| %s | %s | %s | %s | %s | %.1f%% | %.2f |\n", c, L[j], ms(f[k], ff[k], n[k]), b, ms(t[k], tt[k], n[k]), 100 * drift[k], sec[c] / ns[c] } }
+  }' "$out/drift.csv" "$out/noise.csv" "$out/flicker.csv" | tee "$out/flicker.md"
 awk -F, -v mid="$mid" 'NR > 1 { n[$1]++; f[$1] += $3; if (!($1 in seen)) { seen[$1] = 1; o[++no] = $1 } }
   END { printf "\nWarm-up before a range that starts at frame %d (reuse): the composite RMSE over its first two frames, mean over seeds.\n\n| warm-up frames | frame RMSE |\n| ---: | ---: |\n", mid
         for (i = 1; i <= no; ++i) printf "| %s | %.4f |\n", o[i], f[o[i]] / n[o[i]] }' "$out/warmup.csv" | tee -a "$out/flicker.md"
