@@ -12,7 +12,7 @@
 #   - the preview accumulated over BASE passes per frame: the bar to reach;
 # each over SEEDS seeds (mean ± sd), and the wall time per frame of each.
 # Usage: bash scripts/bench-flicker.sh [SIZE] [FRAMES]   (default 128 24; SEEDS=4 REF=256
-#   BASE=128 HISTORY=8 PASSES=1, the last the shot's passes per frame). Writes
+#   BASE=128 PASSES=1, the shot's passes per frame, and HISTORY, by default its reuse). Writes
 #   out/flicker/SIZE/{flicker.md,flicker.csv,means.csv}. Every run is kept with a stamp of
 #   what made it (its graph, and the code for the measured rows): a later run measures again
 #   what is unchanged and renders again what changed. The reference frames in
@@ -29,7 +29,12 @@ frames=${2:-24}
 seeds=${SEEDS:-4}
 refPasses=${REF:-256}
 basePasses=${BASE:-128}
-history=${HISTORY:-8}
+# The shot's own reuse unless HISTORY says otherwise.
+history=${HISTORY:-$(sed -nE 's/^  reuse: \{history: ([0-9]+).*/\1/p' graphs/shot-orbit.yaml)}
+if [ -z "$history" ]; then
+  echo "bench-flicker: graphs/shot-orbit.yaml has no 'reuse: {history: N' line; set HISTORY" >&2
+  exit 1
+fi
 shotPasses=${PASSES:-1}
 out=out/flicker/$size
 mkdir -p "$out"
