@@ -52,9 +52,9 @@ animation:
   frames: [1, 48]
   fps: 24
   # Reuse along the shot: 2 passes of history from frame to frame; a range that starts inside
-  # the shot (a shard) renders the 8 frames before it first, more than the history a frame
-  # holds (strata render --reuse / --warmup and a jobs file's shot: {reuse, warmup} override).
-  reuse: {history: 2, warmup: 8}
+  # the shot (a shard) renders the 4 frames before it first (as good as 8 in the flicker
+  # table; strata render --reuse / --warmup and a jobs file's shot: {reuse, warmup} override).
+  reuse: {history: 2, warmup: 4}
   tracks:
     cam.azimuth: [[1, 35], [48, 95]]
     cam.elevation: [[1, 2], [48, 12]]

@@ -84,8 +84,10 @@ $strata validate "$out/preview.yaml" "$out/reference.yaml" "$out/denoised.yaml" 
 # What made a run: the graph file given, and for the measured rows the code that renders it.
 codeStamp=$( { git rev-parse HEAD:core HEAD:nodes HEAD:shaders; git diff HEAD -- core nodes shaders; } |
   sha1sum | cut -c1-16)
+# Comments and the graph's own reuse line left out: every run names its --reuse, and each
+# starts at the shot's first frame, where no warm-up is rendered.
 stamp() {  # $1: graph file, $2: its other arguments
-  { cat "$1"; echo "$2 $codeStamp"; } | sha1sum | cut -c1-16
+  { sed -E -e '/^ *#/d' -e '/^  reuse: /d' "$1"; echo "$2 $codeStamp"; } | sha1sum | cut -c1-16
 }
 refStamp=$( { sed -E -e '/^ *#/d' -e 's/, view_history: [0-9]+//' -e '/^  [a-z_]+_dn: /d' \
   -e '/^  reuse: /d' "$out/reference.yaml"; echo "$refPasses"; } |
