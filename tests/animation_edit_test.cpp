@@ -226,6 +226,27 @@ TEST(AnimationEdit, SavingChangesOnlyTheAnimationsLines) {
   EXPECT_DOUBLE_EQ(at(back, "cam", "azimuth", 10), 45);
 }
 
+TEST(AnimationEdit, RemovingTheLastTrackKeepsTheRestOfTheFile) {
+  // A block `tracks:` whose one track loses its last key: the section says so in place (the
+  // comment above the tracks and every node line untouched), not a whole file written anew.
+  const std::string text = kNodes +
+                           "animation:\n"
+                           "  frames: [1, 24]\n"
+                           "  # the orbit\n"
+                           "  tracks:\n"
+                           "    cam.azimuth: [[1, 0]]\n";
+  GraphEditor e(load(text), builtinRegistry());
+  ASSERT_EQ(e.removeKey("cam.azimuth", 1), "");
+  const TextSave saved = saveGraphText(e.graph(), builtinRegistry(), text);
+  ASSERT_TRUE(saved.preserved) << saved.why;
+  EXPECT_EQ(saved.text.substr(0, kNodes.size()), kNodes);
+  EXPECT_NE(saved.text.find("  # the orbit\n"), std::string::npos) << saved.text;
+  EXPECT_EQ(saved.text.find("cam.azimuth"), std::string::npos) << saved.text;
+  EXPECT_NE(saved.text.find("\n  tracks: {}\n"), std::string::npos) << saved.text;
+  const Graph back = load(saved.text);
+  EXPECT_DOUBLE_EQ(at(back, "cam", "azimuth", 10), 30);
+}
+
 TEST(AnimationEdit, AWholeNumberTrackRoundsBetweenItsKeys) {
   // A bezier between 16 and 33 passes 23.09 at frame 5: an image width takes whole numbers, so
   // the frame gets 23 (Blender rounds integer properties the same way), not an error.
