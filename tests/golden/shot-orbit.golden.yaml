@@ -1,7 +1,8 @@
 # Golden test of graphs/shot-orbit.yaml at frame 12 of its shot (strata test; references in
 # shot-orbit/ beside this file, written by scripts/update-goldens.sh): its stack (the preview's
-# estimators denoised, as preview-denoised.yaml has them) at 64x64, each estimate one frame
-# without reuse along the shot. The perturbations look at the layers before their filters.
+# estimators with MIS for the light, denoised by the shot's own filters) at 64x64, each estimate
+# one frame without reuse along the shot. The perturbations look at the layers before their
+# filters.
 strata_test: 1
 graph: ../../graphs/shot-orbit.yaml
 shot_frame: 12     # mid-move, mid-fade: the tracks applied as strata render --shot does
