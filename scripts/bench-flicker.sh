@@ -19,7 +19,7 @@
 #   out/flicker/SIZE/ref are stamped with their graph alone, less its comments, filters (the
 #   *_dn nodes) and reuse settings (the reference renders without either): after a change to the
 #   estimators' code, delete them to redo.
-# At 96² on llvmpipe (2 cores) the reference takes ~26 min, the bar ~11, the rest ~4.
+# At 96² on llvmpipe (2 cores) the reference takes ~21 min, the bar ~11, the rest ~5.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh >/dev/null
@@ -181,10 +181,10 @@ for k in 0 1 2 4 8; do
   done
 done
 
-# The table: mean ± sd over seeds per config and layer, the bias (sqrt of the seeds' mean squared
-# frame RMSE less half the mean squared RMSE between two seeds), and the drift of the layer's mean: the
-# largest over frames of |seeds' mean / reference's mean − 1| (the seeds' noise averaged out,
-# a bias left; a layer whose mean is 0, the scattering at gain 0, says nothing).
+# The table: mean ± sd over seeds per config and layer; the bias (the root of the seeds' mean
+# squared frame RMSE less half the mean squared RMSE between two seeds); and the drift of the
+# layer's mean, the largest over frames of |seeds' mean / reference's mean − 1| (the seeds'
+# noise averaged out, a bias left; frames where the reference's mean is 0 say nothing).
 awk -F, 'NR > 1 { k = $1 SUBSEP $4 SUBSEP $3; a[k] += $5; b[k] += $6; key[$1 SUBSEP $4] = 1 }
   END { for (k in a) { split(k, p, SUBSEP); if (b[k] <= 0) continue
           d = a[k] / b[k] - 1; d = d < 0 ? -d : d; m = p[1] SUBSEP p[2]

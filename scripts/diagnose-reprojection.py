@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """What one step of reuse along the shot costs, without noise: the reference of frame F − 1 (from
 scripts/bench-flicker.sh, hundreds of passes per frame) carried to frame F the way
 shaders/accumulate_reproject.comp carries an estimate, against frame F's own reference.
@@ -12,10 +12,11 @@ same point (normal within ~25°, on the tangent plane within 2 pixel footprints,
 those kept. The surface-id test is left out (the EXR position layer has no id): the normal test
 stands in for it. Nearest-tap and Catmull-Rom resampling are measured beside it.
 
-Needs Debian's python3-numpy, python3-openimageio and python3-yaml (not the project's setup:
-a diagnosis, not a test). Renders the two frames' G-buffers itself.
+Needs Debian's python3-numpy, python3-openimageio and python3-yaml, for Debian's own Python
+(/usr/bin/python3; not the project's setup: a diagnosis, not a test). Renders the two frames'
+G-buffers itself.
 
-Usage: python3 scripts/diagnose-reprojection.py [--size 96] [--frame 24] [--out out/flicker/96]
+Usage: scripts/diagnose-reprojection.py [--size 96] [--frame 24] [--out out/flicker/96]
 """
 import argparse
 import os
@@ -28,8 +29,8 @@ try:
     import OpenImageIO as oiio
     import yaml
 except ImportError as e:
-    sys.exit(f"diagnose-reprojection: {e.name} is missing: "
-             "apt-get install python3-numpy python3-openimageio python3-yaml")
+    sys.exit(f"diagnose-reprojection: {e.name} is missing from {sys.executable}: apt-get install "
+             "python3-numpy python3-openimageio python3-yaml, and run it with /usr/bin/python3")
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 STRATA = os.path.join(ROOT, "build", "app", "strata")
@@ -111,7 +112,8 @@ def reproject(prev, geo_prev, geo_new, cam_prev, size, distance, kind, prev_var=
     var = prev_var if prev_var is not None else np.zeros_like(prev)
     bilinear_sum, weight = np.zeros_like(prev), np.zeros(prev.shape[:2])
     var_sum = np.zeros_like(prev)
-    nearest, nearest_w, nearest_var = np.zeros_like(prev), np.zeros(prev.shape[:2]), np.zeros_like(prev)
+    nearest, nearest_var = np.zeros_like(prev), np.zeros_like(prev)
+    nearest_w = np.zeros(prev.shape[:2])
     for ox in (0, 1):
         for oy in (0, 1):
             ok, v, vv = tap(ox, oy)
