@@ -398,20 +398,26 @@ TEST(Reuse, HistoryComesOnlyFromTexelsThatSawThePointItself) {
       const glm::dvec2 f = before.project(P, size, z);
       const double footprint = 2 * z * std::tan(glm::radians(15.0)) / size;
       const glm::ivec2 i0(int(std::floor(f.x)), int(std::floor(f.y)));
-      double nearest = 1e9;
+      // The nearest old texel on the same surface, in footprints: for "none saw it" among
+      // texels whose normal is within 28° (the reprojection's 25° and a margin), for "one saw
+      // it" within 23°.
+      double nearestLoose = 1e9, nearest = 1e9;
       for (int k = 0; k < 4; ++k) {
         const glm::ivec2 q = i0 + glm::ivec2(k & 1, k >> 1);
         if (q.x < 0 || q.y < 0 || q.x >= size || q.y >= size) continue;
         const float* Q = oldPos.at(q.x, q.y);
         const float* m = oldNormal.at(q.x, q.y);
-        if (Q[3] < 0 || glm::dot(n, glm::dvec3(m[0], m[1], m[2])) < 0.92) continue;
-        nearest = std::min(nearest, glm::length(glm::dvec3(Q[0], Q[1], Q[2]) - P) / footprint);
+        if (Q[3] < 0) continue;
+        const double cosine = glm::dot(n, glm::dvec3(m[0], m[1], m[2]));
+        const double d = glm::length(glm::dvec3(Q[0], Q[1], Q[2]) - P) / footprint;
+        if (cosine >= 0.88) nearestLoose = std::min(nearestLoose, d);
+        if (cosine >= 0.92) nearest = std::min(nearest, d);
       }
       const float frames = v.at(x, y)[3];
-      if (nearest > 1.7 && nearest < 1e8) {
+      if (nearestLoose > 1.7 && nearestLoose < 1e8) {
         ++farFromAll;
         EXPECT_EQ(frames, 1.0f) << "pixel " << x << "," << y << ": the nearest old texel saw "
-                                << nearest << " footprints away";
+                                << nearestLoose << " footprints away";
       } else if (nearest < 1.3) {
         ++nearOne;
         EXPECT_GT(frames, 1.5f) << "pixel " << x << "," << y;
