@@ -254,18 +254,10 @@ class Editor : public YamlTextEditor {
     // The tracks first: a track added at the end of the last key's block lands before a key
     // added after that block (insertions at one place keep their order).
     const YamlSpan* t = a->get("tracks");
-    const bool anyTracks = w["tracks"] && w["tracks"].size() > 0;
-    if (t && t->kind == Kind::Mapping && !t->flow && h["tracks"] && anyTracks)
+    if (t && t->kind == Kind::Mapping && !t->flow && h["tracks"] && w["tracks"] &&
+        w["tracks"].size() > 0)
       keys(*t, entries(h["tracks"]), entries(w["tracks"]));
-    else if (!anyTracks && w["tracks"] && t && !t->flow && h["tracks"]) {
-      // The last track gone from a block: `tracks: {}` on the key's own line, the lines
-      // around it kept (a block cannot be set to a flow value in place).
-      const YamlSpan& k = a->key(size_t(a->indexOf("tracks")));
-      const size_t colon = src_.find(':', k.end);
-      if (colon == std::string::npos || colon >= t->begin)
-        throw Unsupported{"a 'tracks' key without its colon"};
-      edit(colon + 1, t->contentEnd(), " {}");
-    } else
+    else
       keys(*a, entries(h, "tracks"), entries(w, "tracks"));
     keys(*a, withoutTracks(h), withoutTracks(w));
   }

@@ -144,7 +144,17 @@ class YamlTextEditor {
       const int i = map.indexOf(k);
       if (old) {
         if (i < 0) throw Unsupported{"a key the file does not spell as the loader read it"};
-        setValue(map.val(size_t(i)), text);
+        const YamlSpan& v = map.val(size_t(i));
+        if (v.kind == Kind::Mapping && !v.flow) {
+          // A block map given a flow value (`{}` once its last key went): the value moves up
+          // beside its key, the lines around it kept.
+          const size_t colon = src_.find(':', map.key(size_t(i)).end);
+          if (colon == std::string::npos || colon >= v.begin)
+            throw Unsupported{"a key without its colon"};
+          edit(colon + 1, v.contentEnd(), " " + text);
+        } else {
+          setValue(v, text);
+        }
       } else {
         if (i >= 0) throw Unsupported{"a key the graph did not load"};
         addKey(map, k, " " + text);
